@@ -1,0 +1,78 @@
+// Errors and diagnostics shared by every layer: what went wrong, in which file, where.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace hrt {
+
+// Where a problem is: a file (relative to the export root, or a path given by the caller) and
+// either a 1-based line (text files) or a byte offset (binary files). 0 / -1 mean "unknown".
+struct Location {
+  std::string file;
+  uint32_t line = 0;
+  int64_t offset = -1;
+};
+
+struct Error {
+  Location where;
+  std::string message;
+
+  // "file:line: message", "file@offset: message" or "file: message".
+  std::string toString() const;
+};
+
+enum class Severity : uint8_t { Warning, Error };
+
+struct Diagnostic {
+  Severity severity = Severity::Warning;
+  Location where;
+  std::string message;
+  std::string toString() const;  // "file:line: warning: message"
+};
+
+// Collects the warnings (and, for validation, errors) a load produced without stopping it.
+using Diagnostics = std::vector<Diagnostic>;
+
+// A value or the error that prevented it. Small on purpose: C++20 has no std::expected.
+template <class T>
+class Result {
+ public:
+  Result(T value) : v_(std::move(value)) {}                // NOLINT: implicit by design
+  Result(Error error) : v_(std::move(error)) {}            // NOLINT: implicit by design
+  bool ok() const { return v_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+  T& value() & { return std::get<0>(v_); }
+  const T& value() const& { return std::get<0>(v_); }
+  T&& value() && { return std::get<0>(std::move(v_)); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+  const Error& error() const { return std::get<1>(v_); }
+
+ private:
+  std::variant<T, Error> v_;
+};
+
+// Result of an operation that produces nothing but may fail.
+struct Status {
+  Status() = default;
+  Status(Error e) : error_(std::move(e)), ok_(false) {}  // NOLINT: implicit by design
+  bool ok() const { return ok_; }
+  explicit operator bool() const { return ok_; }
+  const Error& error() const { return error_; }
+
+ private:
+  Error error_;
+  bool ok_ = true;
+};
+
+inline Error makeError(std::string file, uint32_t line, std::string message) {
+  return Error{Location{std::move(file), line, -1}, std::move(message)};
+}
+
+}  // namespace hrt

@@ -1,0 +1,273 @@
+// The compiled project: everything an export holds, resolved once, in flat arrays of plain structs
+// linked by indices, plus one string table. Immutable after loading and safe to read from many
+// threads. Identical whether it came from XML or (later) from a compiled file: every element type
+// is trivially copyable so the whole model can be written to disk as it is.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace hrt {
+
+using Index = uint32_t;
+inline constexpr Index kNoIndex = 0xFFFFFFFFu;
+
+struct StringRef {
+  uint32_t offset = 0;
+  uint32_t size = 0;
+};
+
+// A contiguous run [first, first + count) in one of the Project's arrays.
+struct Range {
+  Index first = 0;
+  uint32_t count = 0;
+  Index end() const { return first + count; }
+};
+
+// ---- curves (animation.xml timed values) ----------------------------------------------------
+
+enum class CurveKind : uint8_t { Bezier, Linear, Catmull, Pivot };
+
+struct BezierPoint {
+  float x, y, lx, ly, rx, ry;
+  uint32_t constSeg;   // 1: hold y until the next key
+};
+
+struct LinearPoint {
+  float x, y;
+};
+
+struct PivotPoint {
+  float x, y, z, start;
+};
+
+// Catmull (Kochanek–Bartels) path point in Harmony field units, with what does not depend on the
+// frame precomputed (reference §3.4): tangents and cumulative arc length in the (1, .75, 2) metric.
+struct CatmullPoint {
+  double x, y, z;
+  double lockedInTime;
+  double inTangent[3];
+  double outTangent[3];
+  double distance;     // cumulative arc length up to this point
+};
+
+struct Curve {
+  StringRef name;      // timed value name
+  CurveKind kind;
+  uint8_t pad[3] = {};
+  Range points;        // into the array of its kind
+  double scale[3] = {1, 1, 1};   // catmull scaleX/Y/Z, applied after evaluation
+};
+
+// ---- channels (attrlinks) -------------------------------------------------------------------
+
+enum class Channel : uint8_t {
+  X, Y, Z, XYZ, Velocity, ScaleX, ScaleY, ScaleXY, RotationZ, Skew, Pivot,   // animated part
+  RestOffsetX, RestOffsetY, RestLength, RestRotation,                          // bone rest
+  DeformOffsetX, DeformOffsetY, DeformLength, DeformRotation,                  // bone deform
+  Opacity,
+  Count
+};
+inline constexpr int kChannelCount = static_cast<int>(Channel::Count);
+
+// One channel of one node: a constant or a curve (curve == kNoIndex means constant).
+struct ChannelRef {
+  Index curve = kNoIndex;
+  float constant = 0;
+};
+
+// The channels of one node, in one animation. Present channels have their bit set in `present`.
+struct ChannelSet {
+  ChannelRef channels[kChannelCount];
+  uint32_t present = 0;
+  uint8_t hasTransform = 0;   // any channel X … Pivot (the animated part applies)
+  uint8_t hasDeform = 0;      // any rest/deform channel (the bone part applies)
+  uint8_t pad[2] = {};
+
+  bool has(Channel c) const { return (present >> static_cast<int>(c)) & 1u; }
+};
+
+// ---- skeletons (skeleton.xml) ---------------------------------------------------------------
+
+enum class NodeKind : uint8_t { Peg, Read, Bone, Cutter, InverseCutter, Matte, Deform, DeformRoot };
+
+// A node of a skeleton tree. Nodes are in build order: depth-first pre-order where a node is
+// followed by its effect's matte subtree and then by its children in <link> order. Parents always
+// come before children, so world matrices are one forward pass.
+struct SkeletonNode {
+  StringRef name;
+  Index parent = kNoIndex;       // transform parent; kNoIndex = the implicit identity root.
+                                 // A matte subtree's root has the effect node's parent.
+  Index matte = kNoIndex;        // cutter / inverseCutter / deform: its matte (or deformRoot) node
+  Index effectOwner = kNoIndex;  // nodes inside a matte subtree: the effect node it belongs to
+  Index subtreeEnd = 0;          // one past the last node built beneath this one
+  uint32_t depth = 0;
+  NodeKind kind = NodeKind::Peg;
+  uint8_t inMatte = 0;           // inside a matte or deformRoot subtree (never drawn itself)
+  uint8_t declared = 1;          // 0: created by a <link> naming an undeclared id
+  uint8_t pad = 0;
+};
+
+struct Skeleton {
+  StringRef name;
+  Range nodes;
+};
+
+// ---- drawings (drawingAnimation.xml) --------------------------------------------------------
+
+// One exposure: sprite `spriteKey` (see SheetGroup) is shown for frame in [frame, frame+repeat).
+struct Exposure {
+  float frame;
+  float repeat;
+  Index spriteKey;
+  int32_t skinId;            // -1 when the export has no skins
+  float weightFrame;         // first frame this node draws this sprite (bone weights, §10)
+};
+
+// ---- sprite sheets (spriteSheets.xml or packed loose sprites) -------------------------------
+
+// A 2×3 affine matrix for column vectors: (x, y) ↦ (a·x + c·y + tx, b·x + d·y + ty).
+struct Affine {
+  double a = 1, b = 0, c = 0, d = 1, tx = 0, ty = 0;
+};
+
+struct Sprite {
+  StringRef name;
+  int32_t x, y, w, h;        // rect in the sheet image, pixels from its top-left
+  double offsetX, offsetY, scaleX, scaleY, angleDegrees;
+  Affine local;              // SpriteLocal = R(−angle°) · S(scaleX, scaleY) · T(offsetX, offsetY)
+  StringRef sourceImage;     // packed loose sprites: the PNG it is copied from
+  int32_t sourceX, sourceY;
+};
+
+struct Sheet {               // one resolution of a named sprite sheet
+  StringRef resolution;
+  StringRef filename;        // relative to the export root; empty for packed sheets
+  int32_t width = 0, height = 0;
+  uint32_t packed = 0;
+  Range spriteOfKey;         // into Project::spriteSlots: sprite index (or kNoIndex) per key
+};
+
+// All resolutions of one sheet name. Sprite names used anywhere with this sheet get a key;
+// each resolution maps keys to its own sprites.
+struct SheetGroup {
+  StringRef name;
+  Range sheets;              // file order; the first one is the fallback resolution
+  uint32_t keyCount = 0;
+};
+
+// ---- stage.xml ------------------------------------------------------------------------------
+
+// A skeleton bound to one animation and one drawing animation: what a <play> evaluates.
+struct Binding {
+  Index skeleton = kNoIndex;
+  Index animation = kNoIndex;          // kNoIndex: no animation (all channels default)
+  Index drawingAnimation = kNoIndex;
+  Index sheetGroup = kNoIndex;         // kNoIndex: no sheet (nothing is drawn)
+  Index channelSetOfNode = 0;          // into Project::nodeChannelSets, one per skeleton node
+  Index drawingOfNode = 0;             // into Project::nodeDrawings, one per skeleton node
+};
+
+struct Play {
+  StringRef name;
+  Index binding;
+  Index groupOfNode = 0;     // into Project::nodeGroups, one per skeleton node (skins, §9)
+  float framerate = 0;       // play@framerate, 0 when absent
+  float markerLength = 0;
+};
+
+struct Sound {
+  StringRef name;            // file name
+  StringRef path;            // "audio/<name>"
+  float time;
+};
+
+struct Anchor {
+  StringRef node;
+  StringRef play;
+};
+
+struct Meta {
+  StringRef name, value, node, play;
+};
+
+struct Skin {
+  int32_t id;
+  StringRef name;
+};
+
+struct Group {
+  int32_t id;
+  StringRef name;
+};
+
+enum class ClipKind : uint8_t { Stage, Props };
+
+struct Clip {
+  StringRef name;
+  ClipKind kind = ClipKind::Stage;
+  uint8_t pad[3] = {};
+  Range plays, sounds, anchors, metas, skins, groups;
+  float length = 0;          // max over exposures of frame + repeat − 1 (reference §1)
+  float framerate = 0;       // of the first play that has one; 0 when none does
+  float unitWidth = 0, unitHeight = 0, resolutionWidth = 0, resolutionHeight = 0;
+};
+
+struct Animation {
+  StringRef name;
+  Range curves;              // timed values in file order
+};
+
+struct DrawingAnimation {
+  StringRef name;
+  Index sheetGroup = kNoIndex;
+};
+
+struct Project {
+  std::string strings;       // string table; StringRef points into it
+
+  std::vector<Clip> clips;
+  std::vector<Play> plays;
+  std::vector<Sound> sounds;
+  std::vector<Anchor> anchors;
+  std::vector<Meta> metas;
+  std::vector<Skin> skins;
+  std::vector<Group> groups;
+
+  std::vector<Skeleton> skeletons;
+  std::vector<SkeletonNode> nodes;
+
+  std::vector<Animation> animations;
+  std::vector<Curve> curves;
+  std::vector<BezierPoint> bezierPoints;
+  std::vector<LinearPoint> linearPoints;
+  std::vector<PivotPoint> pivotPoints;
+  std::vector<CatmullPoint> catmullPoints;
+
+  std::vector<Binding> bindings;
+  std::vector<ChannelSet> channelSets;
+  std::vector<Index> nodeChannelSets;   // per binding node: channel set or kNoIndex
+  std::vector<Range> nodeDrawings;      // per binding node: exposures (count 0 = no drawing)
+  std::vector<Index> nodeGroups;        // per binding node: index into groups, kNoIndex = none
+  std::vector<Exposure> exposures;
+
+  std::vector<DrawingAnimation> drawingAnimations;
+  std::vector<SheetGroup> sheetGroups;
+  std::vector<Sheet> sheets;
+  std::vector<Sprite> sprites;
+  std::vector<Index> spriteSlots;
+
+  std::string_view str(StringRef s) const { return std::string_view(strings).substr(s.offset, s.size); }
+  Index findClip(std::string_view name) const;   // kNoIndex when absent
+  // The sheet of `group` with this resolution name, else the first (reference §8).
+  Index chooseSheet(Index sheetGroup, std::string_view resolution) const;
+};
+
+static_assert(std::is_trivially_copyable_v<ChannelSet> && std::is_trivially_copyable_v<Sprite> &&
+              std::is_trivially_copyable_v<SkeletonNode> && std::is_trivially_copyable_v<Curve>);
+
+}  // namespace hrt

@@ -1,0 +1,143 @@
+// loadProject / validateExport: io → xml → compile.
+#include <memory>
+
+#include "compile/loose_sprites.hpp"
+#include "compile/project_compiler.hpp"
+#include "hrt/load.hpp"
+#include "io/export_source.hpp"
+#include "io/png.hpp"
+#include "xml/readers.hpp"
+
+namespace hrt {
+
+namespace {
+
+struct Pipeline {
+  io::ExportSource& source;
+  const LoadLimits& limits;
+  Diagnostics& diagnostics;
+  bool thorough;   // validation: decode images, check sounds, keep going after errors
+  std::optional<Error> firstError;
+
+  void fail(const Error& e) {
+    diagnostics.push_back({Severity::Error, e.where, e.message});
+    if (!firstError) firstError = e;
+  }
+
+  template <class Doc, class Reader>
+  bool readRequired(const char* file, Reader reader, Doc& out) {
+    Result<std::string> text = source.read(file);
+    if (!text) {
+      fail(text.error());
+      return false;
+    }
+    Result<Doc> doc = reader(*text, file, limits, diagnostics);
+    if (!doc) {
+      fail(doc.error());
+      return false;
+    }
+    out = std::move(doc.value());
+    return true;
+  }
+
+  // Sheets take their pixel size from the PNG (as the reference does) unless the export states it.
+  void sizeSheets(xml::SpriteSheetFile& sheets) {
+    for (auto& sheet : sheets.sheets) {
+      if (sheet.packed) continue;
+      const bool stated = sheet.width && sheet.height;
+      if (stated && !thorough) continue;
+      Result<std::string> bytes = source.read(sheet.filename);
+      if (!bytes) {
+        fail(makeError(sheets.file, sheet.line, "sheet '" + sheet.name + "' (" + sheet.resolution +
+                                                    "): " + bytes.error().toString()));
+        continue;
+      }
+      Result<io::ImageSize> size = io::readPngSize(*bytes, sheet.filename);
+      if (!size) {
+        fail(size.error());
+        continue;
+      }
+      if (thorough) {
+        Result<io::Image> image = io::decodePng(*bytes, sheet.filename, limits);
+        if (!image) fail(image.error());
+      }
+      if (stated && (*sheet.width != size->width || *sheet.height != size->height)) {
+        diagnostics.push_back({Severity::Warning, {sheets.file, sheet.line, -1},
+                               "sheet '" + sheet.name + "' states " + std::to_string(*sheet.width) + "x" +
+                                   std::to_string(*sheet.height) + " but " + sheet.filename + " is " +
+                                   std::to_string(size->width) + "x" + std::to_string(size->height)});
+      }
+      sheet.width = size->width;
+      sheet.height = size->height;
+    }
+  }
+
+  std::optional<compile::ExportDocuments> readAll() {
+    compile::ExportDocuments docs;
+    bool ok = readRequired("stage.xml", xml::readStage, docs.stage);
+    ok = readRequired("skeleton.xml", xml::readSkeletons, docs.skeletons) && ok;
+    ok = readRequired("animation.xml", xml::readAnimations, docs.animations) && ok;
+    ok = readRequired("drawingAnimation.xml", xml::readDrawingAnimations, docs.drawingAnimations) && ok;
+    if (source.exists("spriteSheets.xml")) {
+      ok = readRequired("spriteSheets.xml", xml::readSpriteSheets, docs.spriteSheets) && ok;
+    } else {
+      Result<xml::SpriteSheetFile> loose = compile::readLooseSprites(source, limits, diagnostics);
+      if (!loose) {
+        fail(loose.error());
+        ok = false;
+      } else {
+        docs.spriteSheets = std::move(loose.value());
+        if (thorough) {
+          for (const auto& sheet : docs.spriteSheets.sheets) {
+            Result<io::Image> image = compile::assemblePackedSheet(source, sheet, limits);
+            if (!image) fail(image.error());
+          }
+        }
+      }
+    }
+    if (!ok && !thorough) return std::nullopt;
+    sizeSheets(docs.spriteSheets);
+    if (firstError && !thorough) return std::nullopt;
+    return docs;
+  }
+};
+
+}  // namespace
+
+Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
+  Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
+  if (!source) return source.error();
+  LoadedProject loaded;
+  Pipeline pipeline{**source, options.limits, loaded.diagnostics, false, std::nullopt};
+  std::optional<compile::ExportDocuments> docs = pipeline.readAll();
+  if (!docs) return *pipeline.firstError;
+  Result<Project> project = compile::compileProject(*docs, options.limits, loaded.diagnostics);
+  if (!project) return project.error();
+  loaded.project = std::make_shared<const Project>(std::move(project.value()));
+  return loaded;
+}
+
+Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+  Diagnostics diagnostics;
+  Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
+  if (!source) {
+    diagnostics.push_back({Severity::Error, source.error().where, source.error().message});
+    return diagnostics;
+  }
+  Pipeline pipeline{**source, options.limits, diagnostics, true, std::nullopt};
+  std::optional<compile::ExportDocuments> docs = pipeline.readAll();
+  if (!docs) return diagnostics;
+  Result<Project> project = compile::compileProject(*docs, options.limits, diagnostics);
+  if (project) {
+    for (const Sound& s : project->sounds) {
+      if (!(*source)->exists(std::string(project->str(s.path)))) {
+        diagnostics.push_back({Severity::Warning, {"stage.xml", 0, -1},
+                               "sound '" + std::string(project->str(s.name)) + "' has no file " +
+                                   std::string(project->str(s.path))});
+      }
+    }
+  }
+  return diagnostics;
+}
+
+}  // namespace hrt

@@ -1,0 +1,220 @@
+#include "hrt/deform.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "eval/affine.hpp"
+
+namespace hrt {
+
+using namespace eval;
+
+MeshGrid meshGrid(int32_t w, int32_t h, int32_t step) {
+  step = std::max(step, 1);
+  int64_t xs, ys;
+  if (w > h) {
+    xs = h > 0 ? int64_t{step} * w / h : step;
+    ys = step;
+  } else {
+    xs = step;
+    ys = w > 0 ? int64_t{step} * h / w : step;
+  }
+  xs = std::clamp<int64_t>(xs, 1, 4096);
+  ys = std::clamp<int64_t>(ys, 1, 4096);
+  return {static_cast<int32_t>(xs + 1), static_cast<int32_t>(ys + 1)};
+}
+
+BoneMatrices boneMatrices(const BonePose& bone) {
+  BoneMatrices m;
+  const Affine rsInv = inverse(bone.restStart);
+  m.pre = multiply(bone.deformStart, rsInv);
+  Affine stretch = bone.deformStart;
+  if (bone.restLength != 0) scale(stretch, bone.deformLength / bone.restLength, 1);
+  m.mid = multiply(stretch, rsInv);
+  m.post = multiply(bone.deformEnd, inverse(bone.restEnd));
+  return m;
+}
+
+void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std::span<Vec2> out) {
+  const double w = sprite.w, h = sprite.h;
+  const int xs = grid.cols - 1, ys = grid.rows - 1;
+  for (int r = 0; r < grid.rows; ++r) {
+    for (int c = 0; c < grid.cols; ++c) {
+      const double x = -w / 2 + w * c / xs;
+      const double y = h / 2 - h * r / ys;
+      Vec2& v = out[static_cast<size_t>(r * grid.cols + c)];
+      apply(draw.matrix, x, y, v.x, v.y);
+    }
+  }
+}
+
+namespace {
+
+struct Influence {
+  double distSq, w;
+  BoneRegion region;
+};
+
+Influence influence(const BonePose& bone, const Vec2& v) {
+  const double sx = bone.restStart.tx, sy = bone.restStart.ty;
+  const double ex = bone.restEnd.tx, ey = bone.restEnd.ty;
+  const double ax = v.x - sx, ay = v.y - sy, bx = ex - sx, by = ey - sy;
+  const double bb = bx * bx + by * by;
+  const double t = ax * bx + ay * by;
+  if (bb == 0) return {ax * ax + ay * ay, 0, BoneRegion::Pre};   // a zero-length bone
+  if (t <= 0) return {ax * ax + ay * ay, t * t / bb, BoneRegion::Pre};
+  if (t >= bb) {
+    const double px = v.x - ex, py = v.y - ey;
+    const double d = px * bx + py * by;
+    return {px * px + py * py, d * d / bb, BoneRegion::Post};
+  }
+  const double cross = ax * by - ay * bx;
+  return {cross * cross / bb, cross * cross / bb, BoneRegion::Mid};
+}
+
+// Blends the vertex's own bone with a neighbour; when both weights vanish the own bone takes all.
+void blend(VertexWeight& out, Index own, BoneRegion ownRegion, double w, Index other,
+           BoneRegion otherRegion, double wOther) {
+  out.bone[0] = own;
+  out.region[0] = ownRegion;
+  const double sum = w + wOther;
+  if (!(sum > 0)) {
+    out.weight[0] = 1;
+    return;
+  }
+  out.weight[0] = static_cast<float>(wOther / sum);
+  out.bone[1] = other;
+  out.region[1] = otherRegion;
+  out.weight[1] = static_cast<float>(w / sum);
+}
+
+const Affine& regionMatrix(const BoneMatrices& m, BoneRegion r) {
+  return r == BoneRegion::Pre ? m.pre : r == BoneRegion::Mid ? m.mid : m.post;
+}
+
+}  // namespace
+
+void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, std::span<VertexWeight> out) {
+  const Project& pr = pose.project();
+  const auto bones = pose.bones();
+  const auto list = pose.boneIndices().subspan(draw.bones.first, draw.bones.count);
+  std::vector<Vec2> verts(static_cast<size_t>(grid.cols * grid.rows));
+  gridVertices(draw, pr.sprites[draw.sprite], grid, verts);
+  for (size_t i = 0; i < verts.size(); ++i) {
+    VertexWeight& vw = out[i];
+    vw = VertexWeight{};
+    if (list.empty()) continue;
+    Index best = list[0];
+    Influence bi = influence(bones[best], verts[i]);
+    for (Index b : list.subspan(1)) {
+      Influence inf = influence(bones[b], verts[i]);
+      if (inf.distSq < bi.distSq) {
+        best = b;
+        bi = inf;
+      }
+    }
+    if (bi.region == BoneRegion::Mid) {
+      vw.bone[0] = best;
+      vw.region[0] = BoneRegion::Mid;
+      vw.weight[0] = 1;
+    } else if (bi.region == BoneRegion::Pre) {
+      const Index parent = bones[best].parentBone;
+      if (parent != kNoIndex && std::find(list.begin(), list.end(), parent) != list.end()) {
+        const Influence pi = influence(bones[parent], verts[i]);
+        blend(vw, best, BoneRegion::Pre, bi.w, parent, pi.region, pi.w);
+      } else {
+        vw.bone[0] = best;
+        vw.region[0] = BoneRegion::Pre;
+        vw.weight[0] = 1;
+      }
+    } else {
+      Index child = kNoIndex;
+      Influence ci{};
+      for (Index b : list) {
+        if (bones[b].parentBone != best) continue;
+        Influence inf = influence(bones[b], verts[i]);
+        if (child == kNoIndex || inf.distSq < ci.distSq) {
+          child = b;
+          ci = inf;
+        }
+      }
+      if (child != kNoIndex) {
+        blend(vw, best, BoneRegion::Post, bi.w, child, ci.region, ci.w);
+      } else {
+        vw.bone[0] = best;
+        vw.region[0] = BoneRegion::Post;
+        vw.weight[0] = 1;
+      }
+    }
+  }
+}
+
+void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
+                  std::span<const VertexWeight> weights, std::span<Vec2> out) {
+  const Project& pr = pose.project();
+  gridVertices(draw, pr.sprites[draw.sprite], grid, out);
+  const auto bones = pose.bones();
+  for (size_t i = 0; i < out.size() && i < weights.size(); ++i) {
+    const VertexWeight& vw = weights[i];
+    if (vw.bone[0] == kNoIndex) continue;
+    Affine m{0, 0, 0, 0, 0, 0};
+    for (int k = 0; k < 2; ++k) {
+      if (vw.bone[k] == kNoIndex) continue;
+      const Affine r = regionMatrix(boneMatrices(bones[vw.bone[k]]), vw.region[k]);
+      const double w = vw.weight[k];
+      m.a += w * r.a;
+      m.b += w * r.b;
+      m.c += w * r.c;
+      m.d += w * r.d;
+      m.tx += w * r.tx;
+      m.ty += w * r.ty;
+    }
+    const Vec2 v = out[i];
+    apply(m, v.x, v.y, out[i].x, out[i].y);
+  }
+}
+
+DeformWeights::DeformWeights(const ClipPose& configured, int32_t step) : step_(step) {
+  const Project& pr = configured.project();
+  ClipPose scratch = configured;
+  // Every (node, sprite key) a deformed node shows, grouped by the frame its weights come from.
+  std::map<float, std::vector<std::pair<Index, Index>>> byFrame;
+  const auto nodes = configured.nodes();
+  for (Index i = 0; i < nodes.size(); ++i) {
+    const Range r = configured.nodeDrawing(i);
+    if (r.count == 0 || !configured.isDeformed(i)) continue;
+    for (uint32_t k = 0; k < r.count; ++k) {
+      const Exposure& e = pr.exposures[r.first + k];
+      auto& list = byFrame[e.weightFrame];
+      std::pair<Index, Index> item{i, e.spriteKey};
+      if (std::find(list.begin(), list.end(), item) == list.end()) list.push_back(item);
+    }
+  }
+  for (const auto& [frame, items] : byFrame) {
+    scratch.evaluate(frame);
+    for (const auto& [poseIndex, spriteKey] : items) {
+      if (ranges_.count(key(poseIndex, spriteKey))) continue;
+      for (const DrawItem& d : scratch.draws()) {
+        if (d.poseIndex != poseIndex) continue;
+        if (pr.exposures[scratch.nodes()[poseIndex].exposure].spriteKey != spriteKey) break;
+        const MeshGrid grid = meshGrid(pr.sprites[d.sprite].w, pr.sprites[d.sprite].h, step_);
+        Range range{static_cast<Index>(weights_.size()), static_cast<uint32_t>(grid.cols * grid.rows)};
+        weights_.resize(weights_.size() + range.count);
+        computeWeights(scratch, d, grid, std::span(weights_).subspan(range.first, range.count));
+        ranges_.emplace(key(poseIndex, spriteKey), range);
+        break;
+      }
+    }
+  }
+}
+
+std::span<const VertexWeight> DeformWeights::weightsFor(const ClipPose& pose, const DrawItem& draw) const {
+  if (draw.bones.count == 0) return {};
+  const Index exposure = pose.nodes()[draw.poseIndex].exposure;
+  if (exposure == kNoIndex) return {};
+  auto it = ranges_.find(key(draw.poseIndex, pose.project().exposures[exposure].spriteKey));
+  if (it == ranges_.end()) return {};
+  return std::span(weights_).subspan(it->second.first, it->second.count);
+}
+
+}  // namespace hrt

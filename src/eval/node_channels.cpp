@@ -1,0 +1,81 @@
+#include "eval/node_channels.hpp"
+
+#include "eval/catmull.hpp"
+#include "hrt/evaluate.hpp"
+
+namespace hrt::eval {
+
+namespace {
+
+bool isCurve3(const Project& project, const ChannelRef& ref) {
+  if (ref.curve == kNoIndex) return false;
+  const CurveKind k = project.curves[ref.curve].kind;
+  return k == CurveKind::Catmull || k == CurveKind::Pivot;
+}
+
+}  // namespace
+
+double channelValue(const Project& project, const ChannelSet& set, Channel channel, double frame,
+                    double fallback) {
+  if (!set.has(channel)) return fallback;
+  const ChannelRef& ref = set.channels[static_cast<int>(channel)];
+  if (ref.curve == kNoIndex) return ref.constant;
+  if (isCurve3(project, ref)) return fallback;   // a 3D curve on a float channel is never read
+  return evaluateCurve(project, ref.curve, frame);
+}
+
+NodeValues evaluateNodeValues(const Project& project, const ChannelSet* set, double frame) {
+  NodeValues v;
+  if (!set) return v;
+  const ChannelSet& s = *set;
+  auto value = [&](Channel c, double fallback) { return channelValue(project, s, c, frame, fallback); };
+
+  const ChannelRef& path = s.channels[static_cast<int>(Channel::XYZ)];
+  if (s.has(Channel::XYZ) && isCurve3(project, path)) {
+    // A 3D path replaces the separate position channels; its velocity gives the arc fraction.
+    Vec3 p;
+    if (project.curves[path.curve].kind == CurveKind::Catmull && s.has(Channel::Velocity)) {
+      const double fraction = value(Channel::Velocity, 0);
+      p = evaluateCatmull(project, path.curve, frame, &fraction);
+    } else {
+      p = evaluateCurve3(project, path.curve, frame);
+    }
+    v.x = p.x;
+    v.y = p.y;
+    v.z = p.z;
+  } else {
+    v.x = value(Channel::X, 0);
+    v.y = value(Channel::Y, 0);
+    v.z = value(Channel::Z, 0);
+  }
+  if (s.has(Channel::ScaleXY)) {
+    v.scaleX = v.scaleY = value(Channel::ScaleXY, 1);
+  } else {
+    v.scaleX = value(Channel::ScaleX, 1);
+    v.scaleY = value(Channel::ScaleY, 1);
+  }
+  v.rotation = value(Channel::RotationZ, 0);
+  v.skew = value(Channel::Skew, 0);
+  const ChannelRef& pivot = s.channels[static_cast<int>(Channel::Pivot)];
+  if (s.has(Channel::Pivot) && isCurve3(project, pivot)) {
+    // Only a 3D timed value is a pivot; a constant pivot reads as 0 (reference §2).
+    const Vec3 p = evaluateCurve3(project, pivot.curve, frame);
+    v.pivotX = p.x;
+    v.pivotY = p.y;
+    v.pivotZ = p.z;
+  }
+  if (s.hasDeform) {
+    v.restX = value(Channel::RestOffsetX, 0);
+    v.restY = value(Channel::RestOffsetY, 0);
+    v.restLength = value(Channel::RestLength, 0);
+    v.restRotation = value(Channel::RestRotation, 0);
+    v.deformX = value(Channel::DeformOffsetX, 0);
+    v.deformY = value(Channel::DeformOffsetY, 0);
+    v.deformLength = value(Channel::DeformLength, 0);
+    v.deformRotation = value(Channel::DeformRotation, 0);
+  }
+  v.opacity = value(Channel::Opacity, 1);
+  return v;
+}
+
+}  // namespace hrt::eval

@@ -1,0 +1,89 @@
+#include "io/atomic_write.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <filesystem>
+#include <system_error>
+
+namespace hrt::io {
+
+namespace {
+
+Error writeError(const std::string& path, const std::string& what, int error) {
+  return makeError(path, 0, what + ": " + std::generic_category().message(error));
+}
+
+// Creates "<folder>/.<name>.tmp-<pid>-<n>" exclusively; the counter keeps concurrent writers
+// of one process apart, the pid those of different processes.
+int createTemporary(const std::string& path, std::string& tempPath, int& error) {
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path target(path);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::string name = "." + target.filename().string() + ".tmp-" +
+                             std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    tempPath = (target.parent_path() / name).string();
+    const int fd = ::open(tempPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return fd;
+    error = errno;
+    if (error != EEXIST) return -1;
+  }
+  return -1;
+}
+
+bool writeAll(int fd, std::string_view bytes, int& error) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      error = errno;
+      return false;
+    }
+    bytes.remove_prefix(static_cast<size_t>(n));
+  }
+  return true;
+}
+
+}  // namespace
+
+Status writeFileAtomically(const std::string& path, std::string_view bytes) {
+  if (path.empty()) return makeError(path, 0, "cannot write: empty file name");
+  std::string tempPath;
+  int error = 0;
+  const int fd = createTemporary(path, tempPath, error);
+  if (fd < 0) return writeError(path, "cannot create temporary file " + tempPath, error);
+
+  const char* failed = nullptr;
+  if (!writeAll(fd, bytes, error)) {
+    failed = "cannot write";
+  } else if (::fsync(fd) != 0) {
+    error = errno;
+    failed = "cannot flush to disk";
+  }
+  if (::close(fd) != 0 && failed == nullptr) {
+    error = errno;
+    failed = "cannot write";  // NFS and friends report write errors at close
+  }
+  if (failed == nullptr && ::rename(tempPath.c_str(), path.c_str()) != 0) {
+    error = errno;
+    failed = "cannot replace the file";
+  }
+  if (failed != nullptr) {
+    ::unlink(tempPath.c_str());
+    return writeError(path, failed, error);
+  }
+
+  // Make the rename itself durable; a failure here cannot be undone, so it is not reported.
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  const int dirFd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dirFd >= 0) {
+    ::fsync(dirFd);
+    ::close(dirFd);
+  }
+  return {};
+}
+
+}  // namespace hrt::io

@@ -1,0 +1,252 @@
+#include "io/zip_source.hpp"
+
+#include <zip.h>
+
+#include <map>
+#include <set>
+
+#include "io/relative_path.hpp"
+
+namespace hrt::io {
+
+namespace {
+
+std::string zipErrorText(zip_error_t* error) { return zip_error_strerror(error); }
+
+struct ZipDiscard {
+  void operator()(zip_t* archive) const { zip_discard(archive); }
+};
+struct ZipFileClose {
+  void operator()(zip_file_t* file) const { zip_fclose(file); }
+};
+
+class ZipSource final : public ExportSource {
+ public:
+  ZipSource(std::string description, std::string bytes, const LoadLimits& limits)
+      : description_(std::move(description)), bytes_(std::move(bytes)), limits_(limits) {}
+
+  Status openFile(const std::string& path) {
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_source_t* source = zip_source_file_create(path.c_str(), 0, -1, &error);
+    if (source == nullptr) {
+      Error e = makeError(description_, 0, "cannot open (" + zipErrorText(&error) + ")");
+      zip_error_fini(&error);
+      return e;
+    }
+    zip_error_fini(&error);
+    return open(source);
+  }
+
+  // libzip reads bytes_ in place, so this runs once they sit in their final place (the object).
+  Status openBytes() {
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_source_t* source = zip_source_buffer_create(bytes_.data(), bytes_.size(), 0, &error);
+    if (source == nullptr) {
+      Error e = makeError(description_, 0, "cannot open (" + zipErrorText(&error) + ")");
+      zip_error_fini(&error);
+      return e;
+    }
+    zip_error_fini(&error);
+    return open(source);
+  }
+
+  Result<std::string> read(const std::string& relativePath) override {
+    std::optional<std::string> rel = normalizeRelativePath(relativePath);
+    if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
+    auto it = files_.find(*rel);
+    if (it == files_.end()) return makeError(*rel, 0, "file not found in " + description_);
+
+    zip_stat_t st;
+    zip_stat_init(&st);
+    if (zip_stat_index(archive_.get(), it->second, 0, &st) != 0) return entryError(*rel);
+    const uint64_t declared = (st.valid & ZIP_STAT_SIZE) ? st.size : 0;
+    if (declared > limits_.maxFileBytes) return tooLarge(*rel, declared);
+    if (totalRead_ + declared > limits_.maxTotalBytes) return totalTooLarge(*rel);
+
+    std::unique_ptr<zip_file_t, ZipFileClose> file(zip_fopen_index(archive_.get(), it->second, 0));
+    if (!file) return entryError(*rel);
+    // The declared size is only a hint: read at most one byte past the cap, whatever the
+    // archive claims (a hostile deflate stream can inflate far beyond it).
+    std::string bytes;
+    bytes.reserve(static_cast<size_t>(declared));
+    char buffer[64 * 1024];
+    while (bytes.size() <= limits_.maxFileBytes) {
+      const zip_int64_t n = zip_fread(file.get(), buffer, sizeof buffer);
+      if (n < 0) {
+        return makeError(*rel, 0,
+                         "cannot read archive entry in " + description_ + " (" +
+                             zip_file_strerror(file.get()) + ")");
+      }
+      if (n == 0) break;
+      bytes.append(buffer, static_cast<size_t>(n));
+    }
+    if (bytes.size() > limits_.maxFileBytes) return tooLarge(*rel, bytes.size());
+    if (totalRead_ + bytes.size() > limits_.maxTotalBytes) return totalTooLarge(*rel);
+    totalRead_ += bytes.size();
+    return bytes;
+  }
+
+  bool exists(const std::string& relativePath) const override {
+    std::optional<std::string> rel = normalizeRelativePath(relativePath);
+    return rel && files_.count(*rel) != 0;
+  }
+
+  std::vector<std::string> listFiles(const std::string& relativeDir) const override {
+    std::vector<std::string> out;
+    for (const auto& entry : files_) addChild(relativeDir, entry.first, out);
+    return out;
+  }
+
+  std::vector<std::string> listDirs(const std::string& relativeDir) const override {
+    std::vector<std::string> out;
+    for (const std::string& dir : dirs_) addChild(relativeDir, dir, out);
+    return out;
+  }
+
+  const std::string& description() const override { return description_; }
+
+ private:
+  // Takes ownership of `source` (libzip frees it with the archive, or here on failure).
+  Status open(zip_source_t* source) {
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_t* archive = zip_open_from_source(source, ZIP_RDONLY, &error);
+    if (archive == nullptr) {
+      zip_source_free(source);
+      const bool notZip = zip_error_code_zip(&error) == ZIP_ER_NOZIP;
+      Error e = makeError(description_, 0,
+                          std::string(notZip ? "not a ZIP archive, or truncated" :
+                                               "cannot open ZIP archive") +
+                              " (" + zipErrorText(&error) + ")");
+      zip_error_fini(&error);
+      return e;
+    }
+    zip_error_fini(&error);
+    archive_.reset(archive);
+    return index();
+  }
+
+  // Reads the central directory once: validates every name, finds where stage.xml is, and
+  // builds the file and folder tables the queries use.
+  Status index() {
+    const zip_int64_t count = zip_get_num_entries(archive_.get(), 0);
+    if (count < 0 || static_cast<uint64_t>(count) > limits_.maxArchiveEntries) {
+      return makeError(description_, 0,
+                       "archive has " + std::to_string(count) + " entries, more than the limit of " +
+                           std::to_string(limits_.maxArchiveEntries));
+    }
+    std::map<std::string, zip_uint64_t> all;  // normalised name → index, files only
+    for (zip_uint64_t i = 0; i < static_cast<zip_uint64_t>(count); ++i) {
+      const char* rawName = zip_get_name(archive_.get(), i, 0);
+      if (rawName == nullptr) {
+        return makeError(description_, 0,
+                         "cannot read entry " + std::to_string(i) + " (" +
+                             zip_strerror(archive_.get()) + ")");
+      }
+      const std::string raw = rawName;
+      std::optional<std::string> name = normalizeRelativePath(raw);
+      if (!name) {
+        return makeError(description_, 0,
+                         "archive entry '" + raw + "' has an absolute path or a '..' component; "
+                         "refused");
+      }
+      const bool isDir = !raw.empty() && (raw.back() == '/' || raw.back() == '\\');
+      if (isDir || name->empty()) continue;
+      if (!all.emplace(*name, i).second) {
+        return makeError(description_, 0, "archive holds '" + *name + "' twice; refused");
+      }
+    }
+
+    std::string prefix;
+    if (all.count("stage.xml") == 0) {
+      std::vector<std::string> roots;
+      for (const auto& entry : all) {
+        const size_t slash = entry.first.find('/');
+        if (slash != std::string::npos && entry.first.compare(slash, std::string::npos,
+                                                              "/stage.xml") == 0) {
+          roots.push_back(entry.first.substr(0, slash + 1));
+        }
+      }
+      if (roots.size() > 1) {
+        return makeError(description_, 0,
+                         "archive holds several exports (" + roots[0] + "stage.xml, " + roots[1] +
+                             "stage.xml, ...); expected one");
+      }
+      if (roots.size() == 1) prefix = roots[0];
+    }
+
+    for (const auto& entry : all) {
+      if (entry.first.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string rel = entry.first.substr(prefix.size());
+      files_.emplace(rel, entry.second);
+      // Folders are implied by file paths (archives need not have folder entries).
+      for (size_t slash = rel.find('/'); slash != std::string::npos;
+           slash = rel.find('/', slash + 1)) {
+        dirs_.insert(rel.substr(0, slash));
+      }
+    }
+    return {};
+  }
+
+  // Adds `path`'s last component to `out` when `path` lies directly inside `dir`.
+  static void addChild(const std::string& dir, const std::string& path,
+                       std::vector<std::string>& out) {
+    std::optional<std::string> d = normalizeRelativePath(dir);
+    if (!d) return;
+    const std::string prefix = d->empty() ? std::string() : *d + '/';
+    if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return;
+    if (path.find('/', prefix.size()) != std::string::npos) return;
+    out.push_back(path.substr(prefix.size()));  // tables are sorted maps/sets: already in order
+  }
+
+  Error entryError(const std::string& rel) const {
+    return makeError(rel, 0,
+                     "cannot open archive entry in " + description_ + " (" +
+                         zip_strerror(archive_.get()) + ")");
+  }
+
+  Error tooLarge(const std::string& rel, uint64_t size) const {
+    return makeError(rel, 0,
+                     "archive entry is " + std::to_string(size) +
+                         " bytes, more than the limit of " + std::to_string(limits_.maxFileBytes));
+  }
+
+  Error totalTooLarge(const std::string& rel) const {
+    return makeError(rel, 0,
+                     "reading it would pass the limit of " +
+                         std::to_string(limits_.maxTotalBytes) + " bytes read from one export");
+  }
+
+  std::string description_;
+  std::string bytes_;  // archive bytes when opened from memory; libzip reads them in place
+  LoadLimits limits_;
+  std::unique_ptr<zip_t, ZipDiscard> archive_;
+  std::map<std::string, zip_uint64_t> files_;  // export-relative path → entry index
+  std::set<std::string> dirs_;                 // export-relative folder paths
+  uint64_t totalRead_ = 0;
+};
+
+}  // namespace
+
+bool looksLikeZip(std::string_view firstBytes) {
+  return firstBytes.substr(0, 4) == std::string_view("PK\x03\x04", 4) ||
+         firstBytes.substr(0, 4) == std::string_view("PK\x05\x06", 4);
+}
+
+Result<std::unique_ptr<ExportSource>> openZipFile(const std::string& path,
+                                                  const LoadLimits& limits) {
+  auto zip = std::make_unique<ZipSource>(path, std::string(), limits);
+  if (Status s = zip->openFile(path); !s) return s.error();
+  return std::unique_ptr<ExportSource>(std::move(zip));
+}
+
+Result<std::unique_ptr<ExportSource>> openZipMemory(std::string bytes, const std::string& name,
+                                                    const LoadLimits& limits) {
+  auto zip = std::make_unique<ZipSource>(name, std::move(bytes), limits);
+  if (Status s = zip->openBytes(); !s) return s.error();
+  return std::unique_ptr<ExportSource>(std::move(zip));
+}
+
+}  // namespace hrt::io

@@ -1,0 +1,232 @@
+#include "xml/xml_support.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace hrt::xml::detail {
+
+namespace {
+
+// A hostile file could produce one warning per element; past this many, one notice says so.
+constexpr uint32_t kMaxWarningsPerFile = 100;
+// Values quoted in messages are cut to this many bytes.
+constexpr std::size_t kMaxQuoted = 60;
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// from_chars reports both overflow and underflow as out of range; only overflow is an error.
+bool hasNegativeExponent(std::string_view s) {
+  const std::size_t e = s.find_first_of("eE");
+  return e != std::string_view::npos && e + 1 < s.size() && s[e + 1] == '-';
+}
+
+}  // namespace
+
+std::string_view trimSpaces(std::string_view text) {
+  while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
+  while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+bool parseDouble(std::string_view text, double& out) {
+  std::string_view s = trimSpaces(text);
+  if (s.size() > 1 && s.front() == '+' && s[1] != '-') s.remove_prefix(1);  // from_chars refuses '+'
+  if (s.empty()) return false;
+  // from_chars accepts "inf" and "nan"; a number must start with a digit, '.' or '-'.
+  const char first = s.front() == '-' && s.size() > 1 ? s[1] : s.front();
+  if (!(first >= '0' && first <= '9') && first != '.') return false;
+  double value = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (end != s.data() + s.size()) return false;
+  if (ec == std::errc::result_out_of_range) {
+    if (!hasNegativeExponent(s)) return false;
+    value = 0;  // underflow: the value is as good as zero
+  } else if (ec != std::errc()) {
+    return false;
+  }
+  if (!std::isfinite(value)) return false;
+  out = value;
+  return true;
+}
+
+bool parseInt(std::string_view text, int32_t& out) {
+  std::string_view s = trimSpaces(text);
+  if (s.size() > 1 && s.front() == '+' && s[1] != '-') s.remove_prefix(1);
+  if (s.empty()) return false;
+  int32_t value = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) return false;
+  out = value;
+  return true;
+}
+
+LineIndex::LineIndex(std::string_view text) {
+  starts_.push_back(0);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') starts_.push_back(i + 1);
+  }
+}
+
+uint32_t LineIndex::lineOf(std::ptrdiff_t offset) const {
+  if (offset < 0) return 0;
+  const auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(offset));
+  const auto line = static_cast<std::size_t>(it - starts_.begin());  // >= 1: starts_[0] == 0
+  return static_cast<uint32_t>(std::min<std::size_t>(line, std::numeric_limits<uint32_t>::max()));
+}
+
+Context::Context(std::string_view text, const std::string& file, const LoadLimits& limits,
+                 Diagnostics& diagnostics)
+    : text_(text), file_(file), limits_(limits), diagnostics_(diagnostics), lines_(text) {}
+
+pugi::xml_node Context::parseRoot(pugi::xml_document& doc, const char* rootName) {
+  // parse_default skips DOCTYPE declarations (spriteSheets.xml starts with one) and comments.
+  const char* data = text_.data() != nullptr ? text_.data() : "";
+  const pugi::xml_parse_result result = doc.load_buffer(data, text_.size(), pugi::parse_default);
+  if (!result) {
+    throw ReadFailure{makeError(file_, std::max<uint32_t>(1, lines_.lineOf(result.offset)),
+                                std::string("malformed XML: ") + result.description())};
+  }
+  pugi::xml_node root;
+  for (pugi::xml_node child : doc.children()) {
+    if (child.type() != pugi::node_element) continue;
+    if (!root) {
+      root = child;
+    } else {
+      warn(child, "extra top-level element <" + elementName(child) + "> ignored");
+    }
+  }
+  if (!root) throw ReadFailure{makeError(file_, 1, "no root element")};
+  if (std::strcmp(root.name(), rootName) != 0) {
+    fail(root, std::string("root element is <") + elementName(root) + ">, expected <" + rootName +
+                   ">");
+  }
+  return root;
+}
+
+uint32_t Context::line(pugi::xml_node node) const { return lines_.lineOf(node.offset_debug()); }
+
+void Context::fail(pugi::xml_node node, const std::string& message) const {
+  throw ReadFailure{makeError(file_, line(node), message)};
+}
+
+void Context::warn(pugi::xml_node node, const std::string& message) {
+  ++warnings_;
+  if (warnings_ > kMaxWarningsPerFile + 1) return;
+  Diagnostic d{Severity::Warning, Location{file_, line(node), -1}, message};
+  if (warnings_ == kMaxWarningsPerFile + 1) d.message = "too many warnings; the rest are not shown";
+  diagnostics_.push_back(std::move(d));
+}
+
+std::string Context::quote(std::string_view value) {
+  std::string out(value.substr(0, kMaxQuoted));
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  }
+  if (value.size() > kMaxQuoted) out += "...";
+  return "'" + out + "'";
+}
+
+std::string Context::elementName(pugi::xml_node node) const {
+  const std::string_view name = node.name();
+  return std::string(name.substr(0, kMaxQuoted)) + (name.size() > kMaxQuoted ? "..." : "");
+}
+
+void Context::checkAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known) {
+  for (pugi::xml_attribute a : node.attributes()) {
+    const std::string_view name = a.name();
+    const std::string_view value = a.value();
+    if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
+      fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
+                     std::to_string(limits_.maxStringLength) + " bytes");
+    }
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
+    }
+  }
+}
+
+std::vector<pugi::xml_node> Context::children(pugi::xml_node node) {
+  std::vector<pugi::xml_node> out;
+  for (pugi::xml_node child : node.children()) {
+    if (child.type() == pugi::node_element) {
+      if (std::strlen(child.name()) > limits_.maxStringLength) {
+        fail(child, "element name longer than " + std::to_string(limits_.maxStringLength) +
+                        " bytes");
+      }
+      out.push_back(child);
+    } else if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+      // Text has no meaning anywhere in these files; whitespace-only text is not even kept.
+      warn(node, "text inside <" + elementName(node) + "> ignored");
+    }
+  }
+  return out;
+}
+
+void Context::warnUnknownElement(pugi::xml_node node) {
+  warn(node, "unknown element <" + elementName(node) + "> ignored");
+}
+
+std::string Context::text(pugi::xml_node node, const char* name, bool required) {
+  const pugi::xml_attribute a = node.attribute(name);
+  if (!a && required) {
+    warn(node, std::string("<") + elementName(node) + "> has no '" + name + "' attribute");
+  }
+  return a.value();
+}
+
+std::optional<std::string> Context::optText(pugi::xml_node node, const char* name) {
+  const pugi::xml_attribute a = node.attribute(name);
+  if (!a) return std::nullopt;
+  return std::string(a.value());
+}
+
+std::optional<double> Context::optNumber(pugi::xml_node node, const char* name) {
+  const pugi::xml_attribute a = node.attribute(name);
+  if (!a) return std::nullopt;
+  double value = 0;
+  if (!parseDouble(a.value(), value)) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) +
+                   "> is not a finite number: " + quote(a.value()));
+  }
+  return value;
+}
+
+double Context::number(pugi::xml_node node, const char* name, double fallback) {
+  return optNumber(node, name).value_or(fallback);
+}
+
+std::optional<double> Context::optFrameNumber(pugi::xml_node node, const char* name) {
+  const std::optional<double> value = optNumber(node, name);
+  if (value && std::fabs(*value) > limits_.maxFrame) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " +
+                   quote(node.attribute(name).value()) + ", beyond the frame limit " +
+                   std::to_string(static_cast<int64_t>(limits_.maxFrame)));
+  }
+  return value;
+}
+
+double Context::frameNumber(pugi::xml_node node, const char* name, double fallback) {
+  return optFrameNumber(node, name).value_or(fallback);
+}
+
+std::optional<int32_t> Context::optInt(pugi::xml_node node, const char* name) {
+  const pugi::xml_attribute a = node.attribute(name);
+  if (!a) return std::nullopt;
+  int32_t value = 0;
+  if (!parseInt(a.value(), value)) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) +
+                   "> is not a 32-bit integer: " + quote(a.value()));
+  }
+  return value;
+}
+
+int32_t Context::integer(pugi::xml_node node, const char* name, int32_t fallback) {
+  return optInt(node, name).value_or(fallback);
+}
+
+int32_t Context::version(pugi::xml_node root) { return integer(root, "version", 0); }
+
+}  // namespace hrt::xml::detail

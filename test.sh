@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Builds hrt and runs the whole test suite twice:
+#   1. Release build in build/ with warnings as errors;
+#   2. build-asan/ under AddressSanitizer + UndefinedBehaviorSanitizer (leak checking on).
+# Tests that need ../shared (real exports, reference conformance data) skip themselves, with a
+# message, when it is absent.
+#
+# Environment:
+#   HRT_SKIP_ASAN=1   skip the sanitizer pass (quick local runs; CI always runs both)
+#   HRT_JOBS=N        build and test parallelism (default 2)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+
+jobs=${HRT_JOBS:-2}
+logdir=$(mktemp -d)
+trap 'rm -rf "$logdir"' EXIT
+
+section() { printf '\n==== %s ====\n' "$*"; }
+fail() { printf '\n==== FAILED: %s ====\n' "$*" >&2; exit 1; }
+
+# run_suite NAME BUILD_DIR: runs ctest on BUILD_DIR, keeping its output in $logdir/NAME.log.
+# An empty suite is a failure, not a pass.
+run_suite() {
+  local name=$1 dir=$2
+  if ! ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$jobs" 2>&1 | tee "$logdir/$name.log"; then
+    fail "$name tests"
+  fi
+}
+
+# Prints the closing block of a ctest log: tests that did not run (if any), then the summary line
+# and the total time, so that the summary is what the output ends with.
+print_summary() {
+  local log=$1
+  if grep -q '^The following tests did not run:' "$log"; then
+    sed -n '/^The following tests did not run:/,$p' "$log"
+    echo
+  fi
+  grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log"
+  echo
+  grep -E '^Total Test time' "$log" || true
+}
+
+section "Dependencies"
+./scripts/install-deps.sh || fail "installing dependencies"
+if [[ -d ../shared ]]; then
+  echo "Reference data: $(cd ../shared && pwd)"
+else
+  echo "Reference data: ../shared is absent; tests that need it will report themselves as skipped"
+fi
+
+section "Release build (build/, -Werror)"
+./scripts/build.sh release || fail "Release build"
+
+section "Release tests"
+run_suite release build
+
+if [[ "${HRT_SKIP_ASAN:-0}" == 1 ]]; then
+  section "Sanitizer pass SKIPPED (HRT_SKIP_ASAN=1)"
+  asan_ran=0
+else
+  # Set for the build too: gtest_discover_tests runs the test binary at build time.
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+  section "ASan+UBSan build (build-asan/)"
+  ./scripts/build.sh asan || fail "ASan+UBSan build"
+
+  section "ASan+UBSan tests"
+  run_suite asan build-asan
+  asan_ran=1
+fi
+
+section "Summary"
+if [[ $asan_ran == 1 ]]; then
+  echo "ASan+UBSan: $(grep -E '^[0-9]+% tests passed' "$logdir/asan.log")"
+else
+  echo "ASan+UBSan: skipped (HRT_SKIP_ASAN=1)"
+fi
+echo "Release:"
+print_summary "$logdir/release.log"

@@ -1,0 +1,156 @@
+#include <sys/stat.h>
+
+#include <gtest/gtest.h>
+
+#include "io/directory_source.hpp"
+#include "io/export_source.hpp"
+#include "io/io_test_helpers.hpp"
+#include "io/relative_path.hpp"
+
+namespace hrt::io {
+namespace {
+
+using hrt::testing::TempDir;
+using hrt::testing::writeFile;
+
+std::unique_ptr<ExportSource> openOrDie(const std::string& path, const LoadLimits& limits = {}) {
+  auto source = openExport(path, limits);
+  if (!source) ADD_FAILURE() << source.error().toString();
+  return source ? std::move(source).value() : nullptr;
+}
+
+TEST(IoRelativePath, NormalisesAndRefusesEscapes) {
+  EXPECT_EQ(normalizeRelativePath("a/b.xml"), "a/b.xml");
+  EXPECT_EQ(normalizeRelativePath("./a//b/"), "a/b");
+  EXPECT_EQ(normalizeRelativePath("a\\b"), "a/b");
+  EXPECT_EQ(normalizeRelativePath(""), "");
+  EXPECT_EQ(normalizeRelativePath("."), "");
+  EXPECT_EQ(normalizeRelativePath("a..b/c.."), "a..b/c..");  // only whole '..' components
+  EXPECT_FALSE(normalizeRelativePath("../x"));
+  EXPECT_FALSE(normalizeRelativePath("a/../../x"));
+  EXPECT_FALSE(normalizeRelativePath("a\\..\\x"));
+  EXPECT_FALSE(normalizeRelativePath("/etc/passwd"));
+  EXPECT_FALSE(normalizeRelativePath("\\x"));
+  EXPECT_FALSE(normalizeRelativePath("C:/x"));
+  EXPECT_FALSE(normalizeRelativePath(std::string("a\0b", 3)));
+}
+
+TEST(IoDirectorySource, ReadsFiles) {
+  TempDir dir;
+  writeFile(dir.path() / "stage.xml", "<stages/>");
+  writeFile(dir.path() / "sprites/s/r/a.png", std::string("\0\1\2", 3));
+  auto source = openOrDie(dir.str());
+  ASSERT_TRUE(source);
+  EXPECT_EQ(source->description(), dir.str());
+  auto text = source->read("stage.xml");
+  ASSERT_TRUE(text) << text.error().toString();
+  EXPECT_EQ(*text, "<stages/>");
+  auto binary = source->read("./sprites//s/r/a.png");
+  ASSERT_TRUE(binary);
+  EXPECT_EQ(*binary, std::string("\0\1\2", 3));
+  EXPECT_TRUE(source->exists("stage.xml"));
+  EXPECT_TRUE(source->exists("sprites/s/r/a.png"));
+  EXPECT_FALSE(source->exists("sprites"));  // folders are not files
+  EXPECT_FALSE(source->exists("nothing.xml"));
+}
+
+TEST(IoDirectorySource, MissingFileNamesFileAndFolder) {
+  TempDir dir;
+  auto source = openOrDie(dir.str());
+  ASSERT_TRUE(source);
+  auto r = source->read("stage.xml");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().where.file, "stage.xml");
+  EXPECT_EQ(r.error().toString(), "stage.xml: file not found in " + dir.str());
+}
+
+TEST(IoDirectorySource, ListsFilesAndFoldersSorted) {
+  TempDir dir;
+  writeFile(dir.path() / "sprites/b/x.png", "x");
+  writeFile(dir.path() / "sprites/a/y.png", "y");
+  writeFile(dir.path() / "sprites/z.txt", "z");
+  writeFile(dir.path() / "sprites/c.txt", "c");
+  writeFile(dir.path() / "stage.xml", "s");
+  auto source = openOrDie(dir.str());
+  ASSERT_TRUE(source);
+  EXPECT_EQ(source->listDirs("sprites"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(source->listFiles("sprites"), (std::vector<std::string>{"c.txt", "z.txt"}));
+  EXPECT_EQ(source->listFiles(""), (std::vector<std::string>{"stage.xml"}));
+  EXPECT_EQ(source->listDirs(""), (std::vector<std::string>{"sprites"}));
+  EXPECT_TRUE(source->listFiles("absent").empty());
+  EXPECT_TRUE(source->listDirs("../").empty());
+}
+
+TEST(IoDirectorySource, RefusesPathsOutsideTheExport) {
+  TempDir dir;
+  writeFile(dir.path() / "export/stage.xml", "s");
+  writeFile(dir.path() / "secret.txt", "secret");
+  auto source = openOrDie(dir / "export");
+  ASSERT_TRUE(source);
+  for (const std::string& path :
+       std::vector<std::string>{"../secret.txt", "a/../../secret.txt", dir / "secret.txt"}) {
+    auto r = source->read(path);
+    ASSERT_FALSE(r) << path;
+    EXPECT_EQ(r.error().where.file, path);
+    EXPECT_NE(r.error().message.find("refused"), std::string::npos) << r.error().message;
+    EXPECT_FALSE(source->exists(path));
+  }
+}
+
+TEST(IoDirectorySource, ReadingAFolderOrFifoIsAnError) {
+  TempDir dir;
+  writeFile(dir.path() / "sprites/a.png", "a");
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  auto source = openOrDie(dir.str());
+  ASSERT_TRUE(source);
+  auto folder = source->read("sprites");
+  ASSERT_FALSE(folder);
+  EXPECT_EQ(folder.error().toString(), "sprites: is a folder, not a file");
+  auto fifo = source->read("pipe");  // must not block waiting for a writer
+  ASSERT_FALSE(fifo);
+  EXPECT_EQ(fifo.error().toString(), "pipe: not a regular file");
+}
+
+TEST(IoDirectorySource, EnforcesFileAndTotalLimits) {
+  TempDir dir;
+  writeFile(dir.path() / "big.xml", std::string(200, 'x'));
+  writeFile(dir.path() / "a.xml", std::string(60, 'a'));
+  writeFile(dir.path() / "b.xml", std::string(60, 'b'));
+  LoadLimits limits;
+  limits.maxFileBytes = 100;
+  limits.maxTotalBytes = 100;
+  auto source = openOrDie(dir.str(), limits);
+  ASSERT_TRUE(source);
+  auto big = source->read("big.xml");
+  ASSERT_FALSE(big);
+  EXPECT_EQ(big.error().toString(), "big.xml: file is 200 bytes, more than the limit of 100");
+  ASSERT_TRUE(source->read("a.xml"));
+  auto second = source->read("b.xml");  // 60 + 60 > 100
+  ASSERT_FALSE(second);
+  EXPECT_EQ(second.error().where.file, "b.xml");
+  EXPECT_NE(second.error().message.find("limit of 100 bytes read from one export"),
+            std::string::npos);
+}
+
+TEST(IoOpenExport, ExplainsWhatItCannotOpen) {
+  TempDir dir;
+  auto missing = openExport(dir / "nothing", {});
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().toString(), dir / "nothing" + ": no such folder or file");
+
+  writeFile(dir.path() / "Manhole.tbg", "<?xml version='1.0'?>");
+  auto text = openExport(dir / "Manhole.tbg", {});
+  ASSERT_FALSE(text);
+  EXPECT_EQ(text.error().where.file, dir / "Manhole.tbg");
+  EXPECT_EQ(text.error().message.rfind("not a ZIP archive (it starts with bytes 3c 3f 78 6d", 0),
+            0u)
+      << text.error().message;
+
+  writeFile(dir.path() / "empty.tbg", "");
+  auto empty = openExport(dir / "empty.tbg", {});
+  ASSERT_FALSE(empty);
+  EXPECT_NE(empty.error().message.find("<empty file>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hrt::io

@@ -1,0 +1,32 @@
+// The hrt CLI's subcommands. Exit codes: 0 success, 1 the export has errors (validate),
+// 2 bad usage or an export that cannot be loaded.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hrt::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInvalid = 1;
+inline constexpr int kExitFailure = 2;
+
+struct InfoArgs {
+  std::string input;
+  bool clipsOnly = false;
+};
+int runInfo(const InfoArgs& args);
+
+struct ValidateArgs {
+  std::string input;
+};
+int runValidate(const ValidateArgs& args);
+
+struct PoseArgs {
+  std::string input, clip, resolution, frames;
+  int meshStep = 4;
+  std::vector<std::string> skins;   // GROUP=SKIN
+};
+int runPose(const PoseArgs& args);
+
+}  // namespace hrt::cli

@@ -1,0 +1,40 @@
+// hrt: command-line tools over the library (info, validate, pose).
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace hrt::cli;
+  CLI::App app{"hrt: Toon Boom Harmony game export runtime tools"};
+  app.require_subcommand(1);
+
+  InfoArgs info;
+  auto* infoCmd = app.add_subcommand("info", "Summarise an export: clips, skeletons, curves, sheets");
+  infoCmd->add_option("EXPORT", info.input, "export folder or .tbg")->required();
+  infoCmd->add_flag("--clips", info.clipsOnly, "print only the clip names, one per line");
+
+  ValidateArgs validate;
+  auto* validateCmd = app.add_subcommand("validate", "Report every problem of an export with file:line");
+  validateCmd->add_option("EXPORT", validate.input, "export folder or .tbg")->required();
+
+  PoseArgs pose;
+  auto* poseCmd = app.add_subcommand("pose", "Evaluate a clip and print the pose as JSON");
+  poseCmd->add_option("EXPORT", pose.input, "export folder or .tbg")->required();
+  poseCmd->add_option("--clip", pose.clip, "stage or props clip name")->required();
+  poseCmd->add_option("--resolution", pose.resolution, "sheet resolution (default: the first listed)");
+  poseCmd->add_option("--frames", pose.frames, "comma-separated frames and ranges a..b");
+  poseCmd->add_option("--mesh-step", pose.meshStep, "discretization step of deformed drawings")
+      ->check(CLI::Range(1, 200));
+  poseCmd->add_option("--skin", pose.skins, "GROUP=SKIN (repeatable)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitFailure;
+  }
+  if (*infoCmd) return runInfo(info);
+  if (*validateCmd) return runValidate(validate);
+  if (*poseCmd) return runPose(pose);
+  return kExitFailure;
+}
