@@ -13,9 +13,10 @@ Python 3 standard library only (PNG written with zlib + struct).
     python3 scripts/make_demo_export.py --preview /tmp/demo_preview.png
     python3 scripts/make_demo_export.py --dump Hop_Idle 1
 
---preview and --dump use a small pure-Python evaluator written from
-docs/spec (reference-behaviour.md): curves, transforms, bones, cutters, draw
-order and props.  It is a sanity tool, not the runtime.
+--preview and --dump use a small pure-Python evaluator written from the
+behaviour spec (reference-behaviour.md): curves, transforms, bones (weights
+cached at a sprite's first drawn frame), cutters, draw order and props.  It is
+a sanity tool, not the runtime (it agrees with `hrt pose` to ~3e-5).
 
 World space is y-up; one unit is one pixel of the "hd" (scale 1) sheet.
 Hop is about 240 x 420 units, feet on y = -200.
@@ -50,8 +51,7 @@ def fmt(v):
     v = float(v)
     if v == int(v) and abs(v) < 1e15:
         return str(int(v))
-    s = "%.15g" % v
-    return s
+    return repr(v)
 
 
 # --------------------------------------------------------------------------
@@ -628,18 +628,39 @@ def rasterise(layers, box, r):
 
 
 def pack(sizes, width, gap=4):
-    """shelf packing in hd units; sizes: {name: (w,h)} -> {name: (x,y)} and height."""
+    """skyline (bottom-left) packing in hd units: {name: (w,h)} -> ({name: (x,y)}, used height).
+    y grows downwards (image rows).  Sizes and gap are multiples of 4, so every rect halves exactly."""
     order = sorted(sizes, key=lambda n: (-sizes[n][1], -sizes[n][0], n))
-    x = y = shelf = 0
+    sky = [(0, 0, width + gap)]  # (x, y, w) segments; the trailing gap may overhang
     pos = {}
     for n in order:
-        w, h = sizes[n]
-        if x + w > width:
-            x, y, shelf = 0, y + shelf + gap, 0
+        w, h = sizes[n][0] + gap, sizes[n][1] + gap
+        best = None
+        for i in range(len(sky)):
+            x = sky[i][0]
+            if x + w > width + gap:
+                break
+            y, span, j = 0, 0, i
+            while span < w:
+                y = max(y, sky[j][1])
+                span += sky[j][2]
+                j += 1
+            if best is None or (y + h, x) < (best[0] + h, best[1]):
+                best = (y, x)
+        y, x = best
         pos[n] = (x, y)
-        x += w + gap
-        shelf = max(shelf, h)
-    return pos, y + shelf
+        new = []
+        for sx, sy, sw in sky:  # cut [x, x+w) out of the skyline and insert the new segment
+            if sx + sw <= x or sx >= x + w:
+                new.append((sx, sy, sw))
+                continue
+            if sx < x:
+                new.append((sx, sy, x - sx))
+            if sx + sw > x + w:
+                new.append((x + w, sy, sx + sw - x - w))
+        new.append((x, y + h, w))
+        sky = sorted(new)
+    return pos, max(pos[n][1] + sizes[n][1] for n in pos)
 
 
 def build_sheets(out):
@@ -947,11 +968,12 @@ def reads_common(a, skip=()):
                       ("Hop_Mouth_Mask", "Hop_Mouth_Mask-P"), ("Hop_Mouth", "Hop_Face-P"),
                       ("Hop_Face_Screen", "Hop_Face-P"), ("Hop_Head", "Hop_Head-P"), ("Hop_Ears", "Hop_Head-P"),
                       ("Hop_Belly_Rim", "Hop_Belly_Pattern-P"), ("Hop_Belly_Window", "Hop_Belly_Pattern-P"),
-                      ("Hop_Belly_Pattern", "Hop_Belly_Pattern-P"), ("Hop_Belly_Screen", "Hop_Belly_Pattern-P"),
+                      ("Hop_Belly_Screen", "Hop_Belly_Pattern-P"),
                       ("Hop_Body", "Hop_Body-P"), ("Hop_Hand_R", "Hop_Hand_R-P"), ("Hop_Arm_R", "Hop_Arm_R-P"),
                       ("Hop_Leg_L", "Hop_Leg_L-P"), ("Hop_Leg_R", "Hop_Leg_R-P")):
         if node not in skip:
             a.read(node, pivot_of=piv)
+    a.read("Hop_Belly_Pattern", pivot_of="Hop_Belly_Pattern-P", opacity=0.9)  # a constant opacity below 1
 
 
 TAU = 2 * math.pi
@@ -1040,6 +1062,8 @@ def anim_wave():
     a.bone("Hop_Antenna_Bone_2", lambda f: 0.26 * math.sin(2 * TAU * (f - 1) / n - 1.6))
     reads_common(a)
     a.read("Hop_Shadow", opacity=1, pivot_of="Hop_Shadow")
+    a.value("Hop_Shadow", "scale.x", 1.1)  # constant scale links (the arm is out: a wider shadow)
+    a.value("Hop_Shadow", "scale.y", 1)
     return a
 
 
@@ -1861,6 +1885,13 @@ class Composition:
             dfm = [e for e in it["eff"] if e[0] == "deform"]
             if dfm:
                 it["bones"] = bones_of(dfm[0][1], f, cache, pre)
+                # the SDK computes skinning weights once per sprite, from the first frame it is drawn
+                # (clip played from its start), and reuses them: do the same
+                f0 = min(fr for fr, rep, nm in it["node"].drawings if nm == it["name"])
+                c0 = {}
+                M0, _ = model(it["node"], f0, c0)
+                it["weights_from"] = (m_mul(pre, m_mul(M0, self.sprites[it["name"]][1])),
+                                      bones_of(dfm[0][1], f0, c0, pre))
         self.items = items
 
 
@@ -1921,28 +1952,35 @@ def _region(b, v):
     return cr * cr / bb, cr * cr / bb, "mid"
 
 
-def skin(bones, v):
+def skin_weights(bones, v):
+    """[(bone index, 'pre'|'mid'|'post', weight)] for a world-space vertex v (reference-behaviour §10)."""
     best = None
-    for b in bones:
+    for i, b in enumerate(bones):
         ds, w, reg = _region(b, v)
         if best is None or ds < best[0]:
-            best = (ds, w, reg, b)
-    ds, w, reg, b = best
-    if reg == "mid":
-        return m_ap(b["mid"], *v)
+            best = (ds, w, reg, i)
+    ds, w, reg, i = best
+    b = bones[i]
     if reg == "pre" and b["parent"] is not None:
         P = b["parent"]
         _, wp, rp = _region(P, v)
         k = wp / (w + wp) if w + wp else 1.0
-        a1, a2 = m_ap(b["pre"], *v), m_ap(P[rp], *v)
-        return (k * a1[0] + (1 - k) * a2[0], k * a1[1] + (1 - k) * a2[1])
+        return [(i, "pre", k), (bones.index(P), rp, 1 - k)]
     if reg == "post" and b["kids"]:
         C = min(b["kids"], key=lambda c: _region(c, v)[0])
         _, wc, rc = _region(C, v)
         k = wc / (w + wc) if w + wc else 1.0
-        a1, a2 = m_ap(b["post"], *v), m_ap(C[rc], *v)
-        return (k * a1[0] + (1 - k) * a2[0], k * a1[1] + (1 - k) * a2[1])
-    return m_ap(b[reg], *v)
+        return [(i, "post", k), (bones.index(C), rc, 1 - k)]
+    return [(i, reg, 1.0)]
+
+
+def skin(bones, v, weights=None):
+    x = y = 0.0
+    for i, reg, wt in weights or skin_weights(bones, v):
+        q = m_ap(bones[i][reg], *v)
+        x += wt * q[0]
+        y += wt * q[1]
+    return (x, y)
 
 
 class Canvas:
@@ -2027,7 +2065,8 @@ def draw_item(cv, comp, it):
             for a_ in range(xs + 1):
                 lx, ly = -hw + w * a_ / xs, hh - h * b / ys
                 wp = m_ap(it["M"], lx, ly)
-                sp = skin(it["bones"], wp)
+                M0, bones0 = it["weights_from"]
+                sp = skin(it["bones"], wp, skin_weights(bones0, m_ap(M0, lx, ly)))
                 row.append((cv.to_px(*sp), wp, (x + w * a_ / xs, y + h * b / ys)))
             grid.append(row)
         for b in range(ys):

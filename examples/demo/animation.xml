@@ -112,7 +112,7 @@
    <attrlink attr="rest.offset.x" node="Hop_Antenna_Bone" value="0"/>
    <attrlink attr="rest.offset.y" node="Hop_Antenna_Bone" value="150"/>
    <attrlink attr="rest.length" node="Hop_Antenna_Bone" value="18"/>
-   <attrlink attr="rest.rotation.z" node="Hop_Antenna_Bone" value="1.5707963267949"/>
+   <attrlink attr="rest.rotation.z" node="Hop_Antenna_Bone" value="1.5707963267948966"/>
    <attrlink attr="deform.offset.x" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-OFFSET-X-Hop_Antenna_Bone_1"/>
    <attrlink attr="deform.offset.y" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-OFFSET-Y-Hop_Antenna_Bone_1"/>
    <attrlink attr="deform.length" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-LENGTH-Hop_Antenna_Bone_1"/>
@@ -151,8 +151,6 @@
    <attrlink attr="opacity" node="Hop_Belly_Rim" value="1"/>
    <attrlink attr="pivot" node="Hop_Belly_Window" timedvalue="PIVOT-TV-Hop_Belly_Window"/>
    <attrlink attr="opacity" node="Hop_Belly_Window" value="1"/>
-   <attrlink attr="pivot" node="Hop_Belly_Pattern" timedvalue="PIVOT-TV-Hop_Belly_Pattern"/>
-   <attrlink attr="opacity" node="Hop_Belly_Pattern" value="1"/>
    <attrlink attr="pivot" node="Hop_Belly_Screen" timedvalue="PIVOT-TV-Hop_Belly_Screen"/>
    <attrlink attr="opacity" node="Hop_Belly_Screen" value="1"/>
    <attrlink attr="pivot" node="Hop_Body" timedvalue="PIVOT-TV-Hop_Body"/>
@@ -165,6 +163,8 @@
    <attrlink attr="opacity" node="Hop_Leg_L" value="1"/>
    <attrlink attr="pivot" node="Hop_Leg_R" timedvalue="PIVOT-TV-Hop_Leg_R"/>
    <attrlink attr="opacity" node="Hop_Leg_R" value="1"/>
+   <attrlink attr="pivot" node="Hop_Belly_Pattern" timedvalue="PIVOT-TV-Hop_Belly_Pattern"/>
+   <attrlink attr="opacity" node="Hop_Belly_Pattern" value="0.9"/>
    <attrlink attr="scale.x" node="Hop_Shadow" timedvalue="ATV-0D0E0000005A1D5C"/>
    <attrlink attr="pivot" node="Hop_Shadow" timedvalue="PIVOT-TV-Hop_Shadow"/>
    <attrlink attr="opacity" node="Hop_Shadow" value="1"/>
@@ -726,9 +726,6 @@
    <pivot name="PIVOT-TV-Hop_Belly_Window">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
-   <pivot name="PIVOT-TV-Hop_Belly_Pattern">
-    <pt x="0" y="-48" z="0" start="1"/>
-   </pivot>
    <pivot name="PIVOT-TV-Hop_Belly_Screen">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
@@ -746,6 +743,9 @@
    </pivot>
    <pivot name="PIVOT-TV-Hop_Leg_R">
     <pt x="-38" y="-105" z="0" start="1"/>
+   </pivot>
+   <pivot name="PIVOT-TV-Hop_Belly_Pattern">
+    <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000005A1D5C">
     <pt x="1" y="1" rx="5" ry="1" lx="1" ly="1" constSeg="false"/>
@@ -869,7 +869,7 @@
    <attrlink attr="rest.offset.x" node="Hop_Antenna_Bone" value="0"/>
    <attrlink attr="rest.offset.y" node="Hop_Antenna_Bone" value="150"/>
    <attrlink attr="rest.length" node="Hop_Antenna_Bone" value="18"/>
-   <attrlink attr="rest.rotation.z" node="Hop_Antenna_Bone" value="1.5707963267949"/>
+   <attrlink attr="rest.rotation.z" node="Hop_Antenna_Bone" value="1.5707963267948966"/>
    <attrlink attr="deform.offset.x" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-OFFSET-X-Hop_Antenna_Bone_1"/>
    <attrlink attr="deform.offset.y" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-OFFSET-Y-Hop_Antenna_Bone_1"/>
    <attrlink attr="deform.length" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-LENGTH-Hop_Antenna_Bone_1"/>
@@ -908,8 +908,6 @@
    <attrlink attr="opacity" node="Hop_Belly_Rim" value="1"/>
    <attrlink attr="pivot" node="Hop_Belly_Window" timedvalue="PIVOT-TV-Hop_Belly_Window"/>
    <attrlink attr="opacity" node="Hop_Belly_Window" value="1"/>
-   <attrlink attr="pivot" node="Hop_Belly_Pattern" timedvalue="PIVOT-TV-Hop_Belly_Pattern"/>
-   <attrlink attr="opacity" node="Hop_Belly_Pattern" value="1"/>
    <attrlink attr="pivot" node="Hop_Belly_Screen" timedvalue="PIVOT-TV-Hop_Belly_Screen"/>
    <attrlink attr="opacity" node="Hop_Belly_Screen" value="1"/>
    <attrlink attr="pivot" node="Hop_Body" timedvalue="PIVOT-TV-Hop_Body"/>
@@ -922,16 +920,18 @@
    <attrlink attr="opacity" node="Hop_Leg_L" value="1"/>
    <attrlink attr="pivot" node="Hop_Leg_R" timedvalue="PIVOT-TV-Hop_Leg_R"/>
    <attrlink attr="opacity" node="Hop_Leg_R" value="1"/>
+   <attrlink attr="pivot" node="Hop_Belly_Pattern" timedvalue="PIVOT-TV-Hop_Belly_Pattern"/>
+   <attrlink attr="opacity" node="Hop_Belly_Pattern" value="0.9"/>
    <attrlink attr="scale.x" node="Hop_Shadow" timedvalue="ATV-0D0E0000003A1C5A"/>
    <attrlink attr="pivot" node="Hop_Shadow" timedvalue="PIVOT-TV-Hop_Shadow"/>
    <attrlink attr="opacity" node="Hop_Shadow" timedvalue="ATV-0D0E0000003A1C5B"/>
   </attrlinks>
   <timedvalues>
    <bezier name="ATV-0D0E0000003A1C01">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
-   <catmull scaleY="30" scaleZ="0.111111111111111" name="ATV-0D0E0000003A1C02" scaleX="40">
+   <catmull scaleY="30" scaleZ="0.1111111111111111" name="ATV-0D0E0000003A1C02" scaleX="40">
     <pt x="-0.2" y="0" z="0" lockedInTime="1"/>
     <pt x="0" y="0.5" z="0"/>
     <pt x="0.2" y="0" z="0"/>
@@ -939,412 +939,412 @@
     <pt x="-0.2" y="0" z="0" lockedInTime="17"/>
    </catmull>
    <bezier name="ATV-0D0E0000003A1C02_velocity">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0.333333333333333" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="0.666666666666667" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0.3333333333333333" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="0.6666666666666667" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C03">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C04">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C05">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_MASTER">
     <pt x="0" y="-200" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C06">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C07">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C08">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C09">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C0A">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C0B">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C0C">
-    <pt x="1" y="0" rx="2.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="5" y="5" rx="6.33333333333333" ry="5" lx="3.66666666666667" ly="5" constSeg="false"/>
-    <pt x="9" y="0" rx="10.3333333333333" ry="0" lx="7.66666666666667" ly="0" constSeg="false"/>
-    <pt x="13" y="-5" rx="14.3333333333333" ry="-5" lx="11.6666666666667" ly="-5" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="15.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="2.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="5" y="5" rx="6.333333333333333" ry="5" lx="3.666666666666667" ly="5" constSeg="false"/>
+    <pt x="9" y="0" rx="10.333333333333334" ry="0" lx="7.666666666666667" ly="0" constSeg="false"/>
+    <pt x="13" y="-5" rx="14.333333333333334" ry="-5" lx="11.666666666666666" ly="-5" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="15.666666666666666" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Body-P">
     <pt x="0" y="-115" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C0D">
-    <pt x="1" y="0.05" rx="2.33333333333333" ry="0.05" lx="1" ly="0.05" constSeg="false"/>
-    <pt x="5" y="-0.3" rx="6.33333333333333" ry="-0.3" lx="3.66666666666667" ly="-0.3" constSeg="false"/>
-    <pt x="9" y="0.05" rx="10.3333333333333" ry="0.05" lx="7.66666666666667" ly="0.05" constSeg="false"/>
-    <pt x="13" y="0.35" rx="14.3333333333333" ry="0.35" lx="11.6666666666667" ly="0.35" constSeg="false"/>
-    <pt x="17" y="0.05" rx="17" ry="0.05" lx="15.6666666666667" ly="0.05" constSeg="false"/>
+    <pt x="1" y="0.05" rx="2.333333333333333" ry="0.05" lx="1" ly="0.05" constSeg="false"/>
+    <pt x="5" y="-0.3" rx="6.333333333333333" ry="-0.3" lx="3.666666666666667" ly="-0.3" constSeg="false"/>
+    <pt x="9" y="0.05" rx="10.333333333333334" ry="0.05" lx="7.666666666666667" ly="0.05" constSeg="false"/>
+    <pt x="13" y="0.35" rx="14.333333333333334" ry="0.35" lx="11.666666666666666" ly="0.35" constSeg="false"/>
+    <pt x="17" y="0.05" rx="17" ry="0.05" lx="15.666666666666666" ly="0.05" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C0E">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C0F">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C10">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C11">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C12">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C13">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Arm_L-P">
     <pt x="96" y="12" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C14">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C15">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C16">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C17">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C18">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C19">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C1A">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Hand_L-P">
     <pt x="100" y="-60" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C1B">
-    <pt x="1" y="0" rx="2.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="5" y="-0.06" rx="6.33333333333333" ry="-0.06" lx="3.66666666666667" ly="-0.06" constSeg="false"/>
-    <pt x="9" y="0" rx="10.3333333333333" ry="0" lx="7.66666666666667" ly="0" constSeg="false"/>
-    <pt x="13" y="0.06" rx="14.3333333333333" ry="0.06" lx="11.6666666666667" ly="0.06" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="15.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="2.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="5" y="-0.06" rx="6.333333333333333" ry="-0.06" lx="3.666666666666667" ly="-0.06" constSeg="false"/>
+    <pt x="9" y="0" rx="10.333333333333334" ry="0" lx="7.666666666666667" ly="0" constSeg="false"/>
+    <pt x="13" y="0.06" rx="14.333333333333334" ry="0.06" lx="11.666666666666666" ly="0.06" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="15.666666666666666" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C1C">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C1D">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C1E">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C1F">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C20">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C21">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Head-P">
     <pt x="0" y="30" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C22">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C23">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C24">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C25">
-    <pt x="1" y="-1" rx="6.33333333333333" ry="-1" lx="1" ly="-1" constSeg="false"/>
-    <pt x="17" y="-1" rx="17" ry="-1" lx="11.6666666666667" ly="-1" constSeg="false"/>
+    <pt x="1" y="-1" rx="6.333333333333333" ry="-1" lx="1" ly="-1" constSeg="false"/>
+    <pt x="17" y="-1" rx="17" ry="-1" lx="11.666666666666668" ly="-1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C26">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C27">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C28">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Antenna-P">
     <pt x="0" y="150" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C29">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C2A">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C2B">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C2C">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C2D">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C2E">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C2F">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Face-P">
     <pt x="0" y="88" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C30">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C31">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C32">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C33">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C34">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C35">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C36">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Mouth_Mask-P">
     <pt x="0" y="80" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C37">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <linear name="ATV-0D0E0000003A1C38">
     <pt x="1" y="0"/>
     <pt x="17" y="-32"/>
    </linear>
    <bezier name="ATV-0D0E0000003A1C39">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C3A">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C3B">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C3C">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C3D">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Belly_Pattern-P">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C3E">
-    <pt x="1" y="-0.05" rx="2.33333333333333" ry="-0.05" lx="1" ly="-0.05" constSeg="false"/>
-    <pt x="5" y="-0.2" rx="6.33333333333333" ry="-0.2" lx="3.66666666666667" ly="-0.2" constSeg="false"/>
-    <pt x="9" y="-0.05" rx="10.3333333333333" ry="-0.05" lx="7.66666666666667" ly="-0.05" constSeg="false"/>
-    <pt x="13" y="0.1" rx="14.3333333333333" ry="0.1" lx="11.6666666666667" ly="0.1" constSeg="false"/>
-    <pt x="17" y="-0.05" rx="17" ry="-0.05" lx="15.6666666666667" ly="-0.05" constSeg="false"/>
+    <pt x="1" y="-0.05" rx="2.333333333333333" ry="-0.05" lx="1" ly="-0.05" constSeg="false"/>
+    <pt x="5" y="-0.2" rx="6.333333333333333" ry="-0.2" lx="3.666666666666667" ly="-0.2" constSeg="false"/>
+    <pt x="9" y="-0.05" rx="10.333333333333334" ry="-0.05" lx="7.666666666666667" ly="-0.05" constSeg="false"/>
+    <pt x="13" y="0.1" rx="14.333333333333334" ry="0.1" lx="11.666666666666666" ly="0.1" constSeg="false"/>
+    <pt x="17" y="-0.05" rx="17" ry="-0.05" lx="15.666666666666666" ly="-0.05" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C3F">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C40">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C41">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C42">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C43">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C44">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Arm_R-P">
     <pt x="-96" y="12" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C45">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C46">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C47">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C48">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C49">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C4A">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C4B">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Hand_R-P">
     <pt x="-100" y="-60" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C4C">
-    <pt x="1" y="0" rx="2.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="5" y="0.12" rx="6.33333333333333" ry="0.12" lx="3.66666666666667" ly="0.12" constSeg="false"/>
-    <pt x="9" y="0" rx="11.6666666666667" ry="0" lx="7.66666666666667" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="2.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="5" y="0.12" rx="6.333333333333333" ry="0.12" lx="3.666666666666667" ly="0.12" constSeg="false"/>
+    <pt x="9" y="0" rx="11.666666666666666" ry="0" lx="7.666666666666667" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="14.333333333333334" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C4D">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C4E">
-    <pt x="1" y="0" rx="2.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="5" y="18" rx="6.33333333333333" ry="18" lx="3.66666666666667" ly="18" constSeg="false"/>
-    <pt x="9" y="0" rx="11.6666666666667" ry="0" lx="7.66666666666667" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="2.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="5" y="18" rx="6.333333333333333" ry="18" lx="3.666666666666667" ly="18" constSeg="false"/>
+    <pt x="9" y="0" rx="11.666666666666666" ry="0" lx="7.666666666666667" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="14.333333333333334" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C4F">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C50">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C51">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C52">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Leg_L-P">
     <pt x="38" y="-105" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C53">
-    <pt x="1" y="0" rx="3.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="9" y="0" rx="10.3333333333333" ry="0" lx="6.33333333333333" ly="0" constSeg="false"/>
-    <pt x="13" y="-0.12" rx="14.3333333333333" ry="-0.12" lx="11.6666666666667" ly="-0.12" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="15.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="3.6666666666666665" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="9" y="0" rx="10.333333333333334" ry="0" lx="6.333333333333334" ly="0" constSeg="false"/>
+    <pt x="13" y="-0.12" rx="14.333333333333334" ry="-0.12" lx="11.666666666666666" ly="-0.12" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="15.666666666666666" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C54">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C55">
-    <pt x="1" y="0" rx="3.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="9" y="0" rx="10.3333333333333" ry="0" lx="6.33333333333333" ly="0" constSeg="false"/>
-    <pt x="13" y="18" rx="14.3333333333333" ry="18" lx="11.6666666666667" ly="18" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="15.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="3.6666666666666665" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="9" y="0" rx="10.333333333333334" ry="0" lx="6.333333333333334" ly="0" constSeg="false"/>
+    <pt x="13" y="18" rx="14.333333333333334" ry="18" lx="11.666666666666666" ly="18" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="15.666666666666666" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C56">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C57">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C58">
-    <pt x="1" y="1" rx="6.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="11.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="6.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="11.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000003A1C59">
-    <pt x="1" y="0" rx="6.33333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="17" y="0" rx="17" ry="0" lx="11.6666666666667" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="6.333333333333333" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="17" y="0" rx="17" ry="0" lx="11.666666666666668" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Leg_R-P">
     <pt x="-38" y="-105" z="0" start="1"/>
@@ -1486,9 +1486,6 @@
    <pivot name="PIVOT-TV-Hop_Belly_Window">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
-   <pivot name="PIVOT-TV-Hop_Belly_Pattern">
-    <pt x="0" y="-48" z="0" start="1"/>
-   </pivot>
    <pivot name="PIVOT-TV-Hop_Belly_Screen">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
@@ -1507,22 +1504,25 @@
    <pivot name="PIVOT-TV-Hop_Leg_R">
     <pt x="-38" y="-105" z="0" start="1"/>
    </pivot>
+   <pivot name="PIVOT-TV-Hop_Belly_Pattern">
+    <pt x="0" y="-48" z="0" start="1"/>
+   </pivot>
    <bezier name="ATV-0D0E0000003A1C5A">
-    <pt x="1" y="1" rx="2.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="5" y="0.85" rx="6.33333333333333" ry="0.85" lx="3.66666666666667" ly="0.85" constSeg="false"/>
-    <pt x="9" y="1" rx="10.3333333333333" ry="1" lx="7.66666666666667" ly="1" constSeg="false"/>
-    <pt x="13" y="0.85" rx="14.3333333333333" ry="0.85" lx="11.6666666666667" ly="0.85" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="15.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="2.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="5" y="0.85" rx="6.333333333333333" ry="0.85" lx="3.666666666666667" ly="0.85" constSeg="false"/>
+    <pt x="9" y="1" rx="10.333333333333334" ry="1" lx="7.666666666666667" ly="1" constSeg="false"/>
+    <pt x="13" y="0.85" rx="14.333333333333334" ry="0.85" lx="11.666666666666666" ly="0.85" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="15.666666666666666" ly="1" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Shadow">
     <pt x="0" y="-200" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000003A1C5B">
-    <pt x="1" y="1" rx="2.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="5" y="0.55" rx="6.33333333333333" ry="0.55" lx="3.66666666666667" ly="0.55" constSeg="false"/>
-    <pt x="9" y="1" rx="10.3333333333333" ry="1" lx="7.66666666666667" ly="1" constSeg="false"/>
-    <pt x="13" y="0.55" rx="14.3333333333333" ry="0.55" lx="11.6666666666667" ly="0.55" constSeg="false"/>
-    <pt x="17" y="1" rx="17" ry="1" lx="15.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="2.333333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="5" y="0.55" rx="6.333333333333333" ry="0.55" lx="3.666666666666667" ly="0.55" constSeg="false"/>
+    <pt x="9" y="1" rx="10.333333333333334" ry="1" lx="7.666666666666667" ly="1" constSeg="false"/>
+    <pt x="13" y="0.55" rx="14.333333333333334" ry="0.55" lx="11.666666666666666" ly="0.55" constSeg="false"/>
+    <pt x="17" y="1" rx="17" ry="1" lx="15.666666666666666" ly="1" constSeg="false"/>
    </bezier>
   </timedvalues>
  </animation>
@@ -1639,7 +1639,7 @@
    <attrlink attr="rest.offset.x" node="Hop_Antenna_Bone" value="0"/>
    <attrlink attr="rest.offset.y" node="Hop_Antenna_Bone" value="150"/>
    <attrlink attr="rest.length" node="Hop_Antenna_Bone" value="18"/>
-   <attrlink attr="rest.rotation.z" node="Hop_Antenna_Bone" value="1.5707963267949"/>
+   <attrlink attr="rest.rotation.z" node="Hop_Antenna_Bone" value="1.5707963267948966"/>
    <attrlink attr="deform.offset.x" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-OFFSET-X-Hop_Antenna_Bone_1"/>
    <attrlink attr="deform.offset.y" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-OFFSET-Y-Hop_Antenna_Bone_1"/>
    <attrlink attr="deform.length" node="Hop_Antenna_Bone_1" timedvalue="DEFORM-LENGTH-Hop_Antenna_Bone_1"/>
@@ -1678,8 +1678,6 @@
    <attrlink attr="opacity" node="Hop_Belly_Rim" value="1"/>
    <attrlink attr="pivot" node="Hop_Belly_Window" timedvalue="PIVOT-TV-Hop_Belly_Window"/>
    <attrlink attr="opacity" node="Hop_Belly_Window" value="1"/>
-   <attrlink attr="pivot" node="Hop_Belly_Pattern" timedvalue="PIVOT-TV-Hop_Belly_Pattern"/>
-   <attrlink attr="opacity" node="Hop_Belly_Pattern" value="1"/>
    <attrlink attr="pivot" node="Hop_Belly_Screen" timedvalue="PIVOT-TV-Hop_Belly_Screen"/>
    <attrlink attr="opacity" node="Hop_Belly_Screen" value="1"/>
    <attrlink attr="pivot" node="Hop_Body" timedvalue="PIVOT-TV-Hop_Body"/>
@@ -1692,141 +1690,145 @@
    <attrlink attr="opacity" node="Hop_Leg_L" value="1"/>
    <attrlink attr="pivot" node="Hop_Leg_R" timedvalue="PIVOT-TV-Hop_Leg_R"/>
    <attrlink attr="opacity" node="Hop_Leg_R" value="1"/>
+   <attrlink attr="pivot" node="Hop_Belly_Pattern" timedvalue="PIVOT-TV-Hop_Belly_Pattern"/>
+   <attrlink attr="opacity" node="Hop_Belly_Pattern" value="0.9"/>
    <attrlink attr="pivot" node="Hop_Shadow" timedvalue="PIVOT-TV-Hop_Shadow"/>
    <attrlink attr="opacity" node="Hop_Shadow" value="1"/>
+   <attrlink attr="scale.x" node="Hop_Shadow" value="1.1"/>
+   <attrlink attr="scale.y" node="Hop_Shadow" value="1"/>
   </attrlinks>
   <timedvalues>
    <bezier name="ATV-0D0E0000007A1E01">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E02">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E03">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E04">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E05">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E06">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E07">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_MASTER">
     <pt x="0" y="-200" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E08">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E09">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E0A">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E0B">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E0C">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E0D">
-    <pt x="1" y="1" rx="4.33333333333333" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="11" y="1.02" rx="14.3333333333333" ry="1.02" lx="7.66666666666667" ly="1.02" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="17.6666666666667" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="4.333333333333334" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="11" y="1.02" rx="14.333333333333334" ry="1.02" lx="7.666666666666666" ly="1.02" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="17.666666666666668" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E0E">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Body-P">
     <pt x="0" y="-115" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E0F">
-    <pt x="1" y="2.35" rx="2.66666666666667" ry="2.35" lx="1" ly="2.35" constSeg="false"/>
-    <pt x="6" y="2.75" rx="7.66666666666667" ry="2.75" lx="4.33333333333333" ly="2.75" constSeg="false"/>
-    <pt x="11" y="2.35" rx="12.6666666666667" ry="2.35" lx="9.33333333333333" ly="2.35" constSeg="false"/>
-    <pt x="16" y="2.75" rx="17.6666666666667" ry="2.75" lx="14.3333333333333" ly="2.75" constSeg="false"/>
-    <pt x="21" y="2.35" rx="21" ry="2.35" lx="19.3333333333333" ly="2.35" constSeg="false"/>
+    <pt x="1" y="2.35" rx="2.666666666666667" ry="2.35" lx="1" ly="2.35" constSeg="false"/>
+    <pt x="6" y="2.75" rx="7.666666666666667" ry="2.75" lx="4.333333333333333" ly="2.75" constSeg="false"/>
+    <pt x="11" y="2.35" rx="12.666666666666666" ry="2.35" lx="9.333333333333334" ly="2.35" constSeg="false"/>
+    <pt x="16" y="2.75" rx="17.666666666666668" ry="2.75" lx="14.333333333333334" ly="2.75" constSeg="false"/>
+    <pt x="21" y="2.35" rx="21" ry="2.35" lx="19.333333333333332" ly="2.35" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E10">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E11">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E12">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E13">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E14">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E15">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Arm_L-P">
     <pt x="96" y="12" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E16">
-    <pt x="1" y="0" rx="1.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="3" y="0.4" rx="4" ry="0.4" lx="2.33333333333333" ly="0.4" constSeg="false"/>
-    <pt x="6" y="0" rx="6.66666666666667" ry="0" lx="5" ly="0" constSeg="false"/>
-    <pt x="8" y="-0.4" rx="9" ry="-0.4" lx="7.33333333333333" ly="-0.4" constSeg="false"/>
-    <pt x="11" y="0" rx="11.6666666666667" ry="0" lx="10" ly="0" constSeg="false"/>
-    <pt x="13" y="0.4" rx="14" ry="0.4" lx="12.3333333333333" ly="0.4" constSeg="false"/>
-    <pt x="16" y="0" rx="16.6666666666667" ry="0" lx="15" ly="0" constSeg="false"/>
-    <pt x="18" y="-0.4" rx="19" ry="-0.4" lx="17.3333333333333" ly="-0.4" constSeg="false"/>
+    <pt x="1" y="0" rx="1.6666666666666665" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="3" y="0.4" rx="4" ry="0.4" lx="2.3333333333333335" ly="0.4" constSeg="false"/>
+    <pt x="6" y="0" rx="6.666666666666667" ry="0" lx="5" ly="0" constSeg="false"/>
+    <pt x="8" y="-0.4" rx="9" ry="-0.4" lx="7.333333333333333" ly="-0.4" constSeg="false"/>
+    <pt x="11" y="0" rx="11.666666666666666" ry="0" lx="10" ly="0" constSeg="false"/>
+    <pt x="13" y="0.4" rx="14" ry="0.4" lx="12.333333333333334" ly="0.4" constSeg="false"/>
+    <pt x="16" y="0" rx="16.666666666666668" ry="0" lx="15" ly="0" constSeg="false"/>
+    <pt x="18" y="-0.4" rx="19" ry="-0.4" lx="17.333333333333332" ly="-0.4" constSeg="false"/>
     <pt x="21" y="0" rx="21" ry="0" lx="20" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E17">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E18">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E19">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E1A">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E1B">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E1C">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Hand_L-P">
     <pt x="100" y="-60" z="0" start="1"/>
@@ -1835,285 +1837,285 @@
     <pt x="101" y="-78" z="0" start="16"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E1D">
-    <pt x="1" y="0.05" rx="4.33333333333333" ry="0.05" lx="1" ly="0.05" constSeg="false"/>
-    <pt x="11" y="0.09" rx="14.3333333333333" ry="0.09" lx="7.66666666666667" ly="0.09" constSeg="false"/>
-    <pt x="21" y="0.05" rx="21" ry="0.05" lx="17.6666666666667" ly="0.05" constSeg="false"/>
+    <pt x="1" y="0.05" rx="4.333333333333334" ry="0.05" lx="1" ly="0.05" constSeg="false"/>
+    <pt x="11" y="0.09" rx="14.333333333333334" ry="0.09" lx="7.666666666666666" ly="0.09" constSeg="false"/>
+    <pt x="21" y="0.05" rx="21" ry="0.05" lx="17.666666666666668" ly="0.05" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E1E">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E1F">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E20">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E21">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E22">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E23">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Head-P">
     <pt x="0" y="30" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E24">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E25">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E26">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E27">
-    <pt x="1" y="-1" rx="7.66666666666667" ry="-1" lx="1" ly="-1" constSeg="false"/>
-    <pt x="21" y="-1" rx="21" ry="-1" lx="14.3333333333333" ly="-1" constSeg="false"/>
+    <pt x="1" y="-1" rx="7.666666666666667" ry="-1" lx="1" ly="-1" constSeg="false"/>
+    <pt x="21" y="-1" rx="21" ry="-1" lx="14.333333333333332" ly="-1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E28">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E29">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E2A">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Antenna-P">
     <pt x="0" y="150" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E2B">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E2C">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E2D">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E2E">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E2F">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E30">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E31">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Face-P">
     <pt x="0" y="88" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E32">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E33">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E34">
     <pt x="1" y="0" rx="2" ry="0" lx="1" ly="0" constSeg="true"/>
-    <pt x="4" y="10" rx="5.33333333333333" ry="10" lx="3" ly="10" constSeg="true"/>
-    <pt x="8" y="4" rx="9" ry="4" lx="6.66666666666667" ly="4" constSeg="true"/>
-    <pt x="11" y="10" rx="12.3333333333333" ry="10" lx="10" ly="10" constSeg="true"/>
-    <pt x="15" y="0" rx="17" ry="0" lx="13.6666666666667" ly="0" constSeg="false"/>
+    <pt x="4" y="10" rx="5.333333333333333" ry="10" lx="3" ly="10" constSeg="true"/>
+    <pt x="8" y="4" rx="9" ry="4" lx="6.666666666666667" ly="4" constSeg="true"/>
+    <pt x="11" y="10" rx="12.333333333333334" ry="10" lx="10" ly="10" constSeg="true"/>
+    <pt x="15" y="0" rx="17" ry="0" lx="13.666666666666666" ly="0" constSeg="false"/>
     <pt x="21" y="0" rx="21" ry="0" lx="19" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E35">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E36">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E37">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E38">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Mouth_Mask-P">
     <pt x="0" y="80" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E39">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E3A">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <linear name="ATV-0D0E0000007A1E3B">
     <pt x="1" y="0"/>
     <pt x="21" y="32"/>
    </linear>
    <bezier name="ATV-0D0E0000007A1E3C">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E3D">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E3E">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E3F">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Belly_Pattern-P">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E40">
-    <pt x="1" y="-0.05" rx="7.66666666666667" ry="-0.05" lx="1" ly="-0.05" constSeg="false"/>
-    <pt x="21" y="-0.05" rx="21" ry="-0.05" lx="14.3333333333333" ly="-0.05" constSeg="false"/>
+    <pt x="1" y="-0.05" rx="7.666666666666667" ry="-0.05" lx="1" ly="-0.05" constSeg="false"/>
+    <pt x="21" y="-0.05" rx="21" ry="-0.05" lx="14.333333333333332" ly="-0.05" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E41">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E42">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E43">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E44">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E45">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E46">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Arm_R-P">
     <pt x="-96" y="12" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E47">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E48">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E49">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E4A">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E4B">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E4C">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E4D">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Hand_R-P">
     <pt x="-100" y="-60" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E4E">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E4F">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E50">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E51">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E52">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E53">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E54">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Leg_L-P">
     <pt x="38" y="-105" z="0" start="1"/>
    </pivot>
    <bezier name="ATV-0D0E0000007A1E55">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E56">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E57">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E58">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E59">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E5A">
-    <pt x="1" y="1" rx="7.66666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
-    <pt x="21" y="1" rx="21" ry="1" lx="14.3333333333333" ly="1" constSeg="false"/>
+    <pt x="1" y="1" rx="7.666666666666667" ry="1" lx="1" ly="1" constSeg="false"/>
+    <pt x="21" y="1" rx="21" ry="1" lx="14.333333333333332" ly="1" constSeg="false"/>
    </bezier>
    <bezier name="ATV-0D0E0000007A1E5B">
-    <pt x="1" y="0" rx="7.66666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
-    <pt x="21" y="0" rx="21" ry="0" lx="14.3333333333333" ly="0" constSeg="false"/>
+    <pt x="1" y="0" rx="7.666666666666667" ry="0" lx="1" ly="0" constSeg="false"/>
+    <pt x="21" y="0" rx="21" ry="0" lx="14.333333333333332" ly="0" constSeg="false"/>
    </bezier>
    <pivot name="PIVOT-TV-Hop_Leg_R-P">
     <pt x="-38" y="-105" z="0" start="1"/>
@@ -2253,9 +2255,6 @@
    <pivot name="PIVOT-TV-Hop_Belly_Window">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
-   <pivot name="PIVOT-TV-Hop_Belly_Pattern">
-    <pt x="0" y="-48" z="0" start="1"/>
-   </pivot>
    <pivot name="PIVOT-TV-Hop_Belly_Screen">
     <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
@@ -2273,6 +2272,9 @@
    </pivot>
    <pivot name="PIVOT-TV-Hop_Leg_R">
     <pt x="-38" y="-105" z="0" start="1"/>
+   </pivot>
+   <pivot name="PIVOT-TV-Hop_Belly_Pattern">
+    <pt x="0" y="-48" z="0" start="1"/>
    </pivot>
    <pivot name="PIVOT-TV-Hop_Shadow">
     <pt x="0" y="-200" z="0" start="1"/>

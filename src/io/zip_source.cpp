@@ -244,6 +244,8 @@ Result<std::unique_ptr<ExportSource>> openZipFile(const std::string& path,
 
 Result<std::unique_ptr<ExportSource>> openZipMemory(std::string bytes, const std::string& name,
                                                     const LoadLimits& limits) {
+  // libzip takes zero bytes for an empty archive; an export never is one.
+  if (!looksLikeZip(bytes)) return makeError(name, 0, "not a ZIP archive (no PK signature)");
   auto zip = std::make_unique<ZipSource>(name, std::move(bytes), limits);
   if (Status s = zip->openBytes(); !s) return s.error();
   return std::unique_ptr<ExportSource>(std::move(zip));

@@ -21,7 +21,8 @@ bool looksLikeZip(std::string_view firstBytes);
 Result<std::unique_ptr<ExportSource>> openZipFile(const std::string& path,
                                                   const LoadLimits& limits);
 
-// Same, from archive bytes in memory; `name` is used in messages and description().
+// Same, from archive bytes in memory; `name` is used in messages and description(). Bytes that
+// do not start as looksLikeZip() wants are refused (openExport checks that for files).
 Result<std::unique_ptr<ExportSource>> openZipMemory(std::string bytes, const std::string& name,
                                                     const LoadLimits& limits);
 

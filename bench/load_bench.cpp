@@ -1,0 +1,73 @@
+// XML load + compile (hrt::loadProject) of every sample export, one benchmark per export, and of
+// the project's own demo export. Absent exports register nothing (a note goes to stderr).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "bench_common.hpp"
+#include "hrt/load.hpp"
+
+namespace hrt::bench {
+
+namespace {
+
+void loadBenchmark(benchmark::State& state, const std::string& path) {
+  size_t clips = 0, nodes = 0;
+  for (auto _ : state) {
+    Result<LoadedProject> loaded = loadProject(path);
+    if (!loaded) {
+      state.SkipWithError(loaded.error().toString().c_str());
+      return;
+    }
+    clips = loaded->project->clips.size();
+    nodes = loaded->project->nodes.size();
+    benchmark::DoNotOptimize(loaded);
+  }
+  state.counters["clips"] = static_cast<double>(clips);
+  state.counters["skeleton_nodes"] = static_cast<double>(nodes);
+}
+
+bool isExport(const std::filesystem::path& dir) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(dir / "stage.xml", ec);
+}
+
+void registerLoad(const std::string& name, const std::string& path) {
+  benchmark::RegisterBenchmark(("load/" + name).c_str(),
+                               [path](benchmark::State& state) { loadBenchmark(state, path); })
+      ->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+void registerLoadBenchmarks() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> exports;
+  const fs::path samples = samplesDir();
+  if (fs::is_directory(samples, ec)) {
+    for (const fs::directory_entry& e : fs::directory_iterator(samples, ec)) {
+      if (e.is_directory(ec) && isExport(e.path())) exports.push_back(e.path());
+    }
+  }
+  std::sort(exports.begin(), exports.end());
+  if (exports.empty()) {
+    std::fprintf(stderr, "hrt_bench: note: no sample exports in %s; load/<sample> benchmarks skipped\n",
+                 samples.string().c_str());
+  }
+  for (const fs::path& p : exports) registerLoad(p.filename().string(), p.string());
+
+  const fs::path demo = demoDir();
+  if (isExport(demo)) {
+    registerLoad("demo", demo.string());
+  } else {
+    std::fprintf(stderr, "hrt_bench: note: no demo export in %s; load/demo skipped\n", demo.string().c_str());
+  }
+}
+
+}  // namespace hrt::bench
