@@ -30,12 +30,8 @@ if [[ $status -ne 0 ]]; then
   exit 1
 fi
 
-section "hrt pose $EXPORT --clip $CLIP --frames $FRAMES  (first 40 lines)"
-pose=$("$HRT" pose "$EXPORT" --clip "$CLIP" --frames "$FRAMES")
-pretty=$(python3 -m json.tool <<<"$pose")
-head -n 40 <<<"$pretty"
-lines=$(wc -l <<<"$pretty")
-if [[ $lines -gt 40 ]]; then echo "... ($lines lines in all)"; fi
+section "hrt pose $EXPORT --clip $CLIP --frames $FRAMES  (summary of the JSON)"
+"$HRT" pose "$EXPORT" --clip "$CLIP" --frames "$FRAMES" | python3 scripts/pose_summary.py
 
 section "Done"
 echo "Run ./test.sh to build everything and run the full test suite."

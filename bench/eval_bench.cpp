@@ -24,10 +24,11 @@ namespace {
 
 using benchmark::Counter;
 
-// A counter whose reported value is nanoseconds of wall time per `perIteration` things
-// (inverted iteration-invariant rate, scaled so the unit is ns rather than s).
-Counter nsPer(double perIteration) {
-  return Counter(perIteration * 1e-9, Counter::kIsIterationInvariantRate | Counter::kInvert);
+// A counter whose value is the time per `perIteration` things, in seconds (an inverted
+// iteration-invariant rate: CPU time, or real time under UseRealTime). The console shows it with
+// an SI prefix ("286.8ns"); JSON and CSV give seconds.
+Counter timePer(double perIteration) {
+  return Counter(perIteration, Counter::kIsIterationInvariantRate | Counter::kInvert);
 }
 
 // The frames cycled through: 1, 1.5, 2, …, length (clip frames are 1-based).
@@ -81,8 +82,8 @@ void evalBenchmark(benchmark::State& state, const ClipFixture& fx) {
   const auto nodes = static_cast<double>(pose.nodes().size());
   state.counters["nodes"] = nodes;
   state.counters["draws"] = Counter(draws, Counter::kAvgIterations);
-  state.counters["ns_per_frame"] = nsPer(1);
-  state.counters["ns_per_node"] = nsPer(nodes);
+  state.counters["time_per_frame"] = timePer(1);
+  state.counters["time_per_node"] = timePer(nodes);
 }
 
 // What `hrt pose` does per frame for each deformed draw: grid, cached weights (computing them
@@ -132,8 +133,8 @@ void deformBenchmark(benchmark::State& state, const ClipFixture& fx, int32_t ste
   state.counters["deformed_draws"] = Counter(deformedDraws, Counter::kAvgIterations);
   state.counters["vertices"] = Counter(vertices, Counter::kAvgIterations);
   state.counters["weighed_per_frame"] = Counter(weighedNow, Counter::kAvgIterations);
-  state.counters["ns_per_frame"] = nsPer(1);
-  state.counters["ns_per_vertex"] = nsPer(iterations > 0 ? vertices / iterations : 0);
+  state.counters["time_per_frame"] = timePer(1);
+  state.counters["time_per_vertex"] = timePer(iterations > 0 ? vertices / iterations : 0);
 }
 
 }  // namespace
