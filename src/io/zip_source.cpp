@@ -94,15 +94,11 @@ class ZipSource final : public ExportSource {
   }
 
   std::vector<std::string> listFiles(const std::string& relativeDir) const override {
-    std::vector<std::string> out;
-    for (const auto& entry : files_) addChild(relativeDir, entry.first, out);
-    return out;
+    return children(files_, relativeDir);
   }
 
   std::vector<std::string> listDirs(const std::string& relativeDir) const override {
-    std::vector<std::string> out;
-    for (const std::string& dir : dirs_) addChild(relativeDir, dir, out);
-    return out;
+    return children(dirs_, relativeDir);
   }
 
   const std::string& description() const override { return description_; }
@@ -190,15 +186,23 @@ class ZipSource final : public ExportSource {
     return {};
   }
 
-  // Adds `path`'s last component to `out` when `path` lies directly inside `dir`.
-  static void addChild(const std::string& dir, const std::string& path,
-                       std::vector<std::string>& out) {
+  // Names directly inside `dir`: the tables are sorted, so they form one run from the prefix.
+  template <class Table>
+  static std::vector<std::string> children(const Table& table, const std::string& dir) {
+    std::vector<std::string> out;
     std::optional<std::string> d = normalizeRelativePath(dir);
-    if (!d) return;
+    if (!d) return out;
     const std::string prefix = d->empty() ? std::string() : *d + '/';
-    if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return;
-    if (path.find('/', prefix.size()) != std::string::npos) return;
-    out.push_back(path.substr(prefix.size()));  // tables are sorted maps/sets: already in order
+    for (auto it = table.lower_bound(prefix); it != table.end(); ++it) {
+      const std::string& path = keyOf(*it);
+      if (path.compare(0, prefix.size(), prefix) != 0) break;
+      if (path.find('/', prefix.size()) == std::string::npos) out.push_back(path.substr(prefix.size()));
+    }
+    return out;
+  }
+  static const std::string& keyOf(const std::string& key) { return key; }
+  static const std::string& keyOf(const std::pair<const std::string, zip_uint64_t>& entry) {
+    return entry.first;
   }
 
   Error entryError(const std::string& rel) const {

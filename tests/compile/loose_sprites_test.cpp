@@ -301,7 +301,7 @@ TEST_P(LooseSpritesSample, PacksAndMatchesTheArchivedExport) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Samples, LooseSpritesSample,
+    LooseSprites, LooseSpritesSample,
     ::testing::Values(
         SampleCase{"tbg_carcity_manhole", 1, 6, 0},
         SampleCase{"tbg_carcity_bulldozer", 1, 22, 0},

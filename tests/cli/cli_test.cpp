@@ -1,0 +1,122 @@
+// The hrt command line: exit codes, errors on stderr, .tbg archives read like folders.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+#include "io/io_test_helpers.hpp"
+
+namespace hrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+// Runs the CLI with arguments (shell-quoted by the caller), capturing stdout; stderr is merged
+// when `withStderr`.
+CliRun hrt(const std::string& args, bool withStderr = false) {
+  std::string cmd = std::string(HRT_CLI_PATH) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(cmd.c_str(), "r");
+  CliRun r{-1, {}};
+  if (!pipe) return r;
+  std::array<char, 65536> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+const std::string kDemo = std::string(HRT_SOURCE_DIR) + "/examples/demo";
+
+// Zips a folder into a .tbg (stored entries, as Harmony writes them).
+void zipFolder(const fs::path& folder, const std::string& archive) {
+  std::vector<testing::ZipEntry> entries;
+  for (const auto& e : fs::recursive_directory_iterator(folder)) {
+    if (!e.is_regular_file()) continue;
+    entries.push_back({fs::relative(e.path(), folder).generic_string(), testing::readFile(e.path()), false});
+  }
+  testing::writeZip(archive, entries);
+}
+
+TEST(Cli, InfoValidateAndPoseOnTheDemoExport) {
+  CliRun info = hrt("info " + quoted(kDemo));
+  EXPECT_EQ(info.status, 0);
+  EXPECT_NE(info.out.find("Hop_Idle"), std::string::npos);
+  CliRun clips = hrt("info --clips " + quoted(kDemo));
+  EXPECT_EQ(clips.out, "Hop_Idle\nHop_Walk\nHop_Wave\nHop_Props\n");
+  CliRun validate = hrt("validate " + quoted(kDemo));
+  EXPECT_EQ(validate.status, 0) << validate.out;
+  CliRun pose = hrt("pose " + quoted(kDemo) + " --clip Hop_Idle --frames 1,2..3");
+  EXPECT_EQ(pose.status, 0);
+  EXPECT_EQ(pose.out.rfind("{\"export\":\"demo\",\"clip\":\"Hop_Idle\",\"kind\":\"stage\"", 0), 0u) << pose.out.substr(0, 200);
+  EXPECT_NE(pose.out.find("{\"frame\":3,"), std::string::npos);
+}
+
+TEST(Cli, ErrorsGoToStderrWithExitCodes) {
+  CliRun missing = hrt("info /nonexistent/export", true);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("hrt: error:"), std::string::npos) << missing.out;
+  CliRun noClip = hrt("pose " + quoted(kDemo) + " --clip Nope", true);
+  EXPECT_EQ(noClip.status, 2);
+  EXPECT_NE(noClip.out.find("no clip named 'Nope'"), std::string::npos) << noClip.out;
+  CliRun badFrames = hrt("pose " + quoted(kDemo) + " --clip Hop_Idle --frames 1,x", true);
+  EXPECT_EQ(badFrames.status, 2);
+  CliRun usage = hrt("frobnicate", true);
+  EXPECT_EQ(usage.status, 2);
+}
+
+TEST(Cli, ValidateExitsOneOnErrors) {
+  testing::TempDir dir;
+  for (const auto& e : fs::directory_iterator(kDemo)) {
+    fs::copy(e.path(), dir.path() / e.path().filename(), fs::copy_options::recursive);
+  }
+  std::string skeleton = testing::readFile(dir.path() / "skeleton.xml");
+  // Hop_Body (id 31) is a descendant of Hop_MASTER (id 0): this link closes a cycle.
+  skeleton.insert(skeleton.find("</links>"), "<link in=\"31\" out=\"0\"/>\n");
+  testing::writeFile(dir.path() / "skeleton.xml", skeleton);
+  CliRun r = hrt("validate " + quoted(dir.str()));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("skeleton.xml:"), std::string::npos) << r.out;
+}
+
+TEST(Cli, TbgArchiveGivesTheSamePoseAsItsFolder) {
+  testing::TempDir dir;
+  const std::string tbg = dir / "demo.tbg";
+  zipFolder(kDemo, tbg);
+  for (const char* clip : {"Hop_Idle", "Hop_Walk", "Hop_Props"}) {
+    CliRun folder = hrt("pose " + quoted(kDemo) + " --clip " + clip);
+    CliRun archive = hrt("pose " + quoted(tbg) + " --clip " + clip);
+    ASSERT_EQ(archive.status, 0);
+    EXPECT_EQ(folder.out, archive.out) << clip;
+  }
+}
+
+TEST(Cli, TbgSamplesLoadFromTheirArchives) {
+  const fs::path samples = testing::samplesDir();
+  if (!fs::exists(samples)) GTEST_SKIP() << samples << " not found: sample tests skipped";
+  for (const char* name : {"tbg_carcity_manhole", "tbg_carcity_bulldozer", "tbg_sly_character"}) {
+    testing::TempDir dir;
+    const std::string tbg = dir / (std::string(name) + ".tbg");
+    zipFolder(samples / name, tbg);
+    CliRun clips = hrt("info --clips " + quoted(tbg));
+    ASSERT_EQ(clips.status, 0) << name;
+    const std::string first = clips.out.substr(0, clips.out.find('\n'));
+    CliRun folder = hrt("pose " + quoted((samples / name).string()) + " --clip " + quoted(first));
+    CliRun archive = hrt("pose " + quoted(tbg) + " --clip " + quoted(first));
+    EXPECT_EQ(folder.status, 0);
+    EXPECT_EQ(folder.out.substr(folder.out.find(",\"clip\"")), archive.out.substr(archive.out.find(",\"clip\"")))
+        << name;
+  }
+}
+
+}  // namespace
+}  // namespace hrt
