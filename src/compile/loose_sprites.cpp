@@ -20,7 +20,8 @@ constexpr std::string_view kPngSuffix = ".png";
 constexpr std::string_view kCropSuffix = ".png.sprite";
 
 bool endsWith(const std::string& s, std::string_view suffix) {
-  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() > suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 void warn(Diagnostics& diagnostics, const std::string& file, std::string message) {
@@ -33,7 +34,8 @@ std::string rectText(int32_t x, int32_t y, int32_t w, int32_t h) {
 }
 
 // One sprite from its crop file and its PNG's header; nullopt when it is skipped (warned).
-Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source, const std::string& folder,
+Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
+                                                 const std::string& folder,
                                                  const std::string& pngName,
                                                  const LoadLimits& limits,
                                                  Diagnostics& diagnostics) {
@@ -57,9 +59,9 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source, const
     sprite.w = size->width;
     sprite.h = size->height;
   } else if (sprite.w == 0 || sprite.h == 0) {
-    warn(diagnostics, cropPath, "empty crop rect " +
-                                    rectText(sprite.sourceX, sprite.sourceY, sprite.w, sprite.h) +
-                                    "; sprite '" + pngName + "' skipped");
+    warn(diagnostics, cropPath,
+         "empty crop rect " + rectText(sprite.sourceX, sprite.sourceY, sprite.w, sprite.h) +
+             "; sprite '" + pngName + "' skipped");
     return std::optional<xml::SpriteDoc>();
   }
   if (sprite.sourceX < 0 || sprite.sourceY < 0 || sprite.w < 0 || sprite.h < 0 ||
@@ -94,7 +96,8 @@ int64_t packInto(int32_t width, int32_t maxHeight, std::vector<stbrp_rect>& rect
 
 // Places every sprite (x, y) and sets the sheet size; see the header for the rules.
 Status packSheet(xml::SpriteSheetDoc& sheet, const std::string& folder, const LoadLimits& limits) {
-  const int32_t maxSide = static_cast<int32_t>(std::min<uint32_t>(limits.maxImageSide, INT_MAX / 2));
+  const int32_t maxSide =
+      static_cast<int32_t>(std::min<uint32_t>(limits.maxImageSide, INT_MAX / 2));
   if (sheet.sprites.size() > static_cast<size_t>(INT_MAX)) {
     return makeError(folder, 0, "too many sprites");
   }
@@ -151,8 +154,8 @@ Status packSheet(xml::SpriteSheetDoc& sheet, const std::string& folder, const Lo
 
 // sprites/<sheetName>/<resolution>/ → one packed sheet (possibly with no sprites).
 Result<xml::SpriteSheetDoc> readResolution(io::ExportSource& source, const std::string& sheetName,
-                                           const std::string& resolution,
-                                           const LoadLimits& limits, Diagnostics& diagnostics) {
+                                           const std::string& resolution, const LoadLimits& limits,
+                                           Diagnostics& diagnostics) {
   const std::string folder = "sprites/" + sheetName + "/" + resolution;
   const std::vector<std::string> files = source.listFiles(folder);
   const std::set<std::string> present(files.begin(), files.end());
@@ -216,9 +219,9 @@ Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sprit
   if (!sheet.packed) return makeError(where, 0, "not a packed sheet");
   if (width <= 0 || height <= 0 || static_cast<uint32_t>(width) > limits.maxImageSide ||
       static_cast<uint32_t>(height) > limits.maxImageSide) {
-    return makeError(where, 0,
-                     "invalid packed sheet size " + std::to_string(width) + "x" +
-                         std::to_string(height));
+    return makeError(
+        where, 0,
+        "invalid packed sheet size " + std::to_string(width) + "x" + std::to_string(height));
   }
   io::Image image;
   image.width = width;
@@ -242,16 +245,18 @@ Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sprit
         int64_t{sprite.sourceX} + sprite.w > png->width ||
         int64_t{sprite.sourceY} + sprite.h > png->height) {
       return makeError(file, sprite.line,
-                       "crop rect " +
-                           rectText(sprite.sourceX, sprite.sourceY, sprite.w, sprite.h) +
+                       "crop rect " + rectText(sprite.sourceX, sprite.sourceY, sprite.w, sprite.h) +
                            " lies outside " + sprite.sourceImage);
     }
     const size_t rowBytes = static_cast<size_t>(sprite.w) * 4;
     for (int32_t row = 0; row < sprite.h; ++row) {
-      const size_t from = (static_cast<size_t>(sprite.sourceY + row) * static_cast<size_t>(png->width) +
-                           static_cast<size_t>(sprite.sourceX)) * 4;
+      const size_t from =
+          (static_cast<size_t>(sprite.sourceY + row) * static_cast<size_t>(png->width) +
+           static_cast<size_t>(sprite.sourceX)) *
+          4;
       const size_t to = (static_cast<size_t>(sprite.y + row) * static_cast<size_t>(width) +
-                         static_cast<size_t>(sprite.x)) * 4;
+                         static_cast<size_t>(sprite.x)) *
+                        4;
       std::memcpy(&image.rgba[to], &png->rgba[from], rowBytes);
     }
   }

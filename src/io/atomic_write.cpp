@@ -78,7 +78,8 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes) {
 
   // Make the rename itself durable; a failure here cannot be undone, so it is not reported.
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  const int dirFd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dirFd =
+      ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dirFd >= 0) {
     ::fsync(dirFd);
     ::close(dirFd);

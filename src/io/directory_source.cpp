@@ -99,8 +99,8 @@ class DirectorySource final : public ExportSource {
 
   Error totalTooLarge(const std::string& rel) const {
     return makeError(rel, 0,
-                     "reading it would pass the limit of " +
-                         std::to_string(limits_.maxTotalBytes) + " bytes read from one export");
+                     "reading it would pass the limit of " + std::to_string(limits_.maxTotalBytes) +
+                         " bytes read from one export");
   }
 
   std::vector<std::string> list(const std::string& relativeDir, bool wantDirs) const {

@@ -59,9 +59,9 @@ Result<ImageSize> readPngSize(std::string_view bytes, const std::string& file) {
   const uint32_t height = bigEndian32(bytes, 20);
   // PNG allows 1 .. 2^31-1 per side.
   if (width == 0 || height == 0 || width > INT32_MAX || height > INT32_MAX) {
-    return pngError(file, 16,
-                    "corrupt PNG: invalid size " + std::to_string(width) + "x" +
-                        std::to_string(height));
+    return pngError(
+        file, 16,
+        "corrupt PNG: invalid size " + std::to_string(width) + "x" + std::to_string(height));
   }
   return ImageSize{static_cast<int32_t>(width), static_cast<int32_t>(height)};
 }
@@ -118,7 +118,8 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
 
 Result<std::string> encodePng(const Image& image) {
   if (image.width <= 0 || image.height <= 0 || image.width > INT_MAX / 4 ||
-      image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
+      image.rgba.size() !=
+          static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
     return makeError("<image>", 0,
                      "cannot encode PNG: invalid image " + std::to_string(image.width) + "x" +
                          std::to_string(image.height) + " with " +

@@ -112,10 +112,10 @@ class ZipSource final : public ExportSource {
     if (archive == nullptr) {
       zip_source_free(source);
       const bool notZip = zip_error_code_zip(&error) == ZIP_ER_NOZIP;
-      Error e = makeError(description_, 0,
-                          std::string(notZip ? "not a ZIP archive, or truncated" :
-                                               "cannot open ZIP archive") +
-                              " (" + zipErrorText(&error) + ")");
+      Error e = makeError(
+          description_, 0,
+          std::string(notZip ? "not a ZIP archive, or truncated" : "cannot open ZIP archive") +
+              " (" + zipErrorText(&error) + ")");
       zip_error_fini(&error);
       return e;
     }
@@ -130,23 +130,25 @@ class ZipSource final : public ExportSource {
     const zip_int64_t count = zip_get_num_entries(archive_.get(), 0);
     if (count < 0 || static_cast<uint64_t>(count) > limits_.maxArchiveEntries) {
       return makeError(description_, 0,
-                       "archive has " + std::to_string(count) + " entries, more than the limit of " +
+                       "archive has " + std::to_string(count) +
+                           " entries, more than the limit of " +
                            std::to_string(limits_.maxArchiveEntries));
     }
     std::map<std::string, zip_uint64_t> all;  // normalised name → index, files only
     for (zip_uint64_t i = 0; i < static_cast<zip_uint64_t>(count); ++i) {
       const char* rawName = zip_get_name(archive_.get(), i, 0);
       if (rawName == nullptr) {
-        return makeError(description_, 0,
-                         "cannot read entry " + std::to_string(i) + " (" +
-                             zip_strerror(archive_.get()) + ")");
+        return makeError(
+            description_, 0,
+            "cannot read entry " + std::to_string(i) + " (" + zip_strerror(archive_.get()) + ")");
       }
       const std::string raw = rawName;
       std::optional<std::string> name = normalizeRelativePath(raw);
       if (!name) {
         return makeError(description_, 0,
-                         "archive entry '" + raw + "' has an absolute path or a '..' component; "
-                         "refused");
+                         "archive entry '" + raw +
+                             "' has an absolute path or a '..' component; "
+                             "refused");
       }
       const bool isDir = !raw.empty() && (raw.back() == '/' || raw.back() == '\\');
       if (isDir || name->empty()) continue;
@@ -160,8 +162,8 @@ class ZipSource final : public ExportSource {
       std::vector<std::string> roots;
       for (const auto& entry : all) {
         const size_t slash = entry.first.find('/');
-        if (slash != std::string::npos && entry.first.compare(slash, std::string::npos,
-                                                              "/stage.xml") == 0) {
+        if (slash != std::string::npos &&
+            entry.first.compare(slash, std::string::npos, "/stage.xml") == 0) {
           roots.push_back(entry.first.substr(0, slash + 1));
         }
       }
@@ -196,7 +198,8 @@ class ZipSource final : public ExportSource {
     for (auto it = table.lower_bound(prefix); it != table.end(); ++it) {
       const std::string& path = keyOf(*it);
       if (path.compare(0, prefix.size(), prefix) != 0) break;
-      if (path.find('/', prefix.size()) == std::string::npos) out.push_back(path.substr(prefix.size()));
+      if (path.find('/', prefix.size()) == std::string::npos)
+        out.push_back(path.substr(prefix.size()));
     }
     return out;
   }
@@ -206,9 +209,9 @@ class ZipSource final : public ExportSource {
   }
 
   Error entryError(const std::string& rel) const {
-    return makeError(rel, 0,
-                     "cannot open archive entry in " + description_ + " (" +
-                         zip_strerror(archive_.get()) + ")");
+    return makeError(
+        rel, 0,
+        "cannot open archive entry in " + description_ + " (" + zip_strerror(archive_.get()) + ")");
   }
 
   Error tooLarge(const std::string& rel, uint64_t size) const {
@@ -219,8 +222,8 @@ class ZipSource final : public ExportSource {
 
   Error totalTooLarge(const std::string& rel) const {
     return makeError(rel, 0,
-                     "reading it would pass the limit of " +
-                         std::to_string(limits_.maxTotalBytes) + " bytes read from one export");
+                     "reading it would pass the limit of " + std::to_string(limits_.maxTotalBytes) +
+                         " bytes read from one export");
   }
 
   std::string description_;

@@ -1,6 +1,7 @@
+#include "compile/loose_sprites.hpp"
+
 #include <gtest/gtest.h>
 
-#include "compile/loose_sprites.hpp"
 #include "io/directory_source.hpp"
 #include "io/io_test_helpers.hpp"
 #include "io/png.hpp"
@@ -23,8 +24,9 @@ std::unique_ptr<io::ExportSource> open(const std::string& path) {
 
 std::string crop(int x, int y, int w, int h) {
   return "<crop centreX=\"1.5\" centreY=\"-2\" pivotX=\"1.5\" pivotY=\"-2\" scaleX=\"0.5\" "
-         "scaleY=\"0.25\" rectX=\"" + std::to_string(x) + "\" rectY=\"" + std::to_string(y) +
-         "\" rectWidth=\"" + std::to_string(w) + "\" rectHeight=\"" + std::to_string(h) + "\"/>";
+         "scaleY=\"0.25\" rectX=\"" +
+         std::to_string(x) + "\" rectY=\"" + std::to_string(y) + "\" rectWidth=\"" +
+         std::to_string(w) + "\" rectHeight=\"" + std::to_string(h) + "\"/>";
 }
 
 // Packed rects lie inside the sheet, and with their own 1-pixel border they do not overlap.
@@ -45,8 +47,8 @@ void expectValidPacking(const xml::SpriteSheetDoc& sheet) {
     EXPECT_LE(a.y + a.h + 1, H) << a.name;
     for (size_t j = i + 1; j < sheet.sprites.size(); ++j) {
       const xml::SpriteDoc& b = sheet.sprites[j];
-      const bool apart = a.x + a.w + 2 <= b.x || b.x + b.w + 2 <= a.x ||
-                         a.y + a.h + 2 <= b.y || b.y + b.h + 2 <= a.y;
+      const bool apart = a.x + a.w + 2 <= b.x || b.x + b.w + 2 <= a.x || a.y + a.h + 2 <= b.y ||
+                         b.y + b.h + 2 <= a.y;
       EXPECT_TRUE(apart) << a.name << " and " << b.name << " are closer than 2 pixels";
     }
   }
@@ -187,8 +189,7 @@ TEST(LooseSprites, CropOutsideItsImageIsAnError) {
   auto r = readLooseSprites(*source, {}, diagnostics);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().where.file, "sprites/s/r/a.png.sprite");
-  EXPECT_NE(r.error().message.find("crop rect 1,1,4,2 lies outside a.png (4x4)"),
-            std::string::npos)
+  EXPECT_NE(r.error().message.find("crop rect 1,1,4,2 lies outside a.png (4x4)"), std::string::npos)
       << r.error().message;
 }
 
@@ -302,13 +303,12 @@ TEST_P(LooseSpritesSample, PacksAndMatchesTheArchivedExport) {
 
 INSTANTIATE_TEST_SUITE_P(
     LooseSprites, LooseSpritesSample,
-    ::testing::Values(
-        SampleCase{"tbg_carcity_manhole", 1, 6, 0},
-        SampleCase{"tbg_carcity_bulldozer", 1, 22, 0},
-        // 18 baked images per palette have no crop file.
-        SampleCase{"tbg_sly_character", 2, 142, 18},
-        // 38-Anchor_Prop-1.png.sprite has no image (an empty anchor drawing).
-        SampleCase{"perry_gamesdk_sprites_props", 2, 103, 1}),
+    ::testing::Values(SampleCase{"tbg_carcity_manhole", 1, 6, 0},
+                      SampleCase{"tbg_carcity_bulldozer", 1, 22, 0},
+                      // 18 baked images per palette have no crop file.
+                      SampleCase{"tbg_sly_character", 2, 142, 18},
+                      // 38-Anchor_Prop-1.png.sprite has no image (an empty anchor drawing).
+                      SampleCase{"perry_gamesdk_sprites_props", 2, 103, 1}),
     [](const ::testing::TestParamInfo<SampleCase>& param) {
       std::string name = param.param.folder;
       for (char& ch : name) {

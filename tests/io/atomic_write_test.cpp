@@ -1,11 +1,11 @@
+#include "io/atomic_write.hpp"
+
+#include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <csignal>
 
-#include <gtest/gtest.h>
-
-#include "io/atomic_write.hpp"
 #include "io/io_test_helpers.hpp"
 
 namespace hrt::io {

@@ -1,8 +1,8 @@
-#include <sys/stat.h>
+#include "io/directory_source.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
-#include "io/directory_source.hpp"
 #include "io/export_source.hpp"
 #include "io/io_test_helpers.hpp"
 #include "io/relative_path.hpp"

@@ -52,7 +52,7 @@ inline std::string readFile(const fs::path& path) {
 }
 
 struct ZipEntry {
-  std::string name;   // a name ending in '/' adds a folder entry
+  std::string name;  // a name ending in '/' adds a folder entry
   std::string data;
   bool deflate = false;
 };

@@ -1,9 +1,10 @@
+#include "io/png.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
 
 namespace hrt::io {
 namespace {
@@ -84,8 +85,8 @@ TEST(IoPng, SizeOfNonPngAndTruncatedHeaders) {
 
 TEST(IoPng, DecodesToPremultipliedRgba) {
   const std::vector<uint8_t> straight = {
-      200, 100, 50, 128,   // half transparent
-      10,  20,  30, 255,   // opaque: unchanged
+      200, 100, 50,  128,  // half transparent
+      10,  20,  30,  255,  // opaque: unchanged
       255, 255, 255, 0,    // transparent: all zero
       255, 0,   255, 1,
   };
@@ -93,8 +94,8 @@ TEST(IoPng, DecodesToPremultipliedRgba) {
   ASSERT_TRUE(image) << image.error().toString();
   EXPECT_EQ(image->width, 2);
   EXPECT_EQ(image->height, 2);
-  EXPECT_EQ(image->rgba, (std::vector<uint8_t>{100, 50, 25, 128, 10, 20, 30, 255, 0, 0, 0, 0, 1,
-                                               0, 1, 1}));
+  EXPECT_EQ(image->rgba,
+            (std::vector<uint8_t>{100, 50, 25, 128, 10, 20, 30, 255, 0, 0, 0, 0, 1, 0, 1, 1}));
 }
 
 TEST(IoPng, DecodesGreyAndGreyAlpha) {

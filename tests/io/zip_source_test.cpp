@@ -1,10 +1,11 @@
+#include "io/zip_source.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "io/export_source.hpp"
 #include "io/io_test_helpers.hpp"
-#include "io/zip_source.hpp"
 
 namespace hrt::io {
 namespace {
@@ -65,8 +66,7 @@ TEST(IoZipSource, ListsFilesAndImpliedFolders) {
   entries.push_back({"sprites/other/r2/b.png", "b", false});
   auto source = openBytes(buildZip(entries));
   ASSERT_TRUE(source);
-  EXPECT_EQ(source->listFiles(""),
-            (std::vector<std::string>{"skeleton.xml", "stage.xml"}));
+  EXPECT_EQ(source->listFiles(""), (std::vector<std::string>{"skeleton.xml", "stage.xml"}));
   EXPECT_EQ(source->listDirs(""), (std::vector<std::string>{"sprites"}));  // audio/ has no files
   EXPECT_EQ(source->listDirs("sprites"), (std::vector<std::string>{"other", "sheet"}));
   EXPECT_EQ(source->listDirs("sprites/"), (std::vector<std::string>{"other", "sheet"}));
@@ -79,7 +79,8 @@ TEST(IoZipSource, ListsFilesAndImpliedFolders) {
 
 TEST(IoZipSource, FindsTheExportInsideOneTopLevelFolder) {
   std::vector<ZipEntry> entries;
-  for (const ZipEntry& e : kSmallExport) entries.push_back({"Manhole/" + e.name, e.data, e.deflate});
+  for (const ZipEntry& e : kSmallExport)
+    entries.push_back({"Manhole/" + e.name, e.data, e.deflate});
   entries.push_back({"__MACOSX/Manhole/._stage.xml", "junk", false});
   auto source = openBytes(buildZip(entries));
   ASSERT_TRUE(source);
@@ -112,8 +113,8 @@ TEST(IoZipSource, RefusesDotDotEntries) {
 }
 
 TEST(IoZipSource, RefusesAbsoluteEntries) {
-  const std::string bytes =
-      replaceAll(buildZip({{"stage.xml", "s"}, {"xetc/passwd", "e"}}), "xetc/passwd", "/etc/passwd");
+  const std::string bytes = replaceAll(buildZip({{"stage.xml", "s"}, {"xetc/passwd", "e"}}),
+                                       "xetc/passwd", "/etc/passwd");
   auto r = openZipMemory(bytes, "abs.tbg", {});
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().where.file, "abs.tbg");
@@ -143,8 +144,8 @@ TEST(IoZipSource, RefusesTooManyEntries) {
 TEST(IoZipSource, RefusesAnEntryDeclaredLargerThanTheCap) {
   LoadLimits limits;
   limits.maxFileBytes = 1000;
-  auto source = openBytes(buildZip({{"stage.xml", "s"}, {"big.xml", std::string(5000, 'b'), true}}),
-                          limits);
+  auto source =
+      openBytes(buildZip({{"stage.xml", "s"}, {"big.xml", std::string(5000, 'b'), true}}), limits);
   ASSERT_TRUE(source);
   auto r = source->read("big.xml");
   ASSERT_FALSE(r);
