@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -57,9 +58,9 @@ struct CatmullPoint {
 
 struct Curve {
   StringRef name;      // timed value name
-  CurveKind kind;
-  uint8_t pad[3] = {};
   Range points;        // into the array of its kind
+  CurveKind kind;
+  uint8_t pad[7] = {};
   double scale[3] = {1, 1, 1};   // catmull scaleX/Y/Z, applied after evaluation
 };
 
@@ -150,6 +151,7 @@ struct Sheet {               // one resolution of a named sprite sheet
   int32_t width = 0, height = 0;
   uint32_t packed = 0;
   Range spriteOfKey;         // into Project::spriteSlots: sprite index (or kNoIndex) per key
+  Range image;               // embedded PNG bytes in Project::imageBytes (count 0: not embedded)
 };
 
 // All resolutions of one sheet name. Sprite names used anywhere with this sheet get a key;
@@ -227,46 +229,84 @@ struct DrawingAnimation {
   Index sheetGroup = kNoIndex;
 };
 
+// A read-only view of `count` elements that live in the Project's storage.
+template <class T>
+class Array {
+ public:
+  Array() = default;
+  Array(const T* data, size_t count) : data_(data), size_(count) {}
+  const T& operator[](size_t i) const { return data_[i]; }
+  const T* data() const { return data_; }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const T* begin() const { return data_; }
+  const T* end() const { return data_ + size_; }
+  std::span<const T> span() const { return {data_, size_}; }
+
+ private:
+  const T* data_ = nullptr;
+  size_t size_ = 0;
+};
+
+// Every array of the model, once: the Project's members, the builder's vectors, the sections of
+// the compiled file and its verifier all come from this list. X(type, name, sectionId).
+#define HRT_PROJECT_ARRAYS(X)                 \
+  X(Clip, clips, 1)                           \
+  X(Play, plays, 2)                           \
+  X(Sound, sounds, 3)                         \
+  X(Anchor, anchors, 4)                       \
+  X(Meta, metas, 5)                           \
+  X(Skin, skins, 6)                           \
+  X(Group, groups, 7)                         \
+  X(Skeleton, skeletons, 8)                   \
+  X(SkeletonNode, nodes, 9)                   \
+  X(Animation, animations, 10)                \
+  X(Curve, curves, 11)                        \
+  X(BezierPoint, bezierPoints, 12)            \
+  X(LinearPoint, linearPoints, 13)            \
+  X(PivotPoint, pivotPoints, 14)              \
+  X(CatmullPoint, catmullPoints, 15)          \
+  X(Binding, bindings, 16)                    \
+  X(ChannelSet, channelSets, 17)              \
+  X(Index, nodeChannelSets, 18)               \
+  X(Range, nodeDrawings, 19)                  \
+  X(Index, nodeGroups, 20)                    \
+  X(Exposure, exposures, 21)                  \
+  X(DrawingAnimation, drawingAnimations, 22)  \
+  X(SheetGroup, sheetGroups, 23)              \
+  X(Sheet, sheets, 24)                        \
+  X(Sprite, sprites, 25)                      \
+  X(Index, spriteSlots, 26)                   \
+  X(uint8_t, imageBytes, 27)
+
+// The compiled project. Its arrays are views into one immutable buffer (`storage`), laid out as
+// the compiled .hrt file is, whether the project was compiled from XML or opened from a file.
+// Copies share the buffer.
 struct Project {
-  std::string strings;       // string table; StringRef points into it
+  std::string_view strings;   // string table; StringRef points into it
+#define HRT_DECLARE_ARRAY(T, name, id) Array<T> name;
+  HRT_PROJECT_ARRAYS(HRT_DECLARE_ARRAY)
+#undef HRT_DECLARE_ARRAY
+  std::string_view textureRoot;   // compiled files: the export's location relative to the file
+  std::shared_ptr<const void> storage;   // owns what the arrays and strings point into
+  std::string origin;   // folder or .tbg the textures are read from; empty when all are embedded
 
-  std::vector<Clip> clips;
-  std::vector<Play> plays;
-  std::vector<Sound> sounds;
-  std::vector<Anchor> anchors;
-  std::vector<Meta> metas;
-  std::vector<Skin> skins;
-  std::vector<Group> groups;
-
-  std::vector<Skeleton> skeletons;
-  std::vector<SkeletonNode> nodes;
-
-  std::vector<Animation> animations;
-  std::vector<Curve> curves;
-  std::vector<BezierPoint> bezierPoints;
-  std::vector<LinearPoint> linearPoints;
-  std::vector<PivotPoint> pivotPoints;
-  std::vector<CatmullPoint> catmullPoints;
-
-  std::vector<Binding> bindings;
-  std::vector<ChannelSet> channelSets;
-  std::vector<Index> nodeChannelSets;   // per binding node: channel set or kNoIndex
-  std::vector<Range> nodeDrawings;      // per binding node: exposures (count 0 = no drawing)
-  std::vector<Index> nodeGroups;        // per binding node: index into groups, kNoIndex = none
-  std::vector<Exposure> exposures;
-
-  std::vector<DrawingAnimation> drawingAnimations;
-  std::vector<SheetGroup> sheetGroups;
-  std::vector<Sheet> sheets;
-  std::vector<Sprite> sprites;
-  std::vector<Index> spriteSlots;
-
-  std::string_view str(StringRef s) const { return std::string_view(strings).substr(s.offset, s.size); }
+  std::string_view str(StringRef s) const { return strings.substr(s.offset, s.size); }
   Index findClip(std::string_view name) const;   // kNoIndex when absent
   // The sheet of `group` with this resolution name, else the first (reference §8).
   Index chooseSheet(Index sheetGroup, std::string_view resolution) const;
 };
 
+// The layouts are part of the compiled file format: any change needs a new major version.
+static_assert(sizeof(StringRef) == 8 && sizeof(Range) == 8 && sizeof(BezierPoint) == 28 &&
+              sizeof(LinearPoint) == 8 && sizeof(PivotPoint) == 16 && sizeof(CatmullPoint) == 88 &&
+              sizeof(Curve) == 48 && sizeof(ChannelSet) == 168 && sizeof(SkeletonNode) == 32 &&
+              sizeof(Skeleton) == 16 && sizeof(Exposure) == 20 && sizeof(Sprite) == 128 &&
+              sizeof(Sheet) == 44 && sizeof(SheetGroup) == 20 && sizeof(Binding) == 24 &&
+              sizeof(Play) == 24 && sizeof(Sound) == 20 && sizeof(Anchor) == 16 && sizeof(Meta) == 32 &&
+              sizeof(Skin) == 12 && sizeof(Group) == 12 && sizeof(Clip) == 84 && sizeof(Animation) == 16 &&
+              sizeof(DrawingAnimation) == 12,
+              "compiled-file layout changed");
 static_assert(std::is_trivially_copyable_v<ChannelSet> && std::is_trivially_copyable_v<Sprite> &&
               std::is_trivially_copyable_v<SkeletonNode> && std::is_trivially_copyable_v<Curve>);
 

@@ -59,7 +59,7 @@ struct PendingLink {
 }  // namespace
 
 void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index curveBase,
-                  const Skeleton& skeleton, Index firstSlot, Project& project,
+                  const Skeleton& skeleton, Index firstSlot, ProjectData& project,
                   Diagnostics& diagnostics) {
   const uint32_t n = skeleton.nodes.count;
   std::unordered_map<std::string_view, Index> firstByName;

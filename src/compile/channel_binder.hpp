@@ -3,6 +3,7 @@
 
 #include "hrt/error.hpp"
 #include "hrt/project.hpp"
+#include "model/project_data.hpp"
 #include "xml/documents.hpp"
 
 namespace hrt::compile {
@@ -14,7 +15,7 @@ bool channelFromAttribute(std::string_view attr, Channel& channel);
 // project.nodeChannelSets[firstSlot + i] for each node i of the skeleton. `curveBase` is the index
 // of the animation's first curve (its timed values, in file order, were compiled before).
 void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index curveBase,
-                  const Skeleton& skeleton, Index firstSlot, Project& project,
+                  const Skeleton& skeleton, Index firstSlot, ProjectData& project,
                   Diagnostics& diagnostics);
 
 }  // namespace hrt::compile

@@ -52,7 +52,7 @@ void computeCatmullTangents(std::vector<CatmullPoint>& p, const std::vector<xml:
 
 }  // namespace
 
-Index compileCurve(const xml::TimedValueDoc& doc, StringTable& strings, Project& project) {
+Index compileCurve(const xml::TimedValueDoc& doc, StringTable& strings, ProjectData& project) {
   Curve curve;
   curve.name = strings.add(doc.name);
   const auto count = static_cast<uint32_t>(doc.points.size());

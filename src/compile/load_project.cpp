@@ -1,6 +1,8 @@
 // loadProject / validateExport: io → xml → compile.
 #include <memory>
 
+#include "binary/project_file.hpp"
+#include "binary/project_image.hpp"
 #include "compile/loose_sprites.hpp"
 #include "compile/project_compiler.hpp"
 #include "hrt/load.hpp"
@@ -105,20 +107,32 @@ struct Pipeline {
 }  // namespace
 
 Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
+  if (binary::isProjectFile(path)) {
+    Result<Project> compiled = binary::readProjectFile(path, options.limits);
+    if (!compiled) return compiled.error();
+    return LoadedProject{std::make_shared<const Project>(std::move(compiled.value())), {}};
+  }
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) return source.error();
   LoadedProject loaded;
   Pipeline pipeline{**source, options.limits, loaded.diagnostics, false, std::nullopt};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
   if (!docs) return *pipeline.firstError;
-  Result<Project> project = compile::compileProject(*docs, options.limits, loaded.diagnostics);
-  if (!project) return project.error();
-  loaded.project = std::make_shared<const Project>(std::move(project.value()));
+  Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
+  if (!data) return data.error();
+  Project project = binary::packProject(data.value());
+  project.origin = path;
+  loaded.project = std::make_shared<const Project>(std::move(project));
   return loaded;
 }
 
 Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
   Diagnostics diagnostics;
+  if (binary::isProjectFile(path)) {
+    Result<Project> compiled = binary::readProjectFile(path, options.limits);
+    if (!compiled) diagnostics.push_back({Severity::Error, compiled.error().where, compiled.error().message});
+    return diagnostics;
+  }
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) {
     diagnostics.push_back({Severity::Error, source.error().where, source.error().message});
@@ -127,7 +141,7 @@ Diagnostics validateExport(const std::string& path, const LoadOptions& options) 
   Pipeline pipeline{**source, options.limits, diagnostics, true, std::nullopt};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
   if (!docs) return diagnostics;
-  Result<Project> project = compile::compileProject(*docs, options.limits, diagnostics);
+  Result<ProjectData> project = compile::compileProject(*docs, options.limits, diagnostics);
   if (project) {
     for (const Sound& s : project->sounds) {
       if (!(*source)->exists(std::string(project->str(s.path)))) {

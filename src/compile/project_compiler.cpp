@@ -28,7 +28,7 @@ class Compiler {
   Compiler(const ExportDocuments& docs, const LoadLimits& limits, Diagnostics& diagnostics)
       : docs_(docs), limits_(limits), diagnostics_(diagnostics), strings_(project_.strings) {}
 
-  Result<Project> run() {
+  Result<ProjectData> run() {
     compileSkeletons();
     compileAnimations();
     compileSheets();
@@ -413,7 +413,7 @@ class Compiler {
   const ExportDocuments& docs_;
   const LoadLimits& limits_;
   Diagnostics& diagnostics_;
-  Project project_;
+  ProjectData project_;
   StringTable strings_;
   std::optional<Error> firstError_;
   std::unordered_map<std::string, Index> skeletonByName_, animationByName_, drawingAnimationByName_,
@@ -427,7 +427,7 @@ class Compiler {
 
 }  // namespace
 
-Result<Project> compileProject(const ExportDocuments& docs, const LoadLimits& limits,
+Result<ProjectData> compileProject(const ExportDocuments& docs, const LoadLimits& limits,
                                Diagnostics& diagnostics) {
   return Compiler(docs, limits, diagnostics).run();
 }

@@ -3,7 +3,7 @@
 
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
-#include "hrt/project.hpp"
+#include "model/project_data.hpp"
 #include "xml/documents.hpp"
 
 namespace hrt::compile {
@@ -19,7 +19,7 @@ struct ExportDocuments {
 // Resolves every name once. Problems that make a clip impossible to build (a play naming a
 // skeleton that does not exist, cyclic links) are Severity::Error diagnostics; the first one is
 // also returned as the error. Everything else is a warning and the load goes on.
-Result<Project> compileProject(const ExportDocuments& docs, const LoadLimits& limits,
+Result<ProjectData> compileProject(const ExportDocuments& docs, const LoadLimits& limits,
                                Diagnostics& diagnostics);
 
 }  // namespace hrt::compile

@@ -41,7 +41,7 @@ bool isMatte(NodeKind k) { return k == NodeKind::Matte || k == NodeKind::DeformR
 class Builder {
  public:
   Builder(const xml::SkeletonDoc& doc, const std::string& file, const LoadLimits& limits,
-          StringTable& strings, Project& project, Diagnostics& diagnostics)
+          StringTable& strings, ProjectData& project, Diagnostics& diagnostics)
       : doc_(doc), file_(file), limits_(limits), strings_(strings), project_(project),
         diagnostics_(diagnostics) {}
 
@@ -182,7 +182,7 @@ class Builder {
   const std::string& file_;
   const LoadLimits& limits_;
   StringTable& strings_;
-  Project& project_;
+  ProjectData& project_;
   Diagnostics& diagnostics_;
   std::vector<TempNode> temp_;
   std::unordered_map<std::string, int> byIdentity_;
@@ -191,7 +191,7 @@ class Builder {
 }  // namespace
 
 Status buildSkeleton(const xml::SkeletonDoc& doc, const std::string& file, const LoadLimits& limits,
-                     StringTable& strings, Project& project, Diagnostics& diagnostics) {
+                     StringTable& strings, ProjectData& project, Diagnostics& diagnostics) {
   return Builder(doc, file, limits, strings, project, diagnostics).run();
 }
 

@@ -5,6 +5,7 @@
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
 #include "hrt/project.hpp"
+#include "model/project_data.hpp"
 #include "xml/documents.hpp"
 
 namespace hrt::compile {
@@ -13,6 +14,6 @@ namespace hrt::compile {
 // project.skeletons. Cyclic links and trees deeper than the limit are errors; duplicate ids,
 // unknown tags and misplaced mattes are warnings.
 Status buildSkeleton(const xml::SkeletonDoc& doc, const std::string& file, const LoadLimits& limits,
-                     StringTable& strings, Project& project, Diagnostics& diagnostics);
+                     StringTable& strings, ProjectData& project, Diagnostics& diagnostics);
 
 }  // namespace hrt::compile

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "hrt/project.hpp"
+#include "model/project_data.hpp"
 
 namespace hrt::compile {
 

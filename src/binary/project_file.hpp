@@ -1,0 +1,27 @@
+// Compiled .hrt files on disk: writing (atomically) and opening (mapped, verified, used in place).
+#pragma once
+
+#include <string>
+
+#include "hrt/error.hpp"
+#include "hrt/limits.hpp"
+#include "hrt/project.hpp"
+#include "model/project_data.hpp"
+
+namespace hrt::binary {
+
+// True when the file starts with the compiled-project magic.
+bool isProjectFile(const std::string& path);
+
+// Writes the project's image to `path` through a temporary file renamed into place: a failure
+// leaves no partial file and keeps any previous one.
+Status writeProjectFile(const Project& project, const std::string& path);
+
+// Maps (or reads) the file, verifies it and returns the Project viewing it. Project::origin is
+// the file's folder joined with the texture root recorded at conversion.
+Result<Project> readProjectFile(const std::string& path, const LoadLimits& limits);
+
+// The builder's arrays copied back out of a Project (to change it and pack it again).
+ProjectData unpackProject(const Project& project);
+
+}  // namespace hrt::binary
