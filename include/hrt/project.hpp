@@ -60,8 +60,8 @@ struct Curve {
   StringRef name;      // timed value name
   Range points;        // into the array of its kind
   CurveKind kind;
-  uint8_t pad[7] = {};
-  double scale[3] = {1, 1, 1};   // catmull scaleX/Y/Z, applied after evaluation
+  uint8_t pad[3] = {};
+  float scale[3] = {1, 1, 1};   // catmull scaleX/Y/Z, applied after evaluation
 };
 
 // ---- channels (attrlinks) -------------------------------------------------------------------
@@ -81,15 +81,22 @@ struct ChannelRef {
   float constant = 0;
 };
 
-// The channels of one node, in one animation. Present channels have their bit set in `present`.
+// The channels of one node, in one animation: bit c of `present` says channel c exists, and the
+// present channels' refs are stored in channel order from `firstRef` in Project::channelRefs.
 struct ChannelSet {
-  ChannelRef channels[kChannelCount];
+  Index firstRef = 0;
   uint32_t present = 0;
   uint8_t hasTransform = 0;   // any channel X … Pivot (the animated part applies)
   uint8_t hasDeform = 0;      // any rest/deform channel (the bone part applies)
   uint8_t pad[2] = {};
 
   bool has(Channel c) const { return (present >> static_cast<int>(c)) & 1u; }
+  uint32_t count() const { return static_cast<uint32_t>(__builtin_popcount(present)); }
+  // Index in Project::channelRefs of a present channel.
+  Index ref(Channel c) const {
+    const uint32_t below = present & ((1u << static_cast<int>(c)) - 1u);
+    return firstRef + static_cast<Index>(__builtin_popcount(below));
+  }
 };
 
 // ---- skeletons (skeleton.xml) ---------------------------------------------------------------
@@ -268,6 +275,7 @@ class Array {
   X(CatmullPoint, catmullPoints, 15)          \
   X(Binding, bindings, 16)                    \
   X(ChannelSet, channelSets, 17)              \
+  X(ChannelRef, channelRefs, 28)              \
   X(Index, nodeChannelSets, 18)               \
   X(Range, nodeDrawings, 19)                  \
   X(Index, nodeGroups, 20)                    \
@@ -298,9 +306,9 @@ struct Project {
 };
 
 // The layouts are part of the compiled file format: any change needs a new major version.
-static_assert(sizeof(StringRef) == 8 && sizeof(Range) == 8 && sizeof(BezierPoint) == 28 &&
+static_assert(sizeof(StringRef) == 8 && sizeof(ChannelRef) == 8 && sizeof(Range) == 8 && sizeof(BezierPoint) == 28 &&
               sizeof(LinearPoint) == 8 && sizeof(PivotPoint) == 16 && sizeof(CatmullPoint) == 88 &&
-              sizeof(Curve) == 48 && sizeof(ChannelSet) == 168 && sizeof(SkeletonNode) == 32 &&
+              sizeof(Curve) == 32 && sizeof(ChannelSet) == 12 && sizeof(SkeletonNode) == 32 &&
               sizeof(Skeleton) == 16 && sizeof(Exposure) == 20 && sizeof(Sprite) == 128 &&
               sizeof(Sheet) == 44 && sizeof(SheetGroup) == 20 && sizeof(Binding) == 24 &&
               sizeof(Play) == 24 && sizeof(Sound) == 20 && sizeof(Anchor) == 16 && sizeof(Meta) == 32 &&

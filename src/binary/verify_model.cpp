@@ -143,11 +143,15 @@ class Verifier {
   void checkBindings() {
     for (size_t i = 0; i < p_.channelSets.size() && !error_; ++i) {
       const ChannelSet& cs = p_.channelSets[i];
-      for (int c = 0; c < kChannelCount; ++c) {
-        if (cs.has(static_cast<Channel>(c)) && !index(cs.channels[c].curve, p_.curves.size(), true)) {
-          fail<ChannelSet>(Section::channelSets, i, "channel names a curve that does not exist");
-          return;
-        }
+      if (!range({cs.firstRef, cs.count()}, p_.channelRefs.size())) {
+        fail<ChannelSet>(Section::channelSets, i, "channel set's channels lie outside the channel table");
+        return;
+      }
+    }
+    for (size_t i = 0; i < p_.channelRefs.size(); ++i) {
+      if (!index(p_.channelRefs[i].curve, p_.curves.size(), true)) {
+        fail<ChannelRef>(Section::channelRefs, i, "channel names a curve that does not exist");
+        return;
       }
     }
     for (size_t i = 0; i < p_.drawingAnimations.size(); ++i) {

@@ -66,15 +66,19 @@ void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index c
   for (uint32_t i = 0; i < n; ++i) {
     firstByName.emplace(project.str(project.nodes[skeleton.nodes.first + i].name), i);
   }
-  // Channel sets under construction, for the first node of each animated name.
-  std::vector<ChannelSet> sets(n);
+  // Channel sets under construction (dense), for the first node of each animated name.
+  struct DenseSet {
+    ChannelSet set;
+    ChannelRef channels[kChannelCount];
+  };
+  std::vector<DenseSet> sets(n);
   std::vector<uint8_t> used(n, 0);
 
   auto create = [&](Index node, Channel c, ChannelRef ref) {
-    ChannelSet& s = sets[node];
+    ChannelSet& s = sets[node].set;
     used[node] = 1;
     if (s.has(c)) return;   // the first channel of a type wins (reference §2)
-    s.channels[static_cast<int>(c)] = ref;
+    sets[node].channels[static_cast<int>(c)] = ref;
     s.present |= 1u << static_cast<int>(c);
     if (isTransformChannel(c)) s.hasTransform = 1;
     if (isDeformChannel(c)) s.hasDeform = 1;
@@ -123,7 +127,12 @@ void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index c
   for (uint32_t i = 0; i < n; ++i) {
     if (!used[i]) continue;
     setOfFirst[i] = static_cast<Index>(project.channelSets.size());
-    project.channelSets.push_back(sets[i]);
+    ChannelSet set = sets[i].set;
+    set.firstRef = static_cast<Index>(project.channelRefs.size());
+    for (int c = 0; c < kChannelCount; ++c) {
+      if (set.has(static_cast<Channel>(c))) project.channelRefs.push_back(sets[i].channels[c]);
+    }
+    project.channelSets.push_back(set);
   }
   // Same-named nodes share the first node's channels (reference §2).
   for (uint32_t i = 0; i < n; ++i) {

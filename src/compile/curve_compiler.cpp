@@ -50,37 +50,82 @@ void computeCatmullTangents(std::vector<CatmullPoint>& p, const std::vector<xml:
   }
 }
 
+bool constantValue(const std::vector<BezierPoint>& pts) {
+  for (const BezierPoint& p : pts) {
+    if (p.y != pts[0].y || p.ly != pts[0].y || p.ry != pts[0].y) return false;
+  }
+  return true;
+}
+bool constantValue(const std::vector<LinearPoint>& pts) {
+  for (const LinearPoint& p : pts) {
+    if (p.y != pts[0].y) return false;
+  }
+  return true;
+}
+bool constantValue(const std::vector<PivotPoint>& pts) {
+  for (const PivotPoint& p : pts) {
+    if (p.x != pts[0].x || p.y != pts[0].y || p.z != pts[0].z) return false;
+  }
+  return true;
+}
+bool constantValue(const std::vector<CatmullPoint>&) { return false; }
+
 }  // namespace
 
-Index compileCurve(const xml::TimedValueDoc& doc, StringTable& strings, ProjectData& project) {
+template <class P>
+Range PointPool::add(CurveKind kind, const std::vector<P>& points, std::vector<P>& array) {
+  // Every float and the zero padding take part, so equal keys mean equal values.
+  const size_t count = !points.empty() && constantValue(points) ? 1 : points.size();
+  std::string key(1, static_cast<char>(kind));
+  key.append(reinterpret_cast<const char*>(points.data()), count * sizeof(P));
+  auto it = ranges_.find(key);
+  if (it != ranges_.end()) return it->second;
+  Range r{static_cast<Index>(array.size()), static_cast<uint32_t>(count)};
+  array.insert(array.end(), points.begin(), points.begin() + static_cast<std::ptrdiff_t>(count));
+  ranges_.emplace(std::move(key), r);
+  return r;
+}
+
+Index compileCurve(const xml::TimedValueDoc& doc, StringTable& strings, PointPool& pool, ProjectData& project) {
   Curve curve;
   curve.name = strings.add(doc.name);
   const auto count = static_cast<uint32_t>(doc.points.size());
   auto f = [](double v) { return static_cast<float>(v); };
   switch (doc.kind) {
     case xml::CurveKind::Bezier:
+    {
       curve.kind = CurveKind::Bezier;
-      curve.points = {static_cast<Index>(project.bezierPoints.size()), count};
+      std::vector<BezierPoint> pts;
+      pts.reserve(count);
       for (const auto& p : doc.points) {
-        project.bezierPoints.push_back(
-            {f(p.x), f(p.y), f(p.lx), f(p.ly), f(p.rx), f(p.ry), p.constSeg ? 1u : 0u});
+        pts.push_back({f(p.x), f(p.y), f(p.lx), f(p.ly), f(p.rx), f(p.ry), p.constSeg ? 1u : 0u});
       }
+      curve.points = pool.add(curve.kind, pts, project.bezierPoints);
       break;
+    }
     case xml::CurveKind::Linear:
+    {
       curve.kind = CurveKind::Linear;
-      curve.points = {static_cast<Index>(project.linearPoints.size()), count};
-      for (const auto& p : doc.points) project.linearPoints.push_back({f(p.x), f(p.y)});
+      std::vector<LinearPoint> pts;
+      pts.reserve(count);
+      for (const auto& p : doc.points) pts.push_back({f(p.x), f(p.y)});
+      curve.points = pool.add(curve.kind, pts, project.linearPoints);
       break;
+    }
     case xml::CurveKind::Pivot:
+    {
       curve.kind = CurveKind::Pivot;
-      curve.points = {static_cast<Index>(project.pivotPoints.size()), count};
-      for (const auto& p : doc.points) project.pivotPoints.push_back({f(p.x), f(p.y), f(p.z), f(p.start)});
+      std::vector<PivotPoint> pts;
+      pts.reserve(count);
+      for (const auto& p : doc.points) pts.push_back({f(p.x), f(p.y), f(p.z), f(p.start)});
+      curve.points = pool.add(curve.kind, pts, project.pivotPoints);
       break;
+    }
     case xml::CurveKind::Catmull: {
       curve.kind = CurveKind::Catmull;
-      curve.scale[0] = doc.scaleX;
-      curve.scale[1] = doc.scaleY;
-      curve.scale[2] = doc.scaleZ;
+      curve.scale[0] = f(doc.scaleX);
+      curve.scale[1] = f(doc.scaleY);
+      curve.scale[2] = f(doc.scaleZ);
       std::vector<CatmullPoint> pts;
       pts.reserve(count);
       for (const auto& p : doc.points) {
@@ -92,8 +137,7 @@ Index compileCurve(const xml::TimedValueDoc& doc, StringTable& strings, ProjectD
         pts.push_back(c);
       }
       if (!pts.empty()) computeCatmullTangents(pts, doc.points);
-      curve.points = {static_cast<Index>(project.catmullPoints.size()), count};
-      project.catmullPoints.insert(project.catmullPoints.end(), pts.begin(), pts.end());
+      curve.points = pool.add(curve.kind, pts, project.catmullPoints);
       break;
     }
   }

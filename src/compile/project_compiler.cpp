@@ -74,7 +74,7 @@ class Compiler {
       anim.name = strings_.add(doc.name);
       anim.curves.first = static_cast<Index>(project_.curves.size());
       for (const auto& section : doc.sections) {
-        for (const auto& tv : section.timedValues) compileCurve(tv, strings_, project_);
+        for (const auto& tv : section.timedValues) compileCurve(tv, strings_, points_, project_);
       }
       anim.curves.count = static_cast<uint32_t>(project_.curves.size() - anim.curves.first);
       animationByName_.emplace(doc.name, static_cast<Index>(project_.animations.size()));
@@ -415,6 +415,7 @@ class Compiler {
   Diagnostics& diagnostics_;
   ProjectData project_;
   StringTable strings_;
+  PointPool points_;
   std::optional<Error> firstError_;
   std::unordered_map<std::string, Index> skeletonByName_, animationByName_, drawingAnimationByName_,
       sheetGroupByName_;

@@ -18,7 +18,7 @@ bool isCurve3(const Project& project, const ChannelRef& ref) {
 double channelValue(const Project& project, const ChannelSet& set, Channel channel, double frame,
                     double fallback) {
   if (!set.has(channel)) return fallback;
-  const ChannelRef& ref = set.channels[static_cast<int>(channel)];
+  const ChannelRef& ref = project.channelRefs[set.ref(channel)];
   if (ref.curve == kNoIndex) return ref.constant;
   if (isCurve3(project, ref)) return fallback;   // a 3D curve on a float channel is never read
   return evaluateCurve(project, ref.curve, frame);
@@ -30,8 +30,8 @@ NodeValues evaluateNodeValues(const Project& project, const ChannelSet* set, dou
   const ChannelSet& s = *set;
   auto value = [&](Channel c, double fallback) { return channelValue(project, s, c, frame, fallback); };
 
-  const ChannelRef& path = s.channels[static_cast<int>(Channel::XYZ)];
-  if (s.has(Channel::XYZ) && isCurve3(project, path)) {
+  if (s.has(Channel::XYZ) && isCurve3(project, project.channelRefs[s.ref(Channel::XYZ)])) {
+    const ChannelRef& path = project.channelRefs[s.ref(Channel::XYZ)];
     // A 3D path replaces the separate position channels; its velocity gives the arc fraction.
     Vec3 p;
     if (project.curves[path.curve].kind == CurveKind::Catmull && s.has(Channel::Velocity)) {
@@ -56,8 +56,8 @@ NodeValues evaluateNodeValues(const Project& project, const ChannelSet* set, dou
   }
   v.rotation = value(Channel::RotationZ, 0);
   v.skew = value(Channel::Skew, 0);
-  const ChannelRef& pivot = s.channels[static_cast<int>(Channel::Pivot)];
-  if (s.has(Channel::Pivot) && isCurve3(project, pivot)) {
+  if (s.has(Channel::Pivot) && isCurve3(project, project.channelRefs[s.ref(Channel::Pivot)])) {
+    const ChannelRef& pivot = project.channelRefs[s.ref(Channel::Pivot)];
     // Only a 3D timed value is a pivot; a constant pivot reads as 0 (reference §2).
     const Vec3 p = evaluateCurve3(project, pivot.curve, frame);
     v.pivotX = p.x;

@@ -29,4 +29,10 @@ struct PoseArgs {
 };
 int runPose(const PoseArgs& args);
 
+struct ConvertArgs {
+  std::string input, output;
+  bool embedTextures = false;
+};
+int runConvert(const ConvertArgs& args);
+
 }  // namespace hrt::cli

@@ -1,4 +1,4 @@
-// hrt: command-line tools over the library (info, validate, pose).
+// hrt: command-line tools over the library (info, validate, pose, convert).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -10,22 +10,28 @@ int main(int argc, char** argv) {
 
   InfoArgs info;
   auto* infoCmd = app.add_subcommand("info", "Summarise an export: clips, skeletons, curves, sheets");
-  infoCmd->add_option("EXPORT", info.input, "export folder or .tbg")->required();
+  infoCmd->add_option("EXPORT", info.input, "export folder, .tbg or .hrt")->required();
   infoCmd->add_flag("--clips", info.clipsOnly, "print only the clip names, one per line");
 
   ValidateArgs validate;
   auto* validateCmd = app.add_subcommand("validate", "Report every problem of an export with file:line");
-  validateCmd->add_option("EXPORT", validate.input, "export folder or .tbg")->required();
+  validateCmd->add_option("EXPORT", validate.input, "export folder, .tbg or .hrt")->required();
 
   PoseArgs pose;
   auto* poseCmd = app.add_subcommand("pose", "Evaluate a clip and print the pose as JSON");
-  poseCmd->add_option("EXPORT", pose.input, "export folder or .tbg")->required();
+  poseCmd->add_option("EXPORT", pose.input, "export folder, .tbg or .hrt")->required();
   poseCmd->add_option("--clip", pose.clip, "stage or props clip name")->required();
   poseCmd->add_option("--resolution", pose.resolution, "sheet resolution (default: the first listed)");
   poseCmd->add_option("--frames", pose.frames, "comma-separated frames and ranges a..b");
   poseCmd->add_option("--mesh-step", pose.meshStep, "discretization step of deformed drawings")
       ->check(CLI::Range(1, 200));
   poseCmd->add_option("--skin", pose.skins, "GROUP=SKIN (repeatable)");
+
+  ConvertArgs convert;
+  auto* convertCmd = app.add_subcommand("convert", "Compile an export into one verified binary .hrt file");
+  convertCmd->add_option("EXPORT", convert.input, "export folder, .tbg or .hrt")->required();
+  convertCmd->add_option("-o,--output", convert.output, "output .hrt file")->required();
+  convertCmd->add_flag("--embed-textures", convert.embedTextures, "store the sheet PNGs in the file");
 
   try {
     app.parse(argc, argv);
@@ -36,5 +42,6 @@ int main(int argc, char** argv) {
   if (*infoCmd) return runInfo(info);
   if (*validateCmd) return runValidate(validate);
   if (*poseCmd) return runPose(pose);
+  if (*convertCmd) return runConvert(convert);
   return kExitFailure;
 }

@@ -1,0 +1,101 @@
+// hrt convert: the compiled model written as one file, textures referenced or embedded.
+#include <filesystem>
+
+#include "binary/project_file.hpp"
+#include "binary/project_image.hpp"
+#include "compile/loose_sprites.hpp"
+#include "hrt/convert.hpp"
+#include "io/png.hpp"
+
+namespace hrt {
+
+namespace {
+
+// The packed sheet's description, rebuilt from the model, for the assembler.
+xml::SpriteSheetDoc packedSheetDoc(const Project& p, const Sheet& sheet) {
+  xml::SpriteSheetDoc doc;
+  doc.name = "sheet";
+  doc.resolution = std::string(p.str(sheet.resolution));
+  doc.width = sheet.width;
+  doc.height = sheet.height;
+  doc.packed = true;
+  for (Index k = 0; k < sheet.spriteOfKey.count; ++k) {
+    const Index s = p.spriteSlots[sheet.spriteOfKey.first + k];
+    if (s == kNoIndex) continue;
+    const Sprite& sp = p.sprites[s];
+    xml::SpriteDoc d;
+    d.name = std::string(p.str(sp.name));
+    d.x = sp.x;
+    d.y = sp.y;
+    d.w = sp.w;
+    d.h = sp.h;
+    d.rectValid = true;
+    d.sourceImage = std::string(p.str(sp.sourceImage));
+    d.sourceX = sp.sourceX;
+    d.sourceY = sp.sourceY;
+    doc.sprites.push_back(std::move(d));
+  }
+  return doc;
+}
+
+// The sheet's PNG file bytes: embedded, read from the export, or assembled and encoded.
+Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSource* source, const LoadLimits& limits) {
+  const Sheet& sheet = p.sheets[sheetIndex];
+  if (sheet.image.count) {
+    return std::string(reinterpret_cast<const char*>(p.imageBytes.data() + sheet.image.first), sheet.image.count);
+  }
+  if (!source) {
+    return makeError(std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
+  }
+  if (!sheet.packed) return source->read(std::string(p.str(sheet.filename)));
+  Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(p, sheet), limits);
+  if (!image) return image.error();
+  return io::encodePng(*image);
+}
+
+Result<std::unique_ptr<io::ExportSource>> openOrigin(const Project& p, const LoadLimits& limits) {
+  if (p.origin.empty()) return std::unique_ptr<io::ExportSource>();
+  return io::openExport(p.origin, limits);
+}
+
+}  // namespace
+
+Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options) {
+  ProjectData data = binary::unpackProject(project);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path outDir = fs::absolute(fs::path(outPath), ec).parent_path();
+  if (!project.origin.empty()) {
+    const fs::path origin = fs::absolute(project.origin, ec);
+    data.textureRoot = fs::relative(origin, outDir, ec).generic_string();
+    if (ec || data.textureRoot.empty()) data.textureRoot = origin.generic_string();
+  }
+  if (options.embedTextures) {
+    Result<std::unique_ptr<io::ExportSource>> source = openOrigin(project, options.limits);
+    if (!source) return source.error();
+    data.imageBytes.clear();
+    for (Index s = 0; s < data.sheets.size(); ++s) {
+      Result<std::string> png = sheetPng(project, s, source->get(), options.limits);
+      if (!png) return png.error();
+      data.sheets[s].image = {static_cast<Index>(data.imageBytes.size()), static_cast<uint32_t>(png->size())};
+      data.imageBytes.insert(data.imageBytes.end(), png->begin(), png->end());
+    }
+  }
+  return binary::writeProjectFile(binary::packProject(data), outPath);
+}
+
+Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
+  std::unique_ptr<io::ExportSource> source;
+  if (project.sheets[sheet].image.count == 0) {
+    Result<std::unique_ptr<io::ExportSource>> opened = openOrigin(project, limits);
+    if (!opened) return opened.error();
+    source = std::move(opened.value());
+  }
+  Result<std::string> png = sheetPng(project, sheet, source.get(), limits);
+  if (!png) return png.error();
+  Result<io::Image> image = io::decodePng(*png, std::string(project.str(project.sheets[sheet].filename)), limits);
+  if (!image) return image.error();
+  return SheetPixels{image->width, image->height, std::move(image->rgba)};
+}
+
+}  // namespace hrt
