@@ -154,7 +154,7 @@ Result<Project> openImage(Image image, const std::string& file, const LoadLimits
       return at(file, entryOffset, "section " + std::to_string(e.id) + " has " + std::to_string(e.elementSize) +
                                        "-byte elements, expected " + std::to_string(expectedSize));
     }
-    if (e.count > limits.maxFileBytes || e.offset % kSectionAlignment != 0 || e.offset < tableEnd ||
+    if (e.count > limits.maxFileBytes || e.offset % kSectionAlignment != 0 || e.offset < sizeof(FileHeader) ||
         e.offset > image.size || e.count * e.elementSize > image.size - e.offset) {
       return at(file, entryOffset, "section " + std::to_string(e.id) + " (offset " + std::to_string(e.offset) +
                                        ", " + std::to_string(e.count) + " elements) lies outside the file");

@@ -100,6 +100,27 @@ TEST(Cli, TbgArchiveGivesTheSamePoseAsItsFolder) {
   }
 }
 
+TEST(Cli, ConvertedFileGivesByteIdenticalPoses) {
+  testing::TempDir dir;
+  const std::string hrtFile = dir / "demo.hrt";   // same stem as the folder: same "export" field
+  CliRun convert = hrt("convert " + quoted(kDemo) + " -o " + quoted(hrtFile));
+  ASSERT_EQ(convert.status, 0) << convert.out;
+  CliRun info = hrt("info " + quoted(hrtFile));
+  EXPECT_NE(info.out.find("compiled hrt file"), std::string::npos) << info.out;
+  for (const char* clip : {"Hop_Idle", "Hop_Walk", "Hop_Wave", "Hop_Props"}) {
+    CliRun folder = hrt("pose " + quoted(kDemo) + " --clip " + clip);
+    CliRun compiled = hrt("pose " + quoted(hrtFile) + " --clip " + clip);
+    ASSERT_EQ(compiled.status, 0);
+    EXPECT_EQ(folder.out, compiled.out) << clip;
+  }
+  CliRun validate = hrt("validate " + quoted(hrtFile));
+  EXPECT_EQ(validate.status, 0) << validate.out;
+  testing::writeFile(hrtFile, testing::readFile(hrtFile).substr(0, 100));
+  CliRun truncated = hrt("info " + quoted(hrtFile), true);
+  EXPECT_EQ(truncated.status, 2);
+  EXPECT_NE(truncated.out.find("at byte"), std::string::npos) << truncated.out;
+}
+
 TEST(Cli, TbgSamplesLoadFromTheirArchives) {
   const fs::path samples = testing::samplesDir();
   if (!fs::exists(samples)) GTEST_SKIP() << samples << " not found: sample tests skipped";

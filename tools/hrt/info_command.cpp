@@ -2,6 +2,10 @@
 #include <map>
 #include <string>
 
+#include <filesystem>
+
+#include "binary/format.hpp"
+#include "binary/project_file.hpp"
 #include "commands.hpp"
 #include "load_or_report.hpp"
 
@@ -36,6 +40,14 @@ int runInfo(const InfoArgs& args) {
     return kExitOk;
   }
   std::printf("export: %s\n", args.input.c_str());
+  if (binary::isProjectFile(args.input)) {
+    std::error_code ec;
+    bool embedded = !p.sheets.empty();
+    for (const Sheet& sh : p.sheets) embedded = embedded && sh.image.count > 0;
+    std::printf("compiled hrt file, format %u.%u, %ju bytes; textures %s\n", binary::kMajorVersion,
+                binary::kMinorVersion, static_cast<uintmax_t>(std::filesystem::file_size(args.input, ec)),
+                embedded ? "embedded" : ("read from " + p.origin).c_str());
+  }
   std::printf("clips: %zu\n", p.clips.size());
   for (const Clip& c : p.clips) {
     std::printf("  %-6s %-32s length %g", c.kind == ClipKind::Props ? "props" : "stage",
