@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "hrt/convert.hpp"
 #include "hrt/load.hpp"
 
 namespace hrt::bench {
@@ -37,10 +38,28 @@ bool isExport(const std::filesystem::path& dir) {
   return std::filesystem::is_regular_file(dir / "stage.xml", ec);
 }
 
+// Converts the export once to a compiled file in the temp folder; empty on failure.
+std::string compiledCopy(const std::string& name, const std::string& path) {
+  Result<LoadedProject> loaded = loadProject(path);
+  if (!loaded) return {};
+  const std::string out = (std::filesystem::temp_directory_path() / ("hrt-bench-" + name + ".hrt")).string();
+  if (!writeCompiledProject(*loaded->project, out, {})) return {};
+  std::error_code ec;
+  std::printf("hrt_bench: %s: %ju bytes compiled\n", name.c_str(),
+              static_cast<uintmax_t>(std::filesystem::file_size(out, ec)));
+  return out;
+}
+
 void registerLoad(const std::string& name, const std::string& path) {
   benchmark::RegisterBenchmark(("load/" + name).c_str(),
                                [path](benchmark::State& state) { loadBenchmark(state, path); })
       ->Unit(benchmark::kMillisecond);
+  const std::string compiled = compiledCopy(name, path);
+  if (compiled.empty()) return;
+  // Opening and verifying the compiled file (hrt convert's output) of the same export.
+  benchmark::RegisterBenchmark(("open_hrt/" + name).c_str(),
+                               [compiled](benchmark::State& state) { loadBenchmark(state, compiled); })
+      ->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace

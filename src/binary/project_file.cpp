@@ -1,7 +1,6 @@
 #include "binary/project_file.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -51,26 +50,22 @@ Result<Project> readProjectFile(const std::string& path, const LoadLimits& limit
     return Error{Location{path, 0, -1}, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
                                             std::to_string(limits.maxTotalBytes)};
   }
+  // One read into an aligned buffer: on the virtual machines games are built and tested on, the
+  // page faults of a mapping cost more than copying a file of this size (docs/performance.md).
   Image image;
   image.size = size;
-  void* mapped = size ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0) : MAP_FAILED;
-  if (mapped != MAP_FAILED) {
-    // Page-aligned and used in place; unmapped when the last Project copy goes.
-    image.bytes = std::shared_ptr<const std::byte>(static_cast<const std::byte*>(mapped),
-                                                   [size](const std::byte* p) { ::munmap(const_cast<std::byte*>(p), size); });
-  } else {
-    std::shared_ptr<std::byte> buffer = allocateImage(size);
-    size_t done = 0;
-    while (done < size) {
-      const ssize_t n = ::read(fd, buffer.get() + done, size - done);
-      if (n <= 0) {
-        ::close(fd);
-        return fileError(path, "cannot read");
-      }
-      done += static_cast<size_t>(n);
+  std::shared_ptr<std::byte> buffer = allocateImage(size);
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::read(fd, buffer.get() + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      return fileError(path, "cannot read");
     }
-    image.bytes = buffer;
+    done += static_cast<size_t>(n);
   }
+  image.bytes = buffer;
   ::close(fd);
   Result<Project> project = openImage(image, path, limits);
   if (!project) return project;

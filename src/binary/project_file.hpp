@@ -1,4 +1,4 @@
-// Compiled .hrt files on disk: writing (atomically) and opening (mapped, verified, used in place).
+// Compiled .hrt files on disk: writing (atomically) and opening (read, verified, used in place).
 #pragma once
 
 #include <string>
@@ -17,7 +17,7 @@ bool isProjectFile(const std::string& path);
 // leaves no partial file and keeps any previous one.
 Status writeProjectFile(const Project& project, const std::string& path);
 
-// Maps (or reads) the file, verifies it and returns the Project viewing it. Project::origin is
+// Reads the file into one aligned buffer, verifies it and returns the Project viewing it. Project::origin is
 // the file's folder joined with the texture root recorded at conversion.
 Result<Project> readProjectFile(const std::string& path, const LoadLimits& limits);
 

@@ -83,6 +83,9 @@ float evaluateBezier(const BezierPoint* pts, uint32_t n, float frame) {
     u = 0.5f;
     for (int it = 0; it < 52; ++it) {
       u = 0.5f * (lo + hi);
+      // Once the midpoint equals an end, every later step returns the same u: stopping here gives
+      // the bit-identical result of all 52 steps in about half of them.
+      if (u == lo || u == hi) break;
       const float x = bezierCoord(L.x, L.rx, R.lx, R.x, u);
       if (std::fabs(x - frame) <= 5e-10f) break;
       if (x < frame) {
