@@ -45,6 +45,7 @@ std::string sample(const char* name) { return std::string(HRT_SOURCE_DIR) + "/..
 
 void expectNoAllocationPerFrame(const std::string& path) {
 #if !HRT_COUNT_ALLOCATIONS
+  (void)path;
   GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
 #else
   auto loaded = loadProject(path);
