@@ -33,5 +33,14 @@ fi
 section "hrt pose $EXPORT --clip $CLIP --frames $FRAMES  (summary of the JSON)"
 "$HRT" pose "$EXPORT" --clip "$CLIP" --frames "$FRAMES" | python3 scripts/pose_summary.py
 
+section "hrt render: an animated GIF and a contact sheet"
+mkdir -p out
+"$HRT" render "$EXPORT" --clip Hop_Walk --size 320x400 --background '#f4f1ea' -o out/hop_walk.gif
+"$HRT" render "$EXPORT" --clip Hop_Idle --frames 1..24 --size 160x200 --background '#f4f1ea' \
+  --contact-sheet 6x4 -o out/hop_idle_contact_sheet.png
+echo
+echo "Animated GIF:  $(pwd)/out/hop_walk.gif"
+echo "Contact sheet: $(pwd)/out/hop_idle_contact_sheet.png"
+
 section "Done"
 echo "Run ./test.sh to build everything and run the full test suite."

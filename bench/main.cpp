@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   hrt::bench::registerLoadBenchmarks();
   hrt::bench::registerEvalBenchmarks();
+  hrt::bench::registerRenderBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

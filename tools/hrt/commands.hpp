@@ -35,4 +35,13 @@ struct ConvertArgs {
 };
 int runConvert(const ConvertArgs& args);
 
+struct RenderArgs {
+  std::string input, clip, frame, frames, resolution, size, view, background = "transparent", output,
+      contactSheet;
+  std::vector<std::string> skins;
+  int step = 20;
+  double fps = 0;
+};
+int runRender(const RenderArgs& args);
+
 }  // namespace hrt::cli

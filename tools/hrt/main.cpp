@@ -1,4 +1,4 @@
-// hrt: command-line tools over the library (info, validate, pose, convert).
+// hrt: command-line tools over the library (info, validate, pose, convert, render).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -33,6 +33,22 @@ int main(int argc, char** argv) {
   convertCmd->add_option("-o,--output", convert.output, "output .hrt file")->required();
   convertCmd->add_flag("--embed-textures", convert.embedTextures, "store the sheet PNGs in the file");
 
+  RenderArgs render;
+  auto* renderCmd = app.add_subcommand("render", "Draw frames of a clip to PNG, GIF or a contact sheet");
+  renderCmd->add_option("EXPORT", render.input, "export folder, .tbg or .hrt")->required();
+  renderCmd->add_option("--clip", render.clip, "stage or props clip name")->required();
+  renderCmd->add_option("--frame", render.frame, "one frame (1-based, fractional allowed)");
+  renderCmd->add_option("--frames", render.frames, "frames and ranges a..b (default: every frame)");
+  renderCmd->add_option("--resolution", render.resolution, "sheet resolution (default: the first listed)");
+  renderCmd->add_option("--skin", render.skins, "GROUP=SKIN (repeatable)");
+  renderCmd->add_option("--size", render.size, "image size WxH (default: 512 on the longer side)");
+  renderCmd->add_option("--view", render.view, "world rectangle x0,y0,x1,y1, y up (default: the clip's bounds)");
+  renderCmd->add_option("--background", render.background, "#rrggbb or transparent");
+  renderCmd->add_option("--step", render.step, "discretization step of deformed drawings")->check(CLI::Range(1, 200));
+  renderCmd->add_option("--fps", render.fps, "GIF frame rate (default: the clip's, else 24)");
+  renderCmd->add_option("--contact-sheet", render.contactSheet, "COLSxROWS grid of frames in one PNG");
+  renderCmd->add_option("-o,--output", render.output, "out.png, frames_%03d.png or out.gif")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,5 +59,6 @@ int main(int argc, char** argv) {
   if (*validateCmd) return runValidate(validate);
   if (*poseCmd) return runPose(pose);
   if (*convertCmd) return runConvert(convert);
+  if (*renderCmd) return runRender(render);
   return kExitFailure;
 }

@@ -1,0 +1,129 @@
+// render/: an evaluated frame turned into what a GPU draws — batches of textured triangles with
+// premultiplied colours and cutter-matte parameters — and a deterministic software rasteriser.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hrt/deform.hpp"
+#include "hrt/evaluate.hpp"
+
+namespace hrt {
+
+struct Color {   // straight (not premultiplied) RGBA, 0…1
+  float r = 1, g = 1, b = 1, a = 1;
+};
+
+struct RenderVertex {
+  float x, y;        // world position (y up), skinned
+  float u, v;        // texture coordinates in the batch's sheet, 0…1 from the image's top-left
+  float mu, mv;      // matte texture coordinates (masked batches; 0 otherwise)
+  uint8_t r, g, b, a;   // premultiplied colour: tint × the node's opacity
+};
+
+// Consecutive triangles drawn with one texture and one mask setting.
+struct RenderBatch {
+  Index sheet;               // Project::sheets: the texture
+  uint32_t firstIndex;       // into DrawData::indices
+  uint32_t indexCount;
+  MaskMode mask;             // None, Cutter (× 1 − matte α) or InverseCutter (× matte α)
+  Index matteSheet;          // texture of the matte (the same sheet, as the reference requires)
+  float matteRect[4];        // matte sprite's UV rect u0, v0, u1, v1: matte UVs are clamped to it
+};
+
+// Per draw, what an engine needs to skin on the GPU instead (vertices in DrawData are skinned on
+// the CPU already). Bone matrices are 2×3 affine, column vectors.
+struct SkinnedDraw {
+  Index draw;                // index into ClipPose::draws()
+  uint32_t firstVertex, vertexCount;   // in DrawData::vertices
+  uint32_t firstMatrix, matrixCount;   // in DrawData::boneMatrices: slot 0 identity, then pre/mid/post per bone
+  uint32_t firstInfluence;   // in DrawData::influences, one per vertex
+};
+
+struct VertexInfluence {     // two (matrix slot, weight) pairs into the draw's matrix range
+  uint16_t slot[2];
+  float weight[2];
+  float restX, restY;        // the unskinned world position the matrices apply to
+};
+
+struct DrawData {
+  std::vector<RenderVertex> vertices;
+  std::vector<uint32_t> indices;     // triangles, counter-clockwise in world space
+  std::vector<RenderBatch> batches;
+  std::vector<SkinnedDraw> skinned;
+  std::vector<Affine> boneMatrices;
+  std::vector<VertexInfluence> influences;
+  void clear();                      // keeps capacity
+};
+
+struct DrawSettings {
+  int32_t step = 20;         // discretization step of deformed drawings (reference default 20)
+  Color tint;                // multiplies every vertex colour
+  bool gpuSkinning = false;  // also fill skinned / boneMatrices / influences
+};
+
+// Builds draw data for poses of one clip. Bone weights are computed once, when it is created, from
+// a pose configured like the ones it will be given (same clip, resolution and skins).
+class DrawDataBuilder {
+ public:
+  DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings);
+  // Fills `out` (cleared first) from an evaluated pose. Allocates nothing once `out` has grown to
+  // the clip's largest frame.
+  void build(const ClipPose& pose, DrawData& out);
+  const DrawSettings& settings() const { return settings_; }
+
+ private:
+  DrawSettings settings_;
+  DeformWeights weights_;
+  std::vector<VertexWeight> scratchWeights_;
+  std::vector<Vec2> scratchVertices_;
+  std::vector<BoneMatrices> scratchBones_;   // per bone of the pose, computed once per frame
+  std::vector<uint32_t> scratchSlots_;       // per bone of the pose: its place in a draw's bone list
+};
+
+// Lower-level building blocks, shared with tests that draw reference data: one sprite quad (or a
+// mesh of already skinned vertices, row-major from the quad's top-left corner) appended to `out`,
+// merged into the last batch when texture and mask agree.
+struct MaskSpec {
+  MaskMode mode = MaskMode::None;
+  Index matteSprite = kNoIndex;
+  Affine matteMatrix;        // matte sprite pixels → world
+};
+void appendSpriteQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
+                      const Color& tint, const MaskSpec& mask, DrawData& out);
+void appendSpriteMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid,
+                      std::span<const Vec2> skinnedVertices, std::span<const Vec2> unskinnedVertices,
+                      float opacity, const Color& tint, const MaskSpec& mask, DrawData& out);
+
+// A premultiplied RGBA8 image, rows top to bottom.
+struct RasterImage {
+  int32_t width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+};
+
+// Deterministic software rasteriser: bilinear filtering with clamp-to-edge, premultiplied blending
+// (ONE, ONE_MINUS_SRC_ALPHA), matte sampling as reference §11 describes.
+class SoftwareRasterizer {
+ public:
+  // Textures by sheet index; null entries draw nothing. Pixels are premultiplied RGBA8.
+  void setTexture(Index sheet, const RasterImage* image);
+  // Draws `data` into `target`, mapping world (x, y) to pixels with `worldToPixel` (pixel y down).
+  void draw(const DrawData& data, const Affine& worldToPixel, RasterImage& target) const;
+
+ private:
+  std::vector<const RasterImage*> textures_;
+};
+
+// The world rectangle covered by the vertices of `data` (empty: x0 > x1).
+struct Bounds {
+  double x0 = 1, y0 = 1, x1 = 0, y1 = 0;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+  void add(const Bounds& b);
+};
+Bounds boundsOf(const DrawData& data);
+
+// worldToPixel for a world rectangle (y up) shown in a width × height image.
+Affine viewTransform(double x0, double y0, double x1, double y1, int32_t width, int32_t height);
+
+}  // namespace hrt
