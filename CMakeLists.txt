@@ -26,6 +26,9 @@ endif()
 if(HRT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # stb_image calls memcpy(NULL, p, 0) for an empty first IDAT chunk (fuzz/regressions/png/): a
+  # harmless zero-length copy in third-party code, so that one check is off for its translation unit.
+  set_source_files_properties(src/io/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -51,6 +54,48 @@ target_include_directories(hrt PRIVATE src)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
+
+# libFuzzer targets (fuzz/README.md, scripts/fuzz.sh); clang only. The library is compiled a second
+# time, instrumented for coverage and with ASan + UBSan (hrt_fuzz_core), so hrt_core, the CLI and
+# the tests of the same tree are unchanged. Build them with the `hrt_fuzz` target.
+option(HRT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(HRT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HRT_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  set(HRT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # stb_image calls memcpy(NULL, p, 0) for an empty first IDAT chunk (UBSan nonnull-attribute,
+  # fuzz/regressions/png/): until src/io/stb_impl.cpp avoids it, that one check is off there.
+  add_library(hrt_fuzz_stb OBJECT src/io/stb_impl.cpp)
+  target_include_directories(hrt_fuzz_stb PRIVATE src)
+  target_include_directories(hrt_fuzz_stb SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  target_compile_options(hrt_fuzz_stb PRIVATE ${HRT_WARNINGS} ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g
+                         -fno-sanitize=nonnull-attribute)
+  set(HRT_FUZZ_LIB_SOURCES ${HRT_SOURCES})
+  list(FILTER HRT_FUZZ_LIB_SOURCES EXCLUDE REGEX "/src/io/stb_impl\\.cpp$")
+  add_library(hrt_fuzz_core STATIC ${HRT_FUZZ_LIB_SOURCES} $<TARGET_OBJECTS:hrt_fuzz_stb>)
+  target_include_directories(hrt_fuzz_core PUBLIC include src)
+  target_include_directories(hrt_fuzz_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  target_link_libraries(hrt_fuzz_core PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PUBLIC nlohmann_json::nlohmann_json)
+  target_compile_options(hrt_fuzz_core PRIVATE ${HRT_WARNINGS} PUBLIC ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g)
+  target_link_options(hrt_fuzz_core PUBLIC -fsanitize=address,undefined)
+
+  add_library(hrt_fuzz_support STATIC fuzz/fuzz_support.cpp)
+  target_include_directories(hrt_fuzz_support PUBLIC fuzz)
+  target_link_libraries(hrt_fuzz_support PUBLIC hrt_fuzz_core)
+  target_compile_options(hrt_fuzz_support PRIVATE ${HRT_WARNINGS})
+
+  set(HRT_FUZZ_TARGETS stage_xml skeleton_xml animation_xml drawing_animation_xml sprite_sheets_xml
+      sprite_crop project_xml tbg_zip hrt_file png)
+  add_custom_target(hrt_fuzz)
+  foreach(name IN LISTS HRT_FUZZ_TARGETS)
+    add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE hrt_fuzz_support)
+    target_compile_options(fuzz_${name} PRIVATE ${HRT_WARNINGS} -fsanitize=fuzzer)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(hrt_fuzz fuzz_${name})
+  endforeach()
+endif()
 
 if(HRT_BUILD_TESTS)
   enable_testing()

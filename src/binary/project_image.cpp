@@ -130,12 +130,13 @@ Result<Project> openImage(Image image, const std::string& file, const LoadLimits
                             std::to_string(image.size) + " (truncated or padded)");
   }
   if (h.sectionCount > 4096) return at(file, 20, "too many sections (" + std::to_string(h.sectionCount) + ")");
-  const uint64_t tableEnd = h.sectionTableOffset + uint64_t{h.sectionCount} * sizeof(SectionEntry);
-  if (h.sectionTableOffset < sizeof(FileHeader) || h.sectionTableOffset % 8 != 0 || tableEnd > image.size) {
+  if (h.sectionTableOffset < sizeof(FileHeader) || h.sectionTableOffset % 8 != 0 ||
+      h.sectionTableOffset > image.size ||
+      uint64_t{h.sectionCount} * sizeof(SectionEntry) > image.size - h.sectionTableOffset) {
     return at(file, 32, "section table lies outside the file");
   }
   std::vector<SectionEntry> table(h.sectionCount);
-  std::memcpy(table.data(), base + h.sectionTableOffset, table.size() * sizeof(SectionEntry));
+  if (!table.empty()) std::memcpy(table.data(), base + h.sectionTableOffset, table.size() * sizeof(SectionEntry));
   std::vector<SectionEntry> known;
   for (uint32_t i = 0; i < h.sectionCount; ++i) {
     const SectionEntry& e = table[i];
@@ -155,7 +156,7 @@ Result<Project> openImage(Image image, const std::string& file, const LoadLimits
                                        "-byte elements, expected " + std::to_string(expectedSize));
     }
     if (e.count > limits.maxFileBytes || e.offset % kSectionAlignment != 0 || e.offset < sizeof(FileHeader) ||
-        e.offset > image.size || e.count * e.elementSize > image.size - e.offset) {
+        e.offset > image.size || e.count > (image.size - e.offset) / e.elementSize) {
       return at(file, entryOffset, "section " + std::to_string(e.id) + " (offset " + std::to_string(e.offset) +
                                        ", " + std::to_string(e.count) + " elements) lies outside the file");
     }

@@ -1,5 +1,7 @@
 #include "compile/channel_binder.hpp"
 
+#include "compile/to_float.hpp"
+
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -107,7 +109,7 @@ void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index c
           continue;
         }
         if (link.value) {
-          create(it->second, c, ChannelRef{kNoIndex, static_cast<float>(*link.value)});
+          create(it->second, c, ChannelRef{kNoIndex, toFloat(*link.value)});
         } else if (link.timedValue) {
           pending.emplace(*link.timedValue, PendingLink{it->second, c});
         }

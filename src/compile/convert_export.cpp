@@ -81,7 +81,10 @@ Status writeCompiledProject(const Project& project, const std::string& outPath, 
       data.imageBytes.insert(data.imageBytes.end(), png->begin(), png->end());
     }
   }
-  return binary::writeProjectFile(binary::packProject(data), outPath);
+  const Project packed = binary::packProject(data);
+  Result<Project> verified = binary::openImage(binary::imageOf(packed), outPath, options.limits);
+  if (!verified) return verified.error();
+  return binary::writeProjectFile(packed, outPath);
 }
 
 Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {

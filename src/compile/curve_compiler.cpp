@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "compile/to_float.hpp"
 #include "eval/catmull.hpp"
 
 namespace hrt::compile {
@@ -90,7 +91,7 @@ Index compileCurve(const xml::TimedValueDoc& doc, StringTable& strings, PointPoo
   Curve curve;
   curve.name = strings.add(doc.name);
   const auto count = static_cast<uint32_t>(doc.points.size());
-  auto f = [](double v) { return static_cast<float>(v); };
+  auto f = [](double v) { return toFloat(v); };
   switch (doc.kind) {
     case xml::CurveKind::Bezier:
     {

@@ -46,7 +46,7 @@ struct Pipeline {
   void sizeSheets(xml::SpriteSheetFile& sheets) {
     for (auto& sheet : sheets.sheets) {
       if (sheet.packed) continue;
-      const bool stated = sheet.width && sheet.height;
+      const bool stated = sheet.width.value_or(0) > 0 && sheet.height.value_or(0) > 0;
       if (stated && !thorough) continue;
       Result<std::string> bytes = source.read(sheet.filename);
       if (!bytes) {
@@ -121,6 +121,12 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
   Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
   if (!data) return data.error();
   Project project = binary::packProject(data.value());
+  // The compiled image must pass the same verification as a file from disk: what the compiler
+  // accepts, every reader of .hrt files accepts too (cheap next to parsing).
+  Result<Project> verified = binary::openImage(binary::imageOf(project), path, options.limits);
+  if (!verified) {
+    return Error{verified.error().where, "compiled project fails verification: " + verified.error().message};
+  }
   project.origin = path;
   loaded.project = std::make_shared<const Project>(std::move(project));
   return loaded;

@@ -11,6 +11,7 @@
 #include "compile/curve_compiler.hpp"
 #include "compile/skeleton_builder.hpp"
 #include "compile/string_table.hpp"
+#include "compile/to_float.hpp"
 #include "eval/affine.hpp"
 
 namespace hrt::compile {
@@ -216,9 +217,15 @@ class Compiler {
       if (targets.empty()) continue;   // a second <drawing> for a node is ignored
       Range seq{static_cast<Index>(project_.exposures.size()), 0};
       for (const auto& drw : drawing.drws) {
+        if (drw.frame + drw.repeat > limits_.maxFrame) {
+          error(docs_.drawingAnimations.file, drw.line,
+                "exposure of '" + drw.name + "' ends after frame " + std::to_string(limits_.maxFrame) +
+                    " (the limit)");
+          continue;
+        }
         Exposure ex{};
-        ex.frame = static_cast<float>(drw.frame);
-        ex.repeat = static_cast<float>(drw.repeat);
+        ex.frame = toFloat(drw.frame);
+        ex.repeat = toFloat(drw.repeat);
         ex.spriteKey = keyFor(da.sheetGroup, drw.name);
         ex.skinId = drw.skinId ? *drw.skinId : -1;
         project_.exposures.push_back(ex);
@@ -286,10 +293,10 @@ class Compiler {
       Clip clip;
       clip.name = strings_.add(doc.name);
       clip.kind = doc.kind == xml::ClipKind::Props ? ClipKind::Props : ClipKind::Stage;
-      clip.unitWidth = static_cast<float>(doc.unitWidth.value_or(0));
-      clip.unitHeight = static_cast<float>(doc.unitHeight.value_or(0));
-      clip.resolutionWidth = static_cast<float>(doc.resolutionWidth.value_or(0));
-      clip.resolutionHeight = static_cast<float>(doc.resolutionHeight.value_or(0));
+      clip.unitWidth = toFloat(doc.unitWidth.value_or(0));
+      clip.unitHeight = toFloat(doc.unitHeight.value_or(0));
+      clip.resolutionWidth = toFloat(doc.resolutionWidth.value_or(0));
+      clip.resolutionHeight = toFloat(doc.resolutionHeight.value_or(0));
 
       clip.skins.first = static_cast<Index>(project_.skins.size());
       for (const auto& s : doc.skins) project_.skins.push_back({s.id, strings_.add(s.name)});
@@ -320,8 +327,8 @@ class Compiler {
         Play play;
         play.name = strings_.add(p.name);
         play.binding = binding;
-        play.framerate = static_cast<float>(p.framerate.value_or(0));
-        play.markerLength = static_cast<float>(p.markerLength.value_or(0));
+        play.framerate = toFloat(p.framerate.value_or(0));
+        play.markerLength = toFloat(p.markerLength.value_or(0));
         if (clip.framerate == 0) clip.framerate = play.framerate;
         const Binding& b = project_.bindings[binding];
         const Skeleton& sk = project_.skeletons[b.skeleton];
@@ -342,7 +349,7 @@ class Compiler {
 
       clip.sounds.first = static_cast<Index>(project_.sounds.size());
       for (const auto& s : doc.sounds) {
-        project_.sounds.push_back({strings_.add(s.name), strings_.add("audio/" + s.name), static_cast<float>(s.time)});
+        project_.sounds.push_back({strings_.add(s.name), strings_.add("audio/" + s.name), toFloat(s.time)});
       }
       clip.sounds.count = static_cast<uint32_t>(doc.sounds.size());
       clip.anchors.first = static_cast<Index>(project_.anchors.size());
@@ -368,13 +375,20 @@ class Compiler {
         sheet.filename = strings_.add(doc->filename);
         sheet.width = doc->width.value_or(0);
         sheet.height = doc->height.value_or(0);
+        const auto side = static_cast<int64_t>(limits_.maxImageSide);
+        if (sheet.width < 0 || sheet.height < 0 || sheet.width > side || sheet.height > side) {
+          error(file, doc->line, "sheet '" + doc->name + "' (" + doc->resolution + ") is " +
+                                     std::to_string(sheet.width) + "x" + std::to_string(sheet.height) +
+                                     ", beyond the limit of " + std::to_string(side) + " pixels a side");
+          sheet.width = sheet.height = 0;
+        }
         sheet.packed = doc->packed ? 1 : 0;
         sheet.spriteOfKey = {static_cast<Index>(project_.spriteSlots.size()), group.keyCount};
         project_.spriteSlots.resize(project_.spriteSlots.size() + group.keyCount, kNoIndex);
         for (const auto& s : doc->sprites) {
           if (!s.rectValid) continue;
           const std::string& where = s.file.empty() ? file : s.file;
-          if (s.x < 0 || s.y < 0 || s.w < 0 || s.h < 0 ||
+          if (s.x < 0 || s.y < 0 || s.w < 0 || s.h < 0 || s.w > side || s.h > side ||
               (sheet.width > 0 && int64_t{s.x} + s.w > sheet.width) ||
               (sheet.height > 0 && int64_t{s.y} + s.h > sheet.height)) {
             error(where, s.line, "sprite '" + s.name + "' rect " + std::to_string(s.x) + "," +

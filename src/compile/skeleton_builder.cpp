@@ -73,7 +73,13 @@ class Builder {
         warn(link.line, "link names undeclared node '" + link.out + "': it becomes a peg");
         out = add(link.out, link.out, NodeKind::Peg, false, link.line);
       }
+      // Walk up from `in` (bounded: a tree deeper than the limit is refused anyway).
+      uint32_t steps = 0;
       for (int a = in; a >= 0; a = temp_[a].parent) {
+        if (++steps > limits_.maxTreeDepth + 2) {
+          return makeError(file_, link.line, "skeleton '" + doc_.name + "' is deeper than " +
+                                                 std::to_string(limits_.maxTreeDepth) + " levels");
+        }
         if (a == out) {
           return makeError(file_, link.line,
                            "cyclic link: '" + link.out + "' is already an ancestor of '" +
@@ -86,6 +92,10 @@ class Builder {
       temp_[out].parent = in;
     }
 
+    if (tooMany_) {
+      return makeError(file_, doc_.line, "skeleton '" + doc_.name + "' has more than " +
+                                             std::to_string(limits_.maxNodesPerSkeleton) + " nodes");
+    }
     Skeleton skeleton;
     skeleton.name = strings_.add(doc_.name);
     skeleton.nodes.first = static_cast<Index>(project_.nodes.size());
@@ -105,6 +115,7 @@ class Builder {
  private:
   int add(const std::string& identity, const std::string& name, NodeKind kind, bool declared,
           uint32_t line) {
+    if (temp_.size() > limits_.maxNodesPerSkeleton) tooMany_ = true;
     int index = static_cast<int>(temp_.size());
     TempNode n;
     n.identity = identity;
@@ -186,6 +197,7 @@ class Builder {
   Diagnostics& diagnostics_;
   std::vector<TempNode> temp_;
   std::unordered_map<std::string, int> byIdentity_;
+  bool tooMany_ = false;
 };
 
 }  // namespace

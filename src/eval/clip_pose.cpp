@@ -68,7 +68,8 @@ void ClipPose::buildBonesAndMasks() {
   std::vector<Range> bonesOfNode(info_.size());
   for (Index p = 0; p + 1 < playNodeOffset_.size(); ++p) {
     const Index offset = playNodeOffset_[p];
-    const Index base = info_[offset].skeletonNode;   // skeleton's first node
+    const Play& play = pr.plays[pr.clips[clip_].plays.first + p];
+    const Index base = pr.skeletons[pr.bindings[play.binding].skeleton].nodes.first;
     for (Index i = offset; i < playNodeOffset_[p + 1]; ++i) {
       NodeInfo& info = info_[i];
       if (!info.candidate) continue;

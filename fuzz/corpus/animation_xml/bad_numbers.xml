@@ -1,0 +1,1 @@
+<animations><animation name="a"><timedvalues><linear name="t"><pt x="inf" y="1"/><pt x="0x10" y=" 2 "/></linear></timedvalues></animation></animations>

@@ -1,0 +1,1 @@
+<animations><animation name="a"><attrlinks/><timedvalues><bezier name="b"><pt x="1" y="0" lx="1" ly="0" rx="1" ry="0" constSeg="true"/></bezier><catmull name="c"><pt x="0" y="0" z="0"/></catmull><pivot name="p"><pt x="0" y="0" z="0"/></pivot><linear name="e"/></timedvalues></animation></animations>

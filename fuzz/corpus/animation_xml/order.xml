@@ -1,0 +1,1 @@
+<animations><animation name="a"><timedvalues><linear name="t"><pt x="1" y="1"/></linear></timedvalues><attrlinks><attrlink node="n" attr="position.x" timedvalue="t"/><attrlink node="n" attr="bogus" value="1"/></attrlinks><timedvalues><linear name="t"><pt x="1" y="2"/></linear></timedvalues></animation></animations>

@@ -1,0 +1,1 @@
+<drawingAnimations><drawingAnimation name="d" spritesheet="s"><drawing node="n"><drw name="a" frame="-5" repeat="0"/><drw name="b" frame="1e6" repeat="1e6"/><drw name="c" frame="2.5" repeat="0.25"/></drawing></drawingAnimation></drawingAnimations>

@@ -1,0 +1,1 @@
+<drawingAnimations><drawingAnimation name="d" spritesheet="s"><drawing node="n" name="x" drwId="1"><drw name="a" frame="1" repeat="2" skinId="3" offsetX="1" offsetY="2"/><drw frame="3"/></drawing><drawing node="m"/></drawingAnimation><drawingAnimation name="nosheet"/></drawingAnimations>

@@ -1,0 +1,1 @@
+<skeletons><skeleton name="K"><nodes><peg id="1" name="a"/><peg id="2" name="b"/></nodes><links><link in="1" out="2"/><link in="2" out="1"/></links></skeleton></skeletons>

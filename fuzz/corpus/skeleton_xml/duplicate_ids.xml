@@ -1,0 +1,1 @@
+<skeletons><skeleton name="K"><nodes><peg id="1" name="a"/><read id="1" name="b"/><matte id="3" name="m"/><cutterInverse id="4" name="c"/><matte id="5" name="m2"/></nodes><links><link in="4" out="3"/><link in="4" out="5"/><link in="K" out="4"/></links></skeleton></skeletons>

@@ -1,0 +1,1 @@
+<skeletons><skeleton name="K"><nodes><peg name="a"/><read name="b"/><kinematic name="k"/></nodes><links><link in="K" out="a"/><link in="a" out="b" port="0"/><link in="a" out="ghost"/></links></skeleton></skeletons>

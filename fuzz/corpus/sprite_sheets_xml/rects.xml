@@ -1,0 +1,1 @@
+<spritesheets><spritesheet name="s" resolution="r" filename="s.png"><sprite name="a" rect="1,2,3"/><sprite name="b" rect="0,0,-1,4"/><sprite name="c" rect=" 0 , 0 , 2 , 2 "/><sprite name="d"/></spritesheet></spritesheets>

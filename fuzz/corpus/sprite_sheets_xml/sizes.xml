@@ -1,0 +1,2 @@
+<!DOCTYPE spritesheets>
+<spritesheets version="1"><spritesheet name="s" resolution="r" filename="s.png" width="0" height="-3"/><spritesheet name="s" resolution="r" filename="../up.png" width="16384" height="16385"/></spritesheets>

@@ -1,0 +1,1 @@
+<stages><stage name="s"><sound name="x" time="nan"/><play framerate="1e999" markerLength="-0"/></stage></stages>

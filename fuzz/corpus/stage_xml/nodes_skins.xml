@@ -1,0 +1,1 @@
+<stages><stage name="s"><skin skinId="0" name="a"/><group groupId="0" name="g"/><node name="n" groupId="0" skinId=" 0, 1 ,2" drwId="3"/><node name="m" skinId=""/></stage></stages>

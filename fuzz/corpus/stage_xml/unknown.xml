@@ -1,0 +1,1 @@
+<stages><stage name="s" extra="1"><unknown/>text<!-- c --><![CDATA[x]]><play name="&amp;&lt;"/></stage><props/></stages>
