@@ -4,6 +4,7 @@
 #include <map>
 
 #include "eval/affine.hpp"
+#include "eval/skin_blend.hpp"
 
 namespace hrt {
 
@@ -88,10 +89,6 @@ void blend(VertexWeight& out, Index own, BoneRegion ownRegion, double w, Index o
   out.weight[1] = static_cast<float>(w / sum);
 }
 
-const Affine& regionMatrix(const BoneMatrices& m, BoneRegion r) {
-  return r == BoneRegion::Pre ? m.pre : r == BoneRegion::Mid ? m.mid : m.post;
-}
-
 }  // namespace
 
 void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, std::span<VertexWeight> out) {
@@ -157,18 +154,10 @@ void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
   for (size_t i = 0; i < out.size() && i < weights.size(); ++i) {
     const VertexWeight& vw = weights[i];
     if (vw.bone[0] == kNoIndex) continue;
-    Affine m{0, 0, 0, 0, 0, 0};
-    for (int k = 0; k < 2; ++k) {
-      if (vw.bone[k] == kNoIndex) continue;
-      const Affine r = regionMatrix(boneMatrices(bones[vw.bone[k]]), vw.region[k]);
-      const double w = vw.weight[k];
-      m.a += w * r.a;
-      m.b += w * r.b;
-      m.c += w * r.c;
-      m.d += w * r.d;
-      m.tx += w * r.tx;
-      m.ty += w * r.ty;
-    }
+    BoneMatrices scratch;
+    const Affine m = blendedMatrix(vw, [&](Index b) -> const BoneMatrices& {
+      return scratch = boneMatrices(bones[b]);   // recomputed per vertex: see NOTES.md
+    });
     const Vec2 v = out[i];
     apply(m, v.x, v.y, out[i].x, out[i].y);
   }

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "eval/affine.hpp"
+#include "eval/skin_blend.hpp"
 #include "hrt/render.hpp"
 #include "render/draw_data_internal.hpp"
 
@@ -17,7 +18,8 @@ void poseBoneMatrices(const ClipPose& pose, std::span<BoneMatrices> out) {
   for (size_t i = 0; i < n; ++i) out[i] = boneMatrices(bones[i]);
 }
 
-// The same arithmetic as skinVertices, in the same order, so the results are bit-identical.
+// skinVertices with each bone's matrices computed once per frame (eval::blendedMatrix keeps the
+// arithmetic, and so the results, identical).
 void skinGrid(std::span<const BoneMatrices> bones, std::span<const VertexWeight> weights,
               std::span<const Vec2> rest, std::span<Vec2> out) {
   const size_t n = std::min(rest.size(), out.size());
@@ -27,19 +29,7 @@ void skinGrid(std::span<const BoneMatrices> bones, std::span<const VertexWeight>
       out[i] = v;
       continue;
     }
-    const VertexWeight& vw = weights[i];
-    Affine m{0, 0, 0, 0, 0, 0};
-    for (int k = 0; k < 2; ++k) {
-      if (vw.bone[k] == kNoIndex) continue;
-      const Affine& r = regionMatrix(bones[vw.bone[k]], vw.region[k]);
-      const double w = vw.weight[k];
-      m.a += w * r.a;
-      m.b += w * r.b;
-      m.c += w * r.c;
-      m.d += w * r.d;
-      m.tx += w * r.tx;
-      m.ty += w * r.ty;
-    }
+    const Affine m = eval::blendedMatrix(weights[i], [&](Index b) -> const BoneMatrices& { return bones[b]; });
     eval::apply(m, v.x, v.y, out[i].x, out[i].y);
   }
 }

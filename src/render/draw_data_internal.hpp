@@ -20,9 +20,4 @@ void poseBoneMatrices(const ClipPose& pose, std::span<BoneMatrices> out);
 void skinGrid(std::span<const BoneMatrices> bones, std::span<const VertexWeight> weights,
               std::span<const Vec2> rest, std::span<Vec2> out);
 
-// The matrix of one region of a bone.
-inline const Affine& regionMatrix(const BoneMatrices& m, BoneRegion r) {
-  return r == BoneRegion::Pre ? m.pre : r == BoneRegion::Mid ? m.mid : m.post;
-}
-
 }  // namespace hrt::render
