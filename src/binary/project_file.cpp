@@ -31,6 +31,18 @@ bool isProjectFile(const std::string& path) {
   return n == static_cast<ssize_t>(sizeof magic) && std::memcmp(magic, kMagic, sizeof kMagic) == 0;
 }
 
+FormatVersion projectFileVersion(const std::string& path) {
+  FormatVersion v;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return v;
+  FileHeader h{};
+  if (::read(fd, &h, sizeof h) == static_cast<ssize_t>(sizeof h) && std::memcmp(h.magic, kMagic, sizeof kMagic) == 0) {
+    v = {h.major, h.minor};
+  }
+  ::close(fd);
+  return v;
+}
+
 Status writeProjectFile(const Project& project, const std::string& path) {
   const Image image = imageOf(project);
   return io::writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));

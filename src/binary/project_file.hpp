@@ -1,6 +1,7 @@
 // Compiled .hrt files on disk: writing (atomically) and opening (read, verified, used in place).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "hrt/error.hpp"
@@ -12,6 +13,12 @@ namespace hrt::binary {
 
 // True when the file starts with the compiled-project magic.
 bool isProjectFile(const std::string& path);
+
+// The format version a compiled file's header states (0.0 when it cannot be read).
+struct FormatVersion {
+  uint16_t major = 0, minor = 0;
+};
+FormatVersion projectFileVersion(const std::string& path);
 
 // Writes the project's image to `path` through a temporary file renamed into place: a failure
 // leaves no partial file and keeps any previous one.

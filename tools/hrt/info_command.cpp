@@ -44,8 +44,9 @@ int runInfo(const InfoArgs& args) {
     std::error_code ec;
     bool embedded = !p.sheets.empty();
     for (const Sheet& sh : p.sheets) embedded = embedded && sh.image.count > 0;
-    std::printf("compiled hrt file, format %u.%u, %ju bytes; textures %s\n", binary::kMajorVersion,
-                binary::kMinorVersion, static_cast<uintmax_t>(std::filesystem::file_size(args.input, ec)),
+    const binary::FormatVersion version = binary::projectFileVersion(args.input);
+    std::printf("compiled hrt file, format %u.%u, %ju bytes; textures %s\n", version.major, version.minor,
+                static_cast<uintmax_t>(std::filesystem::file_size(args.input, ec)),
                 embedded ? "embedded" : ("read from " + p.origin).c_str());
   }
   std::printf("clips: %zu\n", p.clips.size());
