@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "compile/to_float.hpp"
-#include "eval/catmull.hpp"
+#include "model/catmull_segment.hpp"
 
 namespace hrt::compile {
 
@@ -18,8 +18,8 @@ void computeCatmullTangents(std::vector<CatmullPoint>& p, const std::vector<xml:
   }
   for (size_t i = 1; i + 1 < n; ++i) {
     double d1[3], d2[3];
-    eval::catmullScaledDelta(p[i - 1], p[i], d1);
-    eval::catmullScaledDelta(p[i], p[i + 1], d2);
+    model::catmullScaledDelta(p[i - 1], p[i], d1);
+    model::catmullScaledDelta(p[i], p[i + 1], d2);
     double a1 = std::sqrt(d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2]);
     double a2 = std::sqrt(d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2]);
     if (a1 + a2 == 0) continue;
@@ -27,8 +27,8 @@ void computeCatmullTangents(std::vector<CatmullPoint>& p, const std::vector<xml:
     for (int k = 0; k < 3; ++k) {
       double in = (1 - t) * ((1 - c) * (1 + b) * d1[k] * a2 + (1 + c) * (1 - b) * d2[k] * a1) / (a1 + a2);
       double out = (1 - t) * ((1 + c) * (1 + b) * d1[k] * a2 + (1 - c) * (1 - b) * d2[k] * a1) / (a1 + a2);
-      p[i].inTangent[k] = in / eval::kCatmullMetric[k];
-      p[i].outTangent[k] = out / eval::kCatmullMetric[k];
+      p[i].inTangent[k] = in / model::kCatmullMetric[k];
+      p[i].outTangent[k] = out / model::kCatmullMetric[k];
     }
   }
   if (n >= 2) {
@@ -47,7 +47,7 @@ void computeCatmullTangents(std::vector<CatmullPoint>& p, const std::vector<xml:
   }
   p[0].distance = 0;
   for (size_t i = 1; i < n; ++i) {
-    p[i].distance = p[i - 1].distance + eval::catmullSegmentLength(p[i - 1], p[i]);
+    p[i].distance = p[i - 1].distance + model::catmullSegmentLength(p[i - 1], p[i]);
   }
 }
 

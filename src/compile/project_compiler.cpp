@@ -12,7 +12,7 @@
 #include "compile/skeleton_builder.hpp"
 #include "compile/string_table.hpp"
 #include "compile/to_float.hpp"
-#include "eval/affine.hpp"
+#include "model/affine.hpp"
 
 namespace hrt::compile {
 
@@ -409,7 +409,7 @@ class Compiler {
           sp.scaleX = s.scaleX;
           sp.scaleY = s.scaleY;
           sp.angleDegrees = s.angleDegrees;
-          sp.local = eval::spriteLocal(s.offsetX, s.offsetY, s.scaleX, s.scaleY, s.angleDegrees);
+          sp.local = model::spriteLocal(s.offsetX, s.offsetY, s.scaleX, s.scaleY, s.angleDegrees);
           sp.sourceImage = strings_.add(s.sourceImage);
           sp.sourceX = s.sourceX;
           sp.sourceY = s.sourceY;

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "eval/affine.hpp"
+#include "model/affine.hpp"
 #include "eval/node_channels.hpp"
 #include "hrt/evaluate.hpp"
 
@@ -146,6 +146,7 @@ Index ClipPose::exposureAt(const NodeInfo& info, float frame) const {
 
 void ClipPose::evaluate(double frame) {
   using namespace eval;
+  using namespace model;
   const Project& pr = *project_;
   frame_ = frame;
   const auto fframe = static_cast<float>(frame);
@@ -286,13 +287,13 @@ Locator ClipPose::locatorOf(Index poseIndex) const {
   if (poseIndex >= nodes_.size()) return l;
   Affine m = nodes_[poseIndex].world;
   const Vec3& p = pivot_[poseIndex];
-  eval::translate(m, p.x, p.y);
+  model::translate(m, p.x, p.y);
   l.x = m.tx;
   l.y = m.ty;
   l.z = nodes_[poseIndex].z + p.z;
   l.scaleX = std::hypot(m.a, m.b);
   l.scaleY = std::hypot(m.c, m.d);
-  l.rotationDegrees = std::atan2(m.b, m.a) * 180.0 / eval::kPi;
+  l.rotationDegrees = std::atan2(m.b, m.a) * 180.0 / model::kPi;
   l.valid = l.scaleX > 0 && l.scaleY > 0;
   return l;
 }

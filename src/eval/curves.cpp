@@ -6,44 +6,6 @@
 
 namespace hrt {
 
-namespace eval {
-
-void catmullSegmentPoint(const CatmullPoint& a, const CatmullPoint& b, double u, double out[3]) {
-  const double pa[3] = {a.x, a.y, a.z};
-  const double pb[3] = {b.x, b.y, b.z};
-  const double u2 = u * u, u3 = u2 * u;
-  for (int k = 0; k < 3; ++k) {
-    const double d1 = a.outTangent[k], d2 = b.inTangent[k];
-    out[k] = (2 * pa[k] - 2 * pb[k] + d1 + d2) * u3 + (-3 * pa[k] + 3 * pb[k] - 2 * d1 - d2) * u2 +
-             d1 * u + pa[k];
-  }
-}
-
-namespace {
-double scaledStep(const double p[3], const double q[3]) {
-  double len = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = (q[k] - p[k]) * kCatmullMetric[k];
-    len += d * d;
-  }
-  len = std::sqrt(len);
-  return len == 0 ? 1e-7 : len;
-}
-}  // namespace
-
-double catmullSegmentLength(const CatmullPoint& a, const CatmullPoint& b) {
-  double prev[3] = {a.x, a.y, a.z};
-  double total = 0;
-  for (int k = 1; k <= kCatmullSamplesPerSegment; ++k) {
-    double cur[3];
-    catmullSegmentPoint(a, b, static_cast<double>(k) / kCatmullSamplesPerSegment, cur);
-    total += scaledStep(prev, cur);
-    for (int i = 0; i < 3; ++i) prev[i] = cur[i];
-  }
-  return total;
-}
-
-}  // namespace eval
 
 namespace {
 
@@ -153,16 +115,10 @@ Vec3 eval::evaluateCatmull(const Project& project, Index curve, double frame, co
   double cum = a.distance;
   double cur[3] = {prev[0], prev[1], prev[2]};
   double step = 0;
-  for (int k = 1; k <= eval::kCatmullSamplesPerSegment; ++k) {
-    eval::catmullSegmentPoint(a, b, static_cast<double>(k) / eval::kCatmullSamplesPerSegment, cur);
-    double len = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double dd = (cur[i] - prev[i]) * eval::kCatmullMetric[i];
-      len += dd * dd;
-    }
-    step = std::sqrt(len);
-    if (step == 0) step = 1e-7;
-    if (cum + step >= d || k == eval::kCatmullSamplesPerSegment) break;
+  for (int k = 1; k <= model::kCatmullSamplesPerSegment; ++k) {
+    model::catmullSegmentPoint(a, b, static_cast<double>(k) / model::kCatmullSamplesPerSegment, cur);
+    step = model::catmullStepLength(prev, cur);
+    if (cum + step >= d || k == model::kCatmullSamplesPerSegment) break;
     cum += step;
     for (int i = 0; i < 3; ++i) prev[i] = cur[i];
   }

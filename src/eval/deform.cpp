@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <map>
 
-#include "eval/affine.hpp"
+#include "model/affine.hpp"
 #include "eval/skin_blend.hpp"
 
 namespace hrt {
 
 using namespace eval;
+using namespace model;
 
 MeshGrid meshGrid(int32_t w, int32_t h, int32_t step) {
   step = std::max(step, 1);

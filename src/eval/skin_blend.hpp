@@ -2,7 +2,6 @@
 // both give bit-identical positions.
 #pragma once
 
-#include "eval/affine.hpp"
 #include "hrt/deform.hpp"
 
 namespace hrt::eval {

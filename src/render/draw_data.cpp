@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "eval/affine.hpp"
+#include "model/affine.hpp"
 #include "eval/skin_blend.hpp"
 #include "hrt/render.hpp"
 #include "render/draw_data_internal.hpp"
@@ -30,7 +30,7 @@ void skinGrid(std::span<const BoneMatrices> bones, std::span<const VertexWeight>
       continue;
     }
     const Affine m = eval::blendedMatrix(weights[i], [&](Index b) -> const BoneMatrices& { return bones[b]; });
-    eval::apply(m, v.x, v.y, out[i].x, out[i].y);
+    model::apply(m, v.x, v.y, out[i].x, out[i].y);
   }
 }
 
@@ -113,7 +113,7 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
     matteRect[2] = static_cast<float>(m.u1);
     matteRect[3] = static_cast<float>(m.v1);
     matteSheet = sheet;
-    toMatte = eval::inverse(mask.matteMatrix);
+    toMatte = model::inverse(mask.matteMatrix);
     uc = (m.u0 + m.u1) * 0.5;
     vc = (m.v0 + m.v1) * 0.5;
   }
@@ -136,7 +136,7 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
       vx->mv = 0;
       if (mode != MaskMode::None) {
         double mx, my;
-        eval::apply(toMatte, rest[i].x, rest[i].y, mx, my);
+        model::apply(toMatte, rest[i].x, rest[i].y, mx, my);
         vx->mu = static_cast<float>(uc + mx / sheetW);
         vx->mv = static_cast<float>(vc - my / sheetH);
       }
@@ -190,10 +190,10 @@ void appendSpriteQuad(const Project& project, Index sheet, Index sprite, const A
   const Sprite& s = project.sprites[sprite];
   const double hw = s.w * 0.5, hh = s.h * 0.5;   // the fx renderer's half-sizes (§8)
   Vec2 corners[4];
-  eval::apply(matrix, -hw, hh, corners[0].x, corners[0].y);    // top-left
-  eval::apply(matrix, hw, hh, corners[1].x, corners[1].y);     // top-right
-  eval::apply(matrix, -hw, -hh, corners[2].x, corners[2].y);   // bottom-left
-  eval::apply(matrix, hw, -hh, corners[3].x, corners[3].y);    // bottom-right
+  model::apply(matrix, -hw, hh, corners[0].x, corners[0].y);    // top-left
+  model::apply(matrix, hw, hh, corners[1].x, corners[1].y);     // top-right
+  model::apply(matrix, -hw, -hh, corners[2].x, corners[2].y);   // bottom-left
+  model::apply(matrix, hw, -hh, corners[3].x, corners[3].y);    // bottom-right
   const bool flip = matrix.a * matrix.d - matrix.b * matrix.c < 0;
   appendGrid(project, sheet, sprite, MeshGrid{2, 2}, corners, corners, flip, opacity, tint, mask, out);
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "fuzz_support.hpp"
 #include "hrt/convert.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
@@ -29,26 +30,11 @@ void exercise(const Project& p, const testing::TempDir& dir) {
   ASSERT_TRUE(reopened) << reopened.error().toString();
 }
 
-// The fuzz_project_xml container: sections separated by lines starting with "--8<--", in the order
-// stage, skeleton, animation, drawingAnimation, spriteSheets; "--8<-- PATH" names the next file.
+// Writes a fuzz_project_xml input (fuzz_support.hpp: five files in one container) as a folder.
 void writeContainer(const std::string& input, const fs::path& dir) {
-  static const char* kFiles[] = {"stage.xml", "skeleton.xml", "animation.xml", "drawingAnimation.xml",
-                                 "spriteSheets.xml"};
-  size_t index = 0, pos = 0;
-  std::string name = kFiles[0];
-  while (pos <= input.size()) {
-    size_t sep = input.find("\n--8<--", pos);
-    if (sep == std::string::npos) sep = input.size();
-    testing::writeFile(dir / name, input.substr(pos, sep - pos));
-    if (sep >= input.size()) break;
-    const size_t lineEnd = std::min(input.find('\n', sep + 1), input.size());
-    std::string label = input.substr(sep + 7, lineEnd - sep - 7);
-    label.erase(0, label.find_first_not_of(' '));
-    label.erase(label.find_last_not_of(" \r") + 1);
-    ++index;
-    name = !label.empty() ? label : (index < 5 ? kFiles[index] : "extra.bin");
-    pos = lineEnd + 1;
-  }
+  fuzz::MemorySource source{LoadLimits{}};
+  fuzz::splitContainer(input, source);
+  for (const auto& [path, bytes] : source.files()) testing::writeFile(dir / path, bytes);
 }
 
 TEST(FuzzRegressions, ProjectXmlInputsLoadOrFailCleanly) {

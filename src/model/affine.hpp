@@ -1,11 +1,12 @@
-// 2D affine algebra for column vectors, post-multiplying like the reference's matrix helpers.
+// 2D affine algebra on the model's Affine (column vectors), post-multiplying like the reference's
+// matrix helpers. Shared by compile (sprite matrices), eval and render.
 #pragma once
 
 #include <cmath>
 
 #include "hrt/project.hpp"
 
-namespace hrt::eval {
+namespace hrt::model {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
@@ -70,4 +71,4 @@ inline Affine spriteLocal(double offsetX, double offsetY, double scaleX, double 
   return m;
 }
 
-}  // namespace hrt::eval
+}  // namespace hrt::model
