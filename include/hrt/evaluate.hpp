@@ -76,8 +76,19 @@ class ClipPose {
   // Skin shown by one skin group (by group index within the clip) or kAllSkins.
   void setSkin(Index clipGroup, int32_t skinId);
 
+  // Matrix above every root node (identity by default): a prop hangs off its anchor this way.
+  void setRootTransform(const Affine& root) { root_ = root; }
+
   // Evaluates every node, the draw list and the bones at `frame` (1-based, fractional allowed).
   void evaluate(double frame);
+
+  // True when `other` (another clip of the same project) can be blended with this one: its plays
+  // bind the same skeletons and sprite sheets, in the same order.
+  bool canBlendWith(const ClipPose& other) const;
+  // Crossfade: evaluates this clip at `frame` blended with `from` at `fromFrame`. Every channel is
+  // interpolated by `weight` (0: `from`, 1: this clip), rotations the shortest way round; drawings
+  // are `from`'s while weight < 0.5 and this clip's from then on. Requires canBlendWith(from).
+  void evaluateBlended(double frame, const ClipPose& from, double fromFrame, double weight);
 
   const Project& project() const { return *project_; }
   Index clip() const { return clip_; }
@@ -127,10 +138,13 @@ class ClipPose {
 
   void buildBonesAndMasks();
   Index exposureAt(const NodeInfo& info, float frame) const;
+  void evaluateNodes(double frame, const ClipPose* from, double fromFrame, double weight);
+  void buildDrawList();
 
   const Project* project_;
   Index clip_;
   double frame_ = 0;
+  Affine root_;
   std::vector<NodeInfo> info_;
   std::vector<Index> playNodeOffset_;
   std::vector<Index> sheetOfPlay_;

@@ -71,6 +71,9 @@ class DrawDataBuilder {
   // Fills `out` (cleared first) from an evaluated pose. Allocates nothing once `out` has grown to
   // the clip's largest frame.
   void build(const ClipPose& pose, DrawData& out);
+  // Appends draws [firstDraw, firstDraw + drawCount) of `pose` to `out` without clearing it (an
+  // instance splices its props' draws in between this way).
+  void append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
   const DrawSettings& settings() const { return settings_; }
 
  private:

@@ -145,19 +145,51 @@ Index ClipPose::exposureAt(const NodeInfo& info, float frame) const {
 }
 
 void ClipPose::evaluate(double frame) {
+  evaluateNodes(frame, nullptr, 0, 1);
+  buildDrawList();
+}
+
+bool ClipPose::canBlendWith(const ClipPose& other) const {
+  if (other.project_ != project_ || other.playNodeOffset_ != playNodeOffset_) return false;
+  const Project& pr = *project_;
+  const Clip& a = pr.clips[clip_];
+  const Clip& b = pr.clips[other.clip_];
+  for (Index p = 0; p < a.plays.count; ++p) {
+    const Binding& x = pr.bindings[pr.plays[a.plays.first + p].binding];
+    const Binding& y = pr.bindings[pr.plays[b.plays.first + p].binding];
+    if (x.skeleton != y.skeleton || x.sheetGroup != y.sheetGroup) return false;
+  }
+  return true;
+}
+
+void ClipPose::evaluateBlended(double frame, const ClipPose& from, double fromFrame, double weight) {
+  evaluateNodes(frame, &from, fromFrame, std::clamp(weight, 0.0, 1.0));
+  buildDrawList();
+}
+
+void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFrame, double weight) {
   using namespace eval;
   using namespace model;
   const Project& pr = *project_;
   frame_ = frame;
   const auto fframe = static_cast<float>(frame);
+  const bool fromDrawings = from && weight < 0.5;
   const size_t n = info_.size();
   for (size_t i = 0; i < n; ++i) {
     const NodeInfo& info = info_[i];
     const ChannelSet* set = info.channelSet == kNoIndex ? nullptr : &pr.channelSets[info.channelSet];
-    const NodeValues v = evaluateNodeValues(pr, set, frame);
+    NodeValues v = evaluateNodeValues(pr, set, frame);
+    bool hasTransform = set && set->hasTransform;
+    if (from) {
+      // Same skeletons in the same plays (canBlendWith): pose indices correspond one to one.
+      const Index fs = from->info_[i].channelSet;
+      const ChannelSet* fromSet = fs == kNoIndex ? nullptr : &pr.channelSets[fs];
+      v = blendNodeValues(evaluateNodeValues(pr, fromSet, fromFrame), v, weight);
+      hasTransform = hasTransform || (fromSet && fromSet->hasTransform);
+    }
     Affine local;
     double localZ = 0;
-    if (set && set->hasTransform) {
+    if (hasTransform) {
       const double qz = std::floor(v.z / kZQuantum + 0.5) * kZQuantum;
       translate(local, v.pivotX + v.x, v.pivotY + v.y);
       rotate(local, v.rotation);
@@ -185,7 +217,7 @@ void ClipPose::evaluate(double frame) {
     }
     NodePose& pose = nodes_[i];
     if (info.parent == kNoIndex) {
-      pose.world = local;
+      pose.world = multiply(root_, local);
       pose.z = localZ;
     } else {
       pose.world = multiply(nodes_[info.parent].world, local);
@@ -193,7 +225,8 @@ void ClipPose::evaluate(double frame) {
     }
     pose.opacity = static_cast<float>(v.opacity);
     pivot_[i] = {v.pivotX, v.pivotY, v.pivotZ};
-    pose.exposure = exposureAt(info, fframe);
+    pose.exposure = fromDrawings ? from->exposureAt(from->info_[i], static_cast<float>(fromFrame))
+                                 : exposureAt(info, fframe);
     pose.sprite = kNoIndex;
     const Index sheet = sheetOfPlay_[info.play];
     if (pose.exposure != kNoIndex && sheet != kNoIndex) {
@@ -203,7 +236,7 @@ void ClipPose::evaluate(double frame) {
     if (info.deformMatte) {
       // Rest and deform frames of deformation matte nodes (reference §10).
       const bool parentInMatte = info.parent != kNoIndex && info_[info.parent].deformMatte;
-      const Affine parentModel = info.parent == kNoIndex ? Affine{} : nodes_[info.parent].world;
+      const Affine parentModel = info.parent == kNoIndex ? root_ : nodes_[info.parent].world;
       const Affine& parentRestEnd = parentInMatte ? restEnd_[info.parent] : parentModel;
       const Affine& parentDeformEnd = parentInMatte ? deformEnd_[info.parent] : parentModel;
       Affine rs = parentRestEnd;
@@ -232,7 +265,11 @@ void ClipPose::evaluate(double frame) {
       }
     }
   }
+}
 
+void ClipPose::buildDrawList() {
+  using namespace model;
+  const Project& pr = *project_;
   // Draw list: per play by world z, then larger pre-order index first; plays in reverse order.
   drawCount_ = 0;
   const Clip& c = pr.clips[clip_];

@@ -1,5 +1,7 @@
 #include "eval/node_channels.hpp"
 
+#include <cmath>
+
 #include "eval/catmull.hpp"
 #include "hrt/evaluate.hpp"
 
@@ -75,6 +77,44 @@ NodeValues evaluateNodeValues(const Project& project, const ChannelSet* set, dou
     v.deformRotation = value(Channel::DeformRotation, 0);
   }
   v.opacity = value(Channel::Opacity, 1);
+  return v;
+}
+
+namespace {
+
+double lerp(double a, double b, double w) { return a + (b - a) * w; }
+
+double lerpAngle(double a, double b, double w) {
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  double d = std::remainder(b - a, kTwoPi);   // in [−π, π]
+  return a + d * w;
+}
+
+}  // namespace
+
+NodeValues blendNodeValues(const NodeValues& a, const NodeValues& b, double w) {
+  if (w <= 0) return a;
+  if (w >= 1) return b;
+  NodeValues v;
+  v.x = lerp(a.x, b.x, w);
+  v.y = lerp(a.y, b.y, w);
+  v.z = lerp(a.z, b.z, w);
+  v.scaleX = lerp(a.scaleX, b.scaleX, w);
+  v.scaleY = lerp(a.scaleY, b.scaleY, w);
+  v.rotation = lerpAngle(a.rotation, b.rotation, w);
+  v.skew = lerp(a.skew, b.skew, w);
+  v.pivotX = lerp(a.pivotX, b.pivotX, w);
+  v.pivotY = lerp(a.pivotY, b.pivotY, w);
+  v.pivotZ = lerp(a.pivotZ, b.pivotZ, w);
+  v.restX = lerp(a.restX, b.restX, w);
+  v.restY = lerp(a.restY, b.restY, w);
+  v.restLength = lerp(a.restLength, b.restLength, w);
+  v.restRotation = lerpAngle(a.restRotation, b.restRotation, w);
+  v.deformX = lerp(a.deformX, b.deformX, w);
+  v.deformY = lerp(a.deformY, b.deformY, w);
+  v.deformLength = lerp(a.deformLength, b.deformLength, w);
+  v.deformRotation = lerpAngle(a.deformRotation, b.deformRotation, w);
+  v.opacity = lerp(a.opacity, b.opacity, w);
   return v;
 }
 

@@ -19,6 +19,10 @@ struct NodeValues {
 // `set` may be null (a node no attrlink names: every value is its default).
 NodeValues evaluateNodeValues(const Project& project, const ChannelSet* set, double frame);
 
+// Crossfade of two nodes' values: linear by `weight` (0: a, 1: b), angles in radians the shortest
+// way round (as the reference's experimental blending did, §15).
+NodeValues blendNodeValues(const NodeValues& a, const NodeValues& b, double weight);
+
 // One float channel's value (constant or curve), or `fallback` when absent.
 double channelValue(const Project& project, const ChannelSet& set, Channel channel, double frame,
                     double fallback);

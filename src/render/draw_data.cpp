@@ -217,11 +217,16 @@ DrawDataBuilder::DrawDataBuilder(const ClipPose& configured, const DrawSettings&
 
 void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
   out.clear();
+  append(pose, 0, pose.draws().size(), out);
+}
+
+void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
   const Project& pr = pose.project();
   const auto draws = pose.draws();
   const size_t boneCount = pose.bones().size();
   bool bonesReady = false;
-  for (size_t di = 0; di < draws.size(); ++di) {
+  const size_t endDraw = std::min(draws.size(), firstDraw + drawCount);
+  for (size_t di = firstDraw; di < endDraw; ++di) {
     const DrawItem& d = draws[di];
     if (!validSprite(pr, d.sheet, d.sprite)) continue;
     const MaskSpec mask{d.mask, d.matteSprite, d.matteMatrix};
