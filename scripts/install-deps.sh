@@ -12,6 +12,7 @@ PACKAGES=(
   libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes
   libpugixml-dev       # XML
   libzip-dev           # .tbg archives
+  libpolyclipping-dev  # Clipper: outline polygons of a frame
   zip                  # tests build .tbg archives from folders
   libstb-dev           # PNG decode/encode, rectangle packing
   nlohmann-json3-dev   # JSON output, test oracles

@@ -113,6 +113,8 @@ class ClipPose {
   Index skeletonNodeOf(Index poseIndex) const { return info_[poseIndex].skeletonNode; }
   // The node's exposures (count 0: it has no drawings).
   Range nodeDrawing(Index poseIndex) const { return info_[poseIndex].drawing; }
+  // Bytes this pose holds (the object and its buffers).
+  size_t memoryBytes() const;
   // True when bones deform this node's drawings.
   bool isDeformed(Index poseIndex) const { return info_[poseIndex].bones.count > 0; }
 

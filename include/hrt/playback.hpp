@@ -22,6 +22,12 @@ namespace hrt {
 
 using PropId = Index;
 
+struct DrawingHit {
+  Index poseIndex = kNoIndex;   // in pose(), or in propPose(prop) when prop != kNoIndex
+  Index node = kNoIndex;        // skeleton node (Project::nodes)
+  PropId prop = kNoIndex;
+};
+
 class ClipInstance {
  public:
   // `project` must outlive the instance.
@@ -101,8 +107,9 @@ class ClipInstance {
   Bounds bounds();                                          // of the current draw data
   void convexHull(std::vector<Vec2>& out);                  // counter-clockwise
   void outlinePolygons(std::vector<std::vector<Vec2>>& out);   // union of what is drawn
-  // The drawing in front at world point (x, y): its pose index in pose(), or kNoIndex.
-  Index nodeAt(double x, double y);
+  // The drawing in front at world point (x, y), by its triangles (masks are not considered).
+  // False when nothing is drawn there.
+  bool drawingAt(double x, double y, DrawingHit& hit);
 
   // Bytes this instance holds (its poses, timelines and tables; render buffers excluded).
   size_t memoryBytes() const;
@@ -131,11 +138,14 @@ class ClipInstance {
   void evaluate();
   void updateProps(double seconds);
   void resolveAnchor(Prop& prop);
+  void placeProp(Prop& prop);
   void rebuildCues(Slot& slot) const;
+  void sortEvents();
 
   const Project* project_;
   std::vector<std::unique_ptr<Slot>> slots_;
   std::vector<std::unique_ptr<Prop>> props_;   // by PropId; null once detached
+  std::vector<Prop*> propOrder_;               // attached props by place in the draw list
   Playing current_;
   Fade fade_;
   std::vector<Queued> queue_;
@@ -159,8 +169,5 @@ class ClipInstance {
 // the export is an archive or compiled file with no folder beside it.
 std::string soundFilePath(const Project& project, Index sound);
 
-// The union of the bounds of every whole frame of `clip` (render settings and resolution as given).
-Bounds clipBounds(const Project& project, Index clip, std::string_view resolution = {},
-                  const DrawSettings& settings = {});
 
 }  // namespace hrt

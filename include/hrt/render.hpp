@@ -47,6 +47,14 @@ struct VertexInfluence {     // two (matrix slot, weight) pairs into the draw's 
   float restX, restY;        // the unskinned world position the matrices apply to
 };
 
+// Which triangles one draw produced (for picking and inspection).
+struct DrawnItem {
+  Index poseIndex;           // ClipPose::nodes() of the pose it was built from
+  Index node;                // skeleton node
+  uint32_t firstIndex, indexCount;   // in DrawData::indices
+  Index prop = kNoIndex;     // set by ClipInstance for its props' draws
+};
+
 struct DrawData {
   std::vector<RenderVertex> vertices;
   std::vector<uint32_t> indices;     // triangles, counter-clockwise in world space
@@ -54,6 +62,7 @@ struct DrawData {
   std::vector<SkinnedDraw> skinned;
   std::vector<Affine> boneMatrices;
   std::vector<VertexInfluence> influences;
+  std::vector<DrawnItem> items;      // one per draw that produced triangles, in draw order
   void clear();                      // keeps capacity
 };
 
@@ -125,6 +134,17 @@ struct Bounds {
   void add(const Bounds& b);
 };
 Bounds boundsOf(const DrawData& data);
+// The union of the bounds of every whole frame of `clip` (resolution and settings as given).
+Bounds clipBounds(const Project& project, Index clip, std::string_view resolution = {},
+                  const DrawSettings& settings = {});
+
+// Collider shapes of a frame (reference §15): the convex hull of every vertex, counter-clockwise;
+// and the outlines of the union of every triangle (outer rings counter-clockwise, holes
+// clockwise), computed in 1/1024 fixed point as the reference does.
+void convexHull(const DrawData& data, std::vector<Vec2>& out);
+void outlinePolygons(const DrawData& data, std::vector<std::vector<Vec2>>& out);
+// The front-most item whose triangles contain world point (x, y), or null.
+const DrawnItem* itemAt(const DrawData& data, double x, double y);
 
 // worldToPixel for a world rectangle (y up) shown in a width × height image.
 Affine viewTransform(double x0, double y0, double x1, double y1, int32_t width, int32_t height);

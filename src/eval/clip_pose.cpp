@@ -352,4 +352,11 @@ double ClipPose::channelValue(Index poseIndex, Channel channel) const {
   return eval::channelValue(*project_, project_->channelSets[info.channelSet], channel, frame_, 0);
 }
 
+size_t ClipPose::memoryBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return sizeof(*this) + bytes(info_) + bytes(playNodeOffset_) + bytes(sheetOfPlay_) + bytes(skinOfGroup_) +
+         bytes(nodes_) + bytes(pivot_) + bytes(rest_) + bytes(restEnd_) + bytes(deformEnd_) + bytes(draws_) +
+         bytes(drawOrder_) + bytes(bones_) + bytes(boneList_) + bytes(boneOfPose_);
+}
+
 }  // namespace hrt

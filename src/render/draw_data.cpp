@@ -173,6 +173,11 @@ bool fitsIndices(const DrawData& out, size_t vertexCount) {
   return out.vertices.size() + vertexCount <= std::numeric_limits<uint32_t>::max();
 }
 
+void recordItem(const DrawItem& d, uint32_t firstIndex, DrawData& out) {
+  const auto count = static_cast<uint32_t>(out.indices.size()) - firstIndex;
+  if (count > 0) out.items.push_back({d.poseIndex, d.node, firstIndex, count, kNoIndex});
+}
+
 }  // namespace
 
 void DrawData::clear() {
@@ -182,6 +187,7 @@ void DrawData::clear() {
   skinned.clear();
   boneMatrices.clear();
   influences.clear();
+  items.clear();
 }
 
 void appendSpriteQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
@@ -230,8 +236,10 @@ void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t draw
     const DrawItem& d = draws[di];
     if (!validSprite(pr, d.sheet, d.sprite)) continue;
     const MaskSpec mask{d.mask, d.matteSprite, d.matteMatrix};
+    const auto firstIndex = static_cast<uint32_t>(out.indices.size());
     if (d.bones.count == 0) {
       appendSpriteQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings_.tint, mask, out);
+      recordItem(d, firstIndex, out);
       continue;
     }
 
@@ -258,6 +266,7 @@ void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t draw
     render::skinGrid(std::span(scratchBones_).first(boneCount), weights, rest, skinned);
     const size_t firstVertex = out.vertices.size();
     appendSpriteMesh(pr, d.sheet, d.sprite, grid, skinned, rest, d.opacity, settings_.tint, mask, out);
+    recordItem(d, firstIndex, out);
     if (!settings_.gpuSkinning || out.vertices.size() == firstVertex) continue;
 
     // What a GPU needs to skin the same vertices: slot 0 identity, bone k of the draw's list at

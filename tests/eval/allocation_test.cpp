@@ -9,6 +9,7 @@
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
+#include "hrt/playback.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define HRT_COUNT_ALLOCATIONS 0
@@ -76,6 +77,43 @@ TEST(EvalAllocation, DemoExportEvaluatesWithoutAllocating) { expectNoAllocationP
 TEST(EvalAllocation, WishlingEvaluatesWithoutAllocating) {
   if (!std::filesystem::exists(sample("wishling"))) GTEST_SKIP() << "../shared/samples not found";
   expectNoAllocationPerFrame(sample("wishling"));
+}
+
+// A game's frame: update (queue, crossfade, props, events) and draw data. Once every clip has
+// been played once, nothing allocates.
+TEST(EvalAllocation, ClipInstanceUpdatesWithoutAllocating) {
+#if !HRT_COUNT_ALLOCATIONS
+  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+#else
+  auto loaded = loadProject(demoExport());
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  ClipInstance inst(*loaded->project);
+  auto session = [&] {
+    PlayOptions once;
+    once.mode = PlayMode::Once;
+    EXPECT_TRUE(inst.play("Hop_Idle", once));
+    EXPECT_TRUE(inst.queue("Hop_Walk", once));
+    EXPECT_TRUE(inst.queue("Hop_Wave"));
+    size_t events = 0;
+    for (int i = 0; i < 240; ++i) {
+      events += inst.update(1.0 / 60).size();
+      if (i == 100) {
+        EXPECT_TRUE(inst.crossfade("Hop_Idle", 0.5));
+      }
+      inst.drawData();
+    }
+    return events;
+  };
+  ASSERT_TRUE(inst.play("Hop_Walk"));
+  auto prop = inst.attachProp("Hop_Props", "Hop_Balloon", "Hop_Hand_R");
+  ASSERT_TRUE(prop);
+  ASSERT_TRUE(inst.playProp(*prop, PlayOptions{}));
+  session();   // warm-up: every clip's pose, builder and buffers
+  const long before = gAllocations.load();
+  const size_t events = session();
+  EXPECT_EQ(gAllocations.load() - before, 0);
+  EXPECT_GT(events, 5u);
+#endif
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+// Queries on an instance's current frame: bounds, collider shapes, picking.
+#include <filesystem>
+
+#include "hrt/playback.hpp"
+#include "playback/instance_parts.hpp"
+
+namespace hrt {
+
+Bounds ClipInstance::bounds() { return boundsOf(drawData()); }
+
+void ClipInstance::convexHull(std::vector<Vec2>& out) { hrt::convexHull(drawData(), out); }
+
+void ClipInstance::outlinePolygons(std::vector<std::vector<Vec2>>& out) { hrt::outlinePolygons(drawData(), out); }
+
+bool ClipInstance::drawingAt(double x, double y, DrawingHit& hit) {
+  const DrawnItem* item = itemAt(drawData(), x, y);
+  if (!item) return false;
+  hit = {item->poseIndex, item->node, item->prop};
+  return true;
+}
+
+std::string soundFilePath(const Project& project, Index sound) {
+  if (sound >= project.sounds.size() || project.origin.empty()) return {};
+  std::error_code ec;
+  if (!std::filesystem::is_directory(project.origin, ec)) return {};
+  return (std::filesystem::path(project.origin) / std::string(project.str(project.sounds[sound].path))).string();
+}
+
+}  // namespace hrt
