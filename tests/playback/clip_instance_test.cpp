@@ -155,9 +155,13 @@ TEST_F(ClipInstanceTest, PropFollowsItsAnchorAndIsDrawnJustUnderIt) {
       EXPECT_NEAR(got.a, m.a * own.a + m.c * own.b, 1e-12);
       EXPECT_NEAR(got.d, m.b * own.c + m.d * own.d, 1e-12);
     }
-    // The prop's root sits where the anchor's locator is when the prop has no offset of its own.
-    const Locator hand = inst.locator("Hop_Hand_R");
-    ASSERT_TRUE(hand.valid);
+    // Its locators are the prop's own, carried by the anchor's matrix.
+    const Locator own = alone.locatorOf(0);
+    const Locator got = prop->locatorOf(0);
+    ASSERT_TRUE(got.valid);
+    EXPECT_NEAR(got.x, m.a * own.x + m.c * own.y + m.tx, 1e-9);
+    EXPECT_NEAR(got.y, m.b * own.x + m.d * own.y + m.ty, 1e-9);
+    EXPECT_NEAR(got.rotationDegrees, own.rotationDegrees + inst.locator("Hop_Hand_R").rotationDegrees, 1e-6);
     // Drawn just before the anchor drawing.
     const DrawData& data = inst.drawData();
     size_t anchorItem = data.items.size(), lastPropItem = data.items.size();
