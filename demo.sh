@@ -33,6 +33,9 @@ fi
 section "hrt pose $EXPORT --clip $CLIP --frames $FRAMES  (summary of the JSON)"
 "$HRT" pose "$EXPORT" --clip "$CLIP" --frames "$FRAMES" | python3 scripts/pose_summary.py
 
+section "hrt play: wave once, then walk; the events a game would get"
+"$HRT" play "$EXPORT" --clip Hop_Wave --mode once --then Hop_Walk --seconds 1.6
+
 section "hrt render: an animated GIF and a contact sheet"
 mkdir -p out
 "$HRT" render "$EXPORT" --clip Hop_Walk --size 320x400 --background '#f4f1ea' -o out/hop_walk.gif

@@ -7,6 +7,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include "io/io_test_helpers.hpp"
 
 namespace hrt {
@@ -59,6 +61,25 @@ TEST(Cli, InfoValidateAndPoseOnTheDemoExport) {
   EXPECT_EQ(pose.status, 0);
   EXPECT_EQ(pose.out.rfind("{\"export\":\"demo\",\"clip\":\"Hop_Idle\",\"kind\":\"stage\"", 0), 0u) << pose.out.substr(0, 200);
   EXPECT_NE(pose.out.find("{\"frame\":3,"), std::string::npos);
+}
+
+TEST(Cli, PlayPrintsEventsAtTheirTimes) {
+  CliRun run = hrt("play " + quoted(kDemo) + " --clip Hop_Wave --mode once --then Hop_Walk --seconds 1.6 --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto json = nlohmann::json::parse(run.out);
+  std::vector<std::string> seen;
+  for (const auto& e : json["events"]) seen.push_back(e["event"].get<std::string>() + ":" + e["clip"].get<std::string>());
+  EXPECT_EQ(seen, (std::vector<std::string>{"started:Hop_Wave", "ended:Hop_Wave", "started:Hop_Walk", "sound:Hop_Walk",
+                                            "looped:Hop_Walk"}));
+  // Wave is 20 frames at 24 fps; the walk's sound is at its frame 5, 4 frames later.
+  EXPECT_NEAR(json["events"][1]["time"].get<double>(), 20.0 / 24, 1e-9);
+  EXPECT_NEAR(json["events"][3]["time"].get<double>(), 24.0 / 24, 1e-9);
+  EXPECT_NE(json["events"][3]["detail"].get<std::string>().find("audio/hop.wav"), std::string::npos);
+  EXPECT_EQ(json["final_clip"], "Hop_Walk");
+
+  CliRun bad = hrt("play " + quoted(kDemo) + " --clip Hop_Props", true);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("props clip"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, ErrorsGoToStderrWithExitCodes) {

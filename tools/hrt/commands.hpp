@@ -2,6 +2,7 @@
 // 2 bad usage or an export that cannot be loaded.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,15 @@ struct RenderArgs {
   double fps = 0;
 };
 int runRender(const RenderArgs& args);
+
+struct PlayArgs {
+  std::string input, clip, mode = "loop", range;
+  std::vector<std::string> then;   // clips queued after it
+  std::vector<double> markers;     // marker frames (their id is the frame)
+  uint32_t passes = 0;
+  bool reverse = false, wholeFrames = false, json = false;
+  double seconds = 2, rate = 60, speed = 1, fps = 0;
+};
+int runPlay(const PlayArgs& args);
 
 }  // namespace hrt::cli

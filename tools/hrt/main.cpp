@@ -1,4 +1,4 @@
-// hrt: command-line tools over the library (info, validate, pose, convert, render).
+// hrt: command-line tools over the library (info, validate, pose, convert, render, play).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -49,6 +49,23 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--contact-sheet", render.contactSheet, "COLSxROWS grid of frames in one PNG");
   renderCmd->add_option("-o,--output", render.output, "out.png, frames_%03d.png or out.gif")->required();
 
+  PlayArgs play;
+  auto* playCmd = app.add_subcommand("play", "Play a clip as a game would and print its events with their times");
+  playCmd->add_option("EXPORT", play.input, "export folder, .tbg or .hrt")->required();
+  playCmd->add_option("--clip", play.clip, "stage clip name")->required();
+  playCmd->add_option("--then", play.then, "clip queued after it (repeatable)");
+  playCmd->add_option("--seconds", play.seconds, "how long to play (default 2)");
+  playCmd->add_option("--rate", play.rate, "game updates per second (default 60)");
+  playCmd->add_option("--mode", play.mode, "once, loop, pingpong or static (default loop)");
+  playCmd->add_option("--passes", play.passes, "loop / ping-pong passes (default 0: forever)");
+  playCmd->add_flag("--reverse", play.reverse, "first pass backwards");
+  playCmd->add_option("--range", play.range, "frames FIRST..LAST");
+  playCmd->add_option("--speed", play.speed, "time multiplier (default 1)");
+  playCmd->add_option("--fps", play.fps, "clip frame rate (default: the export's, else 24)");
+  playCmd->add_flag("--whole-frames", play.wholeFrames, "floor frames as Toon Boom's Unity plugin");
+  playCmd->add_option("--marker", play.markers, "a marker at this frame of --clip (repeatable)");
+  playCmd->add_flag("--json", play.json, "print the events as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,5 +77,6 @@ int main(int argc, char** argv) {
   if (*poseCmd) return runPose(pose);
   if (*convertCmd) return runConvert(convert);
   if (*renderCmd) return runRender(render);
+  if (*playCmd) return runPlay(play);
   return kExitFailure;
 }

@@ -1,0 +1,112 @@
+// hrt play: runs a ClipInstance for some seconds at a game's update rate and prints its events,
+// for checking sound timing, loops and queues without a game.
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "hrt/playback.hpp"
+#include "load_or_report.hpp"
+
+namespace hrt::cli {
+
+namespace {
+
+const char* eventName(EventType t) {
+  switch (t) {
+    case EventType::ClipStarted: return "started";
+    case EventType::ClipLooped: return "looped";
+    case EventType::ClipEnded: return "ended";
+    case EventType::Sound: return "sound";
+    case EventType::Marker: return "marker";
+  }
+  return "?";
+}
+
+Result<PlayOptions> playOptions(const PlayArgs& args) {
+  PlayOptions o;
+  if (args.mode == "once") o.mode = PlayMode::Once;
+  else if (args.mode == "loop") o.mode = PlayMode::Loop;
+  else if (args.mode == "pingpong") o.mode = PlayMode::PingPong;
+  else if (args.mode == "static") o.mode = PlayMode::Static;
+  else return makeError("", 0, "--mode expects once, loop, pingpong or static, got '" + args.mode + "'");
+  o.passes = args.passes;
+  o.reverse = args.reverse;
+  o.speed = args.speed;
+  o.frameRate = args.fps;
+  o.wholeFrames = args.wholeFrames;
+  if (!args.range.empty()) {
+    const size_t dots = args.range.find("..");
+    try {
+      if (dots == std::string::npos) throw std::invalid_argument("no ..");
+      o.firstFrame = std::stod(args.range.substr(0, dots));
+      o.lastFrame = std::stod(args.range.substr(dots + 2));
+    } catch (const std::exception&) {
+      return makeError("", 0, "--range expects FIRST..LAST, got '" + args.range + "'");
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+int runPlay(const PlayArgs& args) {
+  auto loaded = loadOrReport(args.input);
+  if (!loaded) return kExitFailure;
+  const Project& project = *loaded->project;
+  auto options = playOptions(args);
+  if (!options) {
+    std::fprintf(stderr, "hrt: error: %s\n", options.error().message.c_str());
+    return kExitFailure;
+  }
+  if (!(args.rate > 0) || !(args.seconds >= 0) || args.seconds > 3600) {
+    std::fprintf(stderr, "hrt: error: --rate must be positive and --seconds within 0 … 3600\n");
+    return kExitFailure;
+  }
+  ClipInstance inst(project);
+  for (double frame : args.markers) inst.addMarker(project.findClip(args.clip), frame, static_cast<uint32_t>(frame));
+  Status s = inst.play(args.clip, *options);
+  for (size_t k = 0; s && k < args.then.size(); ++k) s = inst.queue(args.then[k]);
+  if (!s) {
+    std::fprintf(stderr, "hrt: error: %s: %s\n", args.input.c_str(), s.error().message.c_str());
+    return kExitFailure;
+  }
+
+  nlohmann::json events = nlohmann::json::array();
+  const double dt = 1.0 / args.rate;
+  const auto steps = static_cast<long>(args.seconds * args.rate + 0.5);
+  if (!args.json) std::printf("%9s  %-8s %-8s %-24s %s\n", "time (s)", "frame", "event", "clip", "detail");
+  for (long i = 1; i <= steps; ++i) {
+    for (const PlaybackEvent& e : inst.update(dt)) {
+      const double t = double(i) * dt - e.secondsAgo;
+      const std::string clip(project.str(project.clips[e.clip].name));
+      std::string detail;
+      if (e.type == EventType::Sound) {
+        const std::string file = soundFilePath(project, e.sound);
+        detail = file.empty() ? std::string(project.str(project.sounds[e.sound].path)) : file;
+        if (e.soundOffset > 0) detail += " (from " + std::to_string(e.soundOffset) + " s in)";
+      } else if (e.type == EventType::Marker) {
+        detail = "marker " + std::to_string(e.marker);
+      }
+      if (args.json) {
+        events.push_back({{"time", t}, {"frame", e.frame}, {"event", eventName(e.type)}, {"clip", clip},
+                          {"detail", detail}});
+      } else {
+        std::printf("%9.4f  %-8.3f %-8s %-24s %s\n", t, e.frame, eventName(e.type), clip.c_str(), detail.c_str());
+      }
+    }
+  }
+  if (args.json) {
+    std::printf("%s\n", nlohmann::json{{"events", events}, {"final_frame", inst.frame()},
+                                        {"final_clip", inst.clip() == kNoIndex ? "" : project.str(project.clips[inst.clip()].name)}}
+                            .dump()
+                            .c_str());
+  } else {
+    std::printf("after %.3f s: %s at frame %.3f%s\n", double(steps) * dt,
+                std::string(project.str(project.clips[inst.clip()].name)).c_str(), inst.frame(),
+                inst.playing() ? "" : " (ended)");
+  }
+  return kExitOk;
+}
+
+}  // namespace hrt::cli
