@@ -172,6 +172,8 @@ std::span<const PlaybackEvent> ClipInstance::update(double seconds) {
     Playing next;
     if (!start(next, q.clip, q.options)) continue;   // validated when queued
     current_ = next;
+    // A fade still under way goes on into the queued clip only if the two can blend.
+    if (fade_.active && !current_.slot->pose.canBlendWith(fade_.from.slot->pose)) fade_.active = false;
     left = current_.timeline.advance(left, dt, current_.slot->cues, current_.slot->clip, events_);
   }
   if (fade_.active) {

@@ -9,6 +9,7 @@
 #include "eval/node_channels.hpp"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
+#include "support/mini_export.hpp"
 
 namespace hrt {
 namespace {
@@ -238,6 +239,35 @@ TEST(CrossfadeBlend, RotatesTheShortWayRoundAndInterpolatesTheRest) {
   EXPECT_DOUBLE_EQ(mid.opacity, 0.5);
   EXPECT_EQ(eval::blendNodeValues(a, b, 0).rotation, 3.0);
   EXPECT_EQ(eval::blendNodeValues(a, b, 1).rotation, -3.0);
+}
+
+TEST(ClipInstanceCrossfade, RefusesClipsOfOtherSkeletons) {
+  testing::MiniExport e;
+  e.stage = R"(<stages><stage name="one"><play name="p" skeleton="S" animation="A" drawingAnimation="D"/></stage>
+    <stage name="two"><play name="p" skeleton="T" animation="A" drawingAnimation="D"/></stage></stages>)";
+  e.skeleton = R"(<skeletons><skeleton name="S"><nodes><read id="1" name="a"/></nodes><links><link in="S" out="1"/></links></skeleton>
+    <skeleton name="T"><nodes><peg id="0" name="P"/><read id="1" name="a"/></nodes>
+    <links><link in="T" out="0"/><link in="0" out="1"/></links></skeleton></skeletons>)";
+  e.drawingAnimation = R"(<drawingAnimations><drawingAnimation name="D" spritesheet="sheet">
+    <drawing node="a"><drw name="s1" frame="1" repeat="4"/></drawing></drawingAnimation></drawingAnimations>)";
+  e.spriteSheets = testing::simpleSheet();
+  testing::TempDir dir;
+  auto loaded = e.load(dir);
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  ClipInstance inst(*loaded->project);
+  ASSERT_TRUE(inst.play("one"));
+  Status s = inst.crossfade("two", 0.5);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("different skeletons"), std::string::npos) << s.error().message;
+  // Queued after a fade between compatible clips, an incompatible clip ends the fade cleanly.
+  PlayOptions once;
+  once.mode = PlayMode::Once;
+  ASSERT_TRUE(inst.crossfade("one", 1.0, once));
+  ASSERT_TRUE(inst.queue("two"));
+  inst.update(0.5);
+  EXPECT_EQ(inst.clip(), loaded->project->findClip("two"));
+  EXPECT_FALSE(inst.crossfading());
+  EXPECT_EQ(inst.pose().draws().size(), 1u);
 }
 
 TEST_F(ClipInstanceTest, MetadataAnchorsAndQueries) {
