@@ -3,6 +3,7 @@
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
+#include "compile/load_source.hpp"
 #include "compile/loose_sprites.hpp"
 #include "compile/project_compiler.hpp"
 #include "hrt/load.hpp"
@@ -106,6 +107,25 @@ struct Pipeline {
 
 }  // namespace
 
+Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& options) {
+  LoadedProject loaded;
+  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt};
+  std::optional<compile::ExportDocuments> docs = pipeline.readAll();
+  if (!docs) return *pipeline.firstError;
+  Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
+  if (!data) return data.error();
+  Project project = binary::packProject(data.value());
+  // The compiled image must pass the same verification as a file from disk: what the compiler
+  // accepts, every reader of .hrt files accepts too (cheap next to parsing).
+  Result<Project> verified = binary::openImage(binary::imageOf(project), source.description(), options.limits);
+  if (!verified) {
+    return Error{verified.error().where, "compiled project fails verification: " + verified.error().message};
+  }
+  project.origin = source.description();
+  loaded.project = std::make_shared<const Project>(std::move(project));
+  return loaded;
+}
+
 Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
   if (binary::isProjectFile(path)) {
     Result<Project> compiled = binary::readProjectFile(path, options.limits);
@@ -114,43 +134,18 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
   }
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) return source.error();
-  LoadedProject loaded;
-  Pipeline pipeline{**source, options.limits, loaded.diagnostics, false, std::nullopt};
-  std::optional<compile::ExportDocuments> docs = pipeline.readAll();
-  if (!docs) return *pipeline.firstError;
-  Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
-  if (!data) return data.error();
-  Project project = binary::packProject(data.value());
-  // The compiled image must pass the same verification as a file from disk: what the compiler
-  // accepts, every reader of .hrt files accepts too (cheap next to parsing).
-  Result<Project> verified = binary::openImage(binary::imageOf(project), path, options.limits);
-  if (!verified) {
-    return Error{verified.error().where, "compiled project fails verification: " + verified.error().message};
-  }
-  project.origin = path;
-  loaded.project = std::make_shared<const Project>(std::move(project));
-  return loaded;
+  return loadProject(**source, options);   // folders and archives describe themselves by `path`
 }
 
-Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options) {
   Diagnostics diagnostics;
-  if (binary::isProjectFile(path)) {
-    Result<Project> compiled = binary::readProjectFile(path, options.limits);
-    if (!compiled) diagnostics.push_back({Severity::Error, compiled.error().where, compiled.error().message});
-    return diagnostics;
-  }
-  Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
-  if (!source) {
-    diagnostics.push_back({Severity::Error, source.error().where, source.error().message});
-    return diagnostics;
-  }
-  Pipeline pipeline{**source, options.limits, diagnostics, true, std::nullopt};
+  Pipeline pipeline{source, options.limits, diagnostics, true, std::nullopt};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
   if (!docs) return diagnostics;
   Result<ProjectData> project = compile::compileProject(*docs, options.limits, diagnostics);
   if (project) {
     for (const Sound& s : project->sounds) {
-      if (!(*source)->exists(std::string(project->str(s.path)))) {
+      if (!source.exists(std::string(project->str(s.path)))) {
         diagnostics.push_back({Severity::Warning, {"stage.xml", 0, -1},
                                "sound '" + std::string(project->str(s.name)) + "' has no file " +
                                    std::string(project->str(s.path))});
@@ -158,6 +153,17 @@ Diagnostics validateExport(const std::string& path, const LoadOptions& options) 
     }
   }
   return diagnostics;
+}
+
+Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+  if (binary::isProjectFile(path)) {
+    Result<Project> compiled = binary::readProjectFile(path, options.limits);
+    if (!compiled) return {{Severity::Error, compiled.error().where, compiled.error().message}};
+    return {};
+  }
+  Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
+  if (!source) return {{Severity::Error, source.error().where, source.error().message}};
+  return validateExport(**source, options);
 }
 
 }  // namespace hrt
