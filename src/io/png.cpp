@@ -7,6 +7,7 @@
 #include <climits>
 #include <cstdint>
 
+#include "io/png_chunks.hpp"
 #include "io/stb_impl.hpp"
 
 namespace hrt::io {
@@ -94,8 +95,8 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
                                           static_cast<int>(bytes.size()), &x, &y, &channels, 4);
   if (pixels == nullptr) {
     const char* reason = stbi_failure_reason();
-    return pngError(file, -1,
-                    std::string("corrupt PNG (") + (reason != nullptr ? reason : "unknown") + ")");
+    PngDamage damage = locatePngDamage(bytes, reason != nullptr ? reason : "unknown");
+    return pngError(file, damage.offset, std::move(damage.message));
   }
   Image image;
   image.width = x;

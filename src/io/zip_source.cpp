@@ -1,11 +1,16 @@
 #include "io/zip_source.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zip.h>
 
+#include <cerrno>
 #include <map>
 #include <set>
 
 #include "io/relative_path.hpp"
+#include "io/zip_layout.hpp"
 
 namespace hrt::io {
 
@@ -77,7 +82,7 @@ class ZipSource final : public ExportSource {
       if (n < 0) {
         return makeError(*rel, 0,
                          "cannot read archive entry in " + description_ + " (" +
-                             zip_file_strerror(file.get()) + ")");
+                             zip_file_strerror(file.get()) + ")" + whereIs(it->second));
       }
       if (n == 0) break;
       bytes.append(buffer, static_cast<size_t>(n));
@@ -112,10 +117,21 @@ class ZipSource final : public ExportSource {
     if (archive == nullptr) {
       zip_source_free(source);
       const bool notZip = zip_error_code_zip(&error) == ZIP_ER_NOZIP;
-      Error e = makeError(
-          description_, 0,
-          std::string(notZip ? "not a ZIP archive, or truncated" : "cannot open ZIP archive") +
-              " (" + zipErrorText(&error) + ")");
+      const uint64_t size = archiveSize();
+      Error e = makeError(description_, 0, "");
+      if (notZip) {
+        // libzip finds no end-of-central-directory record: the end of the file is what is missing.
+        e.where.offset = static_cast<int64_t>(size);
+        e.message = "not a ZIP archive, or truncated: no end-of-central-directory record before byte " +
+                    std::to_string(size) + " (" + zipErrorText(&error) + ")";
+      } else {
+        const std::optional<uint64_t> end = findEndOfCentralDirectory(size, bytesReader());
+        e.where.offset = end ? static_cast<int64_t>(*end) : -1;
+        e.message = "cannot open ZIP archive" +
+                    (end ? ": damaged central directory (its end record is at byte " + std::to_string(*end) + ")"
+                         : std::string()) +
+                    " (" + zipErrorText(&error) + ")";
+      }
       zip_error_fini(&error);
       return e;
     }
@@ -209,9 +225,42 @@ class ZipSource final : public ExportSource {
   }
 
   Error entryError(const std::string& rel) const {
-    return makeError(
-        rel, 0,
-        "cannot open archive entry in " + description_ + " (" + zip_strerror(archive_.get()) + ")");
+    return makeError(rel, 0,
+                     "cannot open archive entry in " + description_ + " (" + zip_strerror(archive_.get()) + ")" +
+                         whereIs(files_.at(rel)));
+  }
+
+  // ", entry at byte N of ARCHIVE": where the damaged entry's local header is, when the central
+  // directory says so.
+  std::string whereIs(zip_uint64_t index) const {
+    const std::optional<uint64_t> at = localHeaderOffset(archiveSize(), bytesReader(), index);
+    return at ? "; the entry starts at byte " + std::to_string(*at) + " of the archive" : std::string();
+  }
+
+  uint64_t archiveSize() const {
+    if (!bytes_.empty()) return bytes_.size();
+    struct stat st {};
+    return ::stat(description_.c_str(), &st) == 0 ? static_cast<uint64_t>(st.st_size) : 0;
+  }
+
+  // The archive's raw bytes, from memory or from the file (only used on error paths).
+  ZipBytes bytesReader() const {
+    return [this](uint64_t offset, size_t count) -> std::string {
+      if (!bytes_.empty()) return offset < bytes_.size() ? bytes_.substr(offset, count) : std::string();
+      std::string out(count, '\0');
+      const int fd = ::open(description_.c_str(), O_RDONLY | O_CLOEXEC);
+      if (fd < 0) return {};
+      size_t got = 0;
+      while (got < count) {
+        const ssize_t n = ::pread(fd, out.data() + got, count - got, static_cast<off_t>(offset + got));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got += static_cast<size_t>(n);
+      }
+      ::close(fd);
+      out.resize(got);
+      return out;
+    };
   }
 
   Error tooLarge(const std::string& rel, uint64_t size) const {

@@ -257,7 +257,7 @@ TEST(IoOpenExport, TruncatedArchiveFileNamesTheArchive) {
   auto r = openExport(dir / "Manhole.tbg", {});
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().where.file, dir / "Manhole.tbg");
-  EXPECT_NE(r.error().message.find("not a ZIP archive, or truncated ("), std::string::npos)
+  EXPECT_NE(r.error().message.find("not a ZIP archive, or truncated: no end-of-central-directory record before byte " + std::to_string(bytes.size() / 2)), std::string::npos)
       << r.error().message;
 }
 
