@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
+#include "compile/load_source.hpp"
 #include "fuzz_support.hpp"
 #include "hrt/convert.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
 #include "io/io_test_helpers.hpp"
 #include "io/png.hpp"
+#include "io/zip_source.hpp"
+#include "xml/readers.hpp"
 
 namespace hrt {
 namespace {
@@ -45,6 +49,11 @@ TEST(FuzzRegressions, ProjectXmlInputsLoadOrFailCleanly) {
     SCOPED_TRACE(e.path().filename().string());
     Result<LoadedProject> loaded = loadProject(dir.str());
     if (loaded) exercise(*loaded->project, dir);
+    // The same input as the fuzzer reads it (an in-memory source) must end the same way.
+    fuzz::MemorySource memory{LoadLimits{}};
+    fuzz::splitContainer(testing::readFile(e.path()), memory);
+    Result<LoadedProject> fromMemory = loadProject(memory);
+    EXPECT_EQ(fromMemory.ok(), loaded.ok()) << (loaded ? fromMemory.error().toString() : loaded.error().toString());
     ++replayed;
   }
   EXPECT_GT(replayed, 0);
@@ -60,6 +69,60 @@ TEST(FuzzRegressions, CompiledFilesLoadOrFailCleanly) {
     } else {
       EXPECT_GE(loaded.error().where.offset, 0) << loaded.error().toString();
     }
+  }
+}
+
+// Inputs of the targets that run one reader (fuzz/README.md): the reader must answer, and an
+// error must name the file and a line.
+template <class Reader>
+void replayReader(const char* target, const char* file, Reader read) {
+  const fs::path dir = kRegressions / target;
+  if (!fs::exists(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    SCOPED_TRACE(e.path().filename().string());
+    Diagnostics diagnostics;
+    auto result = read(testing::readFile(e.path()), file, LoadLimits{}, diagnostics);
+    if (!result) {
+      EXPECT_EQ(result.error().where.file, file) << result.error().toString();
+    }
+  }
+}
+
+TEST(FuzzRegressions, ReaderInputsParseOrFailCleanly) {
+  replayReader("stage_xml", "stage.xml", xml::readStage);
+  replayReader("skeleton_xml", "skeleton.xml", xml::readSkeletons);
+  replayReader("animation_xml", "animation.xml", xml::readAnimations);
+  replayReader("drawing_animation_xml", "drawingAnimation.xml", xml::readDrawingAnimations);
+  replayReader("sprite_sheets_xml", "spriteSheets.xml", xml::readSpriteSheets);
+  replayReader("sprite_crop", "a.png.sprite",
+               [](std::string_view text, const std::string& file, const LoadLimits& limits, Diagnostics& d) {
+                 return xml::readSpriteCrop(text, file, "a.png", limits, d);
+               });
+}
+
+TEST(FuzzRegressions, ArchiveInputsLoadOrFailCleanly) {
+  const fs::path dir = kRegressions / "tbg_zip";
+  if (!fs::exists(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    SCOPED_TRACE(e.path().filename().string());
+    Result<LoadedProject> loaded = loadProject(e.path().string());
+    testing::TempDir out;
+    if (loaded) {
+      exercise(*loaded->project, out);
+    } else {
+      EXPECT_FALSE(loaded.error().where.file.empty()) << loaded.error().toString();
+    }
+  }
+}
+
+// Every folder of fuzz/regressions/ is replayed by one of the tests here: a target whose
+// regressions nobody replays would let its bugs come back unseen.
+TEST(FuzzRegressions, EveryTargetsFolderIsReplayed) {
+  const std::set<std::string> replayed = {"stage_xml", "skeleton_xml", "animation_xml", "drawing_animation_xml",
+                                          "sprite_sheets_xml", "sprite_crop", "project_xml", "tbg_zip",
+                                          "hrt_file", "png"};
+  for (const auto& e : fs::directory_iterator(kRegressions)) {
+    EXPECT_TRUE(replayed.count(e.path().filename().string())) << e.path() << " is not replayed by this file";
   }
 }
 
