@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HRT_SANITIZE_THREAD "Build with ThreadSanitizer (test.sh runs the Thread tests with it)" OFF)
 option(HRT_BUILD_TESTS "Build the test suite" ON)
 option(HRT_BUILD_BENCH "Build the benchmarks" ON)
 option(HRT_WERROR "Treat warnings as errors" OFF)
@@ -29,6 +30,14 @@ if(HRT_SANITIZE)
   # stb_image calls memcpy(NULL, p, 0) for an empty first IDAT chunk (fuzz/regressions/png/): a
   # harmless zero-length copy in third-party code, so that one check is off for its translation unit.
   set_source_files_properties(src/io/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
+
+if(HRT_SANITIZE_THREAD)
+  if(HRT_SANITIZE)
+    message(FATAL_ERROR "HRT_SANITIZE_THREAD and HRT_SANITIZE cannot be combined (TSan and ASan exclude each other)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(PkgConfig REQUIRED)

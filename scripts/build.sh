@@ -3,12 +3,13 @@
 #
 #   scripts/build.sh release [TARGET...]   build/       Release, warnings are errors, tests + benchmarks
 #   scripts/build.sh asan    [TARGET...]   build-asan/  -O1 -g with AddressSanitizer + UBSan, tests
+#   scripts/build.sh tsan    [TARGET...]   build-tsan/  -O1 -g with ThreadSanitizer, tests
 #
 # With no TARGET everything is built. HRT_JOBS sets the parallelism (default 2).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-usage() { echo "usage: scripts/build.sh release|asan [TARGET...]" >&2; exit 2; }
+usage() { echo "usage: scripts/build.sh release|asan|tsan [TARGET...]" >&2; exit 2; }
 [[ $# -ge 1 ]] || usage
 kind=$1
 shift
@@ -25,6 +26,11 @@ case "$kind" in
     dir=build-asan
     args=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O1" "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1"
           -DHRT_WERROR=OFF -DHRT_SANITIZE=ON -DHRT_BUILD_TESTS=ON -DHRT_BUILD_BENCH=OFF)
+    ;;
+  tsan)
+    dir=build-tsan
+    args=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O1" "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1"
+          -DHRT_WERROR=OFF -DHRT_SANITIZE_THREAD=ON -DHRT_BUILD_TESTS=ON -DHRT_BUILD_BENCH=OFF)
     ;;
   *) usage ;;
 esac
