@@ -162,14 +162,13 @@ class ZipSource final : public ExportSource {
       std::optional<std::string> name = normalizeRelativePath(raw);
       if (!name) {
         return makeError(description_, 0,
-                         "archive entry '" + raw +
-                             "' has an absolute path or a '..' component; "
-                             "refused");
+                         "archive entry '" + raw + "' has an absolute path or a '..' component; refused" +
+                             whereIs(i));
       }
       const bool isDir = !raw.empty() && (raw.back() == '/' || raw.back() == '\\');
       if (isDir || name->empty()) continue;
       if (!all.emplace(*name, i).second) {
-        return makeError(description_, 0, "archive holds '" + *name + "' twice; refused");
+        return makeError(description_, 0, "archive holds '" + *name + "' twice; refused" + whereIs(i));
       }
     }
 

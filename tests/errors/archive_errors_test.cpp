@@ -79,10 +79,12 @@ TEST(ErrorCatalogue, ZipEntriesEscapingTheExportAreRefused) {
     SCOPED_TRACE(name);
     const std::string path = dir / "evil.tbg";
     writeZip(path, {{"stage.xml", "<stages/>"}, {name, "x"}});
+    const int64_t entry = localHeaderOf(readFile(path), name);
     Result<LoadedProject> loaded = loadProject(path);
     ASSERT_FALSE(loaded);
     EXPECT_EQ(loaded.error().toString(), path + ": archive entry '" + name +
-                                             "' has an absolute path or a '..' component; refused");
+                                             "' has an absolute path or a '..' component; refused; the entry "
+                                             "starts at byte " + std::to_string(entry) + " of the archive");
   }
 }
 

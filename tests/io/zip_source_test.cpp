@@ -106,7 +106,7 @@ TEST(IoZipSource, RefusesDotDotEntries) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().toString(),
             "evil.tbg: archive entry '../evil.xml' has an absolute path or a '..' component; "
-            "refused");
+            "refused; the entry starts at byte " + std::to_string(bytes.find("PK\x03\x04", 4)) + " of the archive");
   const std::string inner =
       replaceAll(buildZip({{"stage.xml", "s"}, {"a/xx/b.xml", "e"}}), "a/xx/b", "a/../b");
   EXPECT_FALSE(openZipMemory(inner, "evil.tbg", {}));
