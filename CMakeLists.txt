@@ -111,6 +111,18 @@ if(HRT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  if(HRT_SANITIZE_THREAD)
+    # The ThreadSanitizer tree only runs the multi-threaded tests (test.sh: ctest -R Thread), which
+    # by convention have "Thread" in their suite or test name: build just the files declaring one.
+    set(HRT_THREAD_TEST_SOURCES)
+    foreach(test_source IN LISTS HRT_TEST_SOURCES)
+      file(STRINGS ${test_source} thread_tests REGEX "^[ \t]*TEST(_F|_P)?\\([^)]*Thread")
+      if(thread_tests)
+        list(APPEND HRT_THREAD_TEST_SOURCES ${test_source})
+      endif()
+    endforeach()
+    set(HRT_TEST_SOURCES ${HRT_THREAD_TEST_SOURCES})
+  endif()
   # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
   add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp)
   target_include_directories(hrt_tests PRIVATE src tests fuzz)
