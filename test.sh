@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
-# Builds hrt and runs the whole test suite twice:
-#   1. Release build in build/ with warnings as errors;
-#   2. build-asan/ under AddressSanitizer + UndefinedBehaviorSanitizer (leak checking on).
+# Builds hrt and runs:
+#   1. the whole test suite in a Release build in build/ with warnings as errors;
+#   2. the whole suite again in build-asan/ under AddressSanitizer + UBSan (leak checking on);
+#   3. the multi-threaded tests (every test with "Thread" in its suite or test name) in
+#      build-tsan/ under ThreadSanitizer;
+#   4. every libFuzzer target (fuzz/README.md) for HRT_FUZZ_SECONDS under ASan + UBSan, after
+#      replaying its regression inputs; a crash fails the run and prints the reproducer's path.
 # Tests that need ../shared (real exports, reference conformance data) skip themselves, with a
 # message, when it is absent.
 #
-# Environment:
-#   HRT_SKIP_ASAN=1   skip the sanitizer pass (quick local runs; CI always runs both)
-#   HRT_JOBS=N        build and test parallelism (default 2)
+# Environment (the HRT_SKIP_* switches are for quick local runs; CI always runs everything):
+#   HRT_SKIP_ASAN=1       skip stage 2
+#   HRT_SKIP_TSAN=1       skip stage 3
+#   HRT_SKIP_FUZZ=1       skip stage 4
+#   HRT_FUZZ_SECONDS=N    fuzzing time per target (default 20; scripts/fuzz.sh for long runs)
+#   HRT_JOBS=N            build and test parallelism (default 2)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -70,11 +77,51 @@ else
   asan_ran=1
 fi
 
+if [[ "${HRT_SKIP_TSAN:-0}" == 1 ]]; then
+  section "ThreadSanitizer pass SKIPPED (HRT_SKIP_TSAN=1)"
+  tsan_ran=0
+else
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+  section "ThreadSanitizer build (build-tsan/)"
+  ./scripts/build.sh tsan hrt_tests || fail "ThreadSanitizer build"
+
+  section "ThreadSanitizer tests (ctest -R Thread)"
+  # --no-tests=error: a filter that matches nothing (a renamed suite) fails instead of passing.
+  if ! ctest --test-dir build-tsan -R Thread --output-on-failure --no-tests=error -j "$jobs" 2>&1 |
+       tee "$logdir/tsan.log"; then
+    fail "ThreadSanitizer tests"
+  fi
+  tsan_ran=1
+fi
+
+if [[ "${HRT_SKIP_FUZZ:-0}" == 1 ]]; then
+  section "Fuzzing SKIPPED (HRT_SKIP_FUZZ=1)"
+  fuzz_ran=0
+else
+  section "Fuzzing (build-fuzz/, ${HRT_FUZZ_SECONDS:-20} s per target)"
+  # Leak checking as in the ASan pass; a crash stops that target and fails the stage.
+  if ! ASAN_OPTIONS=detect_leaks=1 ./scripts/fuzz.sh "${HRT_FUZZ_SECONDS:-20}" 2>&1 | tee "$logdir/fuzz.log"; then
+    fail "fuzzing (reproducers: the 'fuzz.sh: reproducer' / 'regression still fails' lines above; fuzz/README.md)"
+  fi
+  fuzz_ran=1
+fi
+
 section "Summary"
 if [[ $asan_ran == 1 ]]; then
   echo "ASan+UBSan: $(grep -E '^[0-9]+% tests passed' "$logdir/asan.log")"
 else
   echo "ASan+UBSan: skipped (HRT_SKIP_ASAN=1)"
+fi
+if [[ $tsan_ran == 1 ]]; then
+  echo "TSan (Thread tests): $(grep -E '^[0-9]+% tests passed' "$logdir/tsan.log")"
+else
+  echo "TSan: skipped (HRT_SKIP_TSAN=1)"
+fi
+if [[ $fuzz_ran == 1 ]]; then
+  echo "Fuzzing:"
+  sed -n '/^target  *seconds/,$p' "$logdir/fuzz.log"
+else
+  echo "Fuzzing: skipped (HRT_SKIP_FUZZ=1)"
 fi
 echo "Release:"
 print_summary "$logdir/release.log"

@@ -52,7 +52,8 @@ max_len() {
 dict() {
   case $1 in
     png) echo fuzz/png.dict ;;
-    tbg_zip | hrt_file) ;;
+    tbg_zip) echo fuzz/zip.dict ;;
+    hrt_file) echo fuzz/hrt.dict ;;
     *) echo fuzz/xml.dict ;;
   esac
 }
@@ -91,7 +92,7 @@ for t in "${targets[@]}"; do
         cp -n "$input" "$corpus/"
       else
         still_failing=$((still_failing + 1))
-        echo "fuzz.sh: regression still fails: $input" >>"$log.regressions"
+        echo "fuzz.sh: regression still fails: $input (replay: $dir/fuzz_$t $input)" | tee -a "$log.regressions"
       fi
     done < <(find "fuzz/regressions/$t" -maxdepth 1 -type f -print0 | sort -z)
   fi
@@ -120,6 +121,11 @@ for t in "${targets[@]}"; do
     kinds=$(find "$crashes" -type f -newer "$log.start" -printf '%f\n' 2>/dev/null | sed 's/-.*//' | sort | uniq -c |
             awk '{printf "%s%s x%s", (NR > 1 ? ", " : ""), $2, $1}')
     result="CRASHED (exit $rc; $found new input(s) in $crashes/${kinds:+: $kinds}; log $log)"
+    # The reproducers themselves, so that a CI log says what to replay: fuzz_<t> FILE.
+    while IFS= read -r input; do
+      echo "fuzz.sh: reproducer: $input (replay: $dir/fuzz_$t $input)"
+    done < <(find "$crashes" -type f -newer "$log.start" | sort)
+    tail -n 40 "$log" | sed 's/^/    /'
   fi
   if [[ $regressions -gt 0 ]]; then
     result+="; regressions failing: $still_failing/$regressions"
