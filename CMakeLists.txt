@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HRT_SANITIZE_THREAD "Build with ThreadSanitizer (test.sh runs the Thread tests with it)" OFF)
 option(HRT_BUILD_TESTS "Build the test suite" ON)
 option(HRT_BUILD_BENCH "Build the benchmarks" ON)
 option(HRT_WERROR "Treat warnings as errors" OFF)
@@ -29,6 +30,14 @@ if(HRT_SANITIZE)
   # stb_image calls memcpy(NULL, p, 0) for an empty first IDAT chunk (fuzz/regressions/png/): a
   # harmless zero-length copy in third-party code, so that one check is off for its translation unit.
   set_source_files_properties(src/io/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
+
+if(HRT_SANITIZE_THREAD)
+  if(HRT_SANITIZE)
+    message(FATAL_ERROR "HRT_SANITIZE_THREAD and HRT_SANITIZE cannot be combined (TSan and ASan exclude each other)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -102,6 +111,18 @@ if(HRT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  if(HRT_SANITIZE_THREAD)
+    # The ThreadSanitizer tree only runs the multi-threaded tests (test.sh: ctest -R Thread), which
+    # by convention have "Thread" in their suite or test name: build just the files declaring one.
+    set(HRT_THREAD_TEST_SOURCES)
+    foreach(test_source IN LISTS HRT_TEST_SOURCES)
+      file(STRINGS ${test_source} thread_tests REGEX "^[ \t]*TEST(_F|_P)?\\([^)]*Thread")
+      if(thread_tests)
+        list(APPEND HRT_THREAD_TEST_SOURCES ${test_source})
+      endif()
+    endforeach()
+    set(HRT_TEST_SOURCES ${HRT_THREAD_TEST_SOURCES})
+  endif()
   # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
   add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp)
   target_include_directories(hrt_tests PRIVATE src tests fuzz)
