@@ -39,14 +39,44 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
-# The library: every layer under src/ (one folder per layer, see docs/architecture.md).
+include(GNUInstallDirs)
+
+# The library: every layer under src/ (one folder per layer, see docs/architecture.md) and the C API
+# (capi/). Compiled once, position-independent, into an OBJECT library; hrt_core (static, libhrt.a,
+# exported as hrt::hrt_static) and hrt_shared (libhrt.so, exported as hrt::hrt) are both made of
+# those objects. The CLI, tests and benchmarks link hrt_core. See docs/packaging.md.
 file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(hrt_core STATIC ${HRT_SOURCES})
-target_include_directories(hrt_core PUBLIC include PRIVATE src)
-target_include_directories(hrt_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(hrt_core PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING PUBLIC nlohmann_json::nlohmann_json)
-target_compile_options(hrt_core PRIVATE ${HRT_WARNINGS})
-set_target_properties(hrt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Consumers write #include <hrt/hrt.h> (its installed place); the build tree gets the same path.
+configure_file(capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
+set(HRT_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(hrt_objects OBJECT ${HRT_SOURCES} capi/hrt_c.cpp)
+target_include_directories(hrt_objects PUBLIC ${HRT_PUBLIC_INCLUDES} PRIVATE src)
+target_include_directories(hrt_objects SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(hrt_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+target_compile_options(hrt_objects PRIVATE ${HRT_WARNINGS})
+set_target_properties(hrt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+foreach(lib IN ITEMS hrt_core hrt_shared)
+  if(lib STREQUAL hrt_core)
+    add_library(${lib} STATIC $<TARGET_OBJECTS:hrt_objects>)
+    set_target_properties(${lib} PROPERTIES EXPORT_NAME hrt_static)
+  else()
+    add_library(${lib} SHARED $<TARGET_OBJECTS:hrt_objects>)
+    set_target_properties(${lib} PROPERTIES EXPORT_NAME hrt VERSION ${PROJECT_VERSION}
+                          SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  endif()
+  set_target_properties(${lib} PROPERTIES OUTPUT_NAME hrt)
+  target_include_directories(${lib} PUBLIC ${HRT_PUBLIC_INCLUDES})
+  target_compile_features(${lib} PUBLIC cxx_std_20)
+  # Static: pugixml, libzip and polyclipping become part of the link interface (hrtConfig.cmake
+  # finds them).
+  target_link_libraries(${lib} PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+endforeach()
+# The test oracles use nlohmann-json through hrt_core; installed consumers do not need it.
+target_link_libraries(hrt_core PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+add_library(hrt::hrt ALIAS hrt_shared)
+add_library(hrt::hrt_static ALIAS hrt_core)
 
 # The command-line tool.
 file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)

@@ -1,0 +1,788 @@
+// The C API (hrt.h) over hrt's C++ API. Every entry point catches every exception, checks its
+// arguments and reports failures through a status and a thread-local message.
+#include "hrt/hrt.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <new>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "hrt/convert.hpp"
+#include "hrt/load.hpp"
+#include "hrt/playback.hpp"
+#include "hrt/render.hpp"
+
+// The draw data is handed out in place: the C structs must be the C++ ones, byte for byte.
+static_assert(sizeof(hrt_vertex) == sizeof(hrt::RenderVertex) && offsetof(hrt_vertex, x) == offsetof(hrt::RenderVertex, x) &&
+              offsetof(hrt_vertex, u) == offsetof(hrt::RenderVertex, u) &&
+              offsetof(hrt_vertex, mu) == offsetof(hrt::RenderVertex, mu) &&
+              offsetof(hrt_vertex, r) == offsetof(hrt::RenderVertex, r) &&
+              offsetof(hrt_vertex, a) == offsetof(hrt::RenderVertex, a) && sizeof(hrt_vertex) == 28);
+static_assert(sizeof(hrt_batch) == sizeof(hrt::RenderBatch) && offsetof(hrt_batch, sheet) == offsetof(hrt::RenderBatch, sheet) &&
+              offsetof(hrt_batch, first_index) == offsetof(hrt::RenderBatch, firstIndex) &&
+              offsetof(hrt_batch, index_count) == offsetof(hrt::RenderBatch, indexCount) &&
+              offsetof(hrt_batch, mask) == offsetof(hrt::RenderBatch, mask) &&
+              offsetof(hrt_batch, matte_sheet) == offsetof(hrt::RenderBatch, matteSheet) &&
+              offsetof(hrt_batch, matte_rect) == offsetof(hrt::RenderBatch, matteRect) && sizeof(hrt_batch) == 36);
+static_assert(sizeof(hrt::MaskMode) == 1 && static_cast<int>(hrt::MaskMode::Cutter) == HRT_MASK_CUTTER &&
+              static_cast<int>(hrt::MaskMode::InverseCutter) == HRT_MASK_INVERSE_CUTTER);
+static_assert(sizeof(hrt_point) == sizeof(hrt::Vec2) && offsetof(hrt_point, y) == offsetof(hrt::Vec2, y));
+static_assert(static_cast<int>(hrt::EventType::ClipStarted) == HRT_EVENT_CLIP_STARTED &&
+              static_cast<int>(hrt::EventType::ClipLooped) == HRT_EVENT_CLIP_LOOPED &&
+              static_cast<int>(hrt::EventType::ClipEnded) == HRT_EVENT_CLIP_ENDED &&
+              static_cast<int>(hrt::EventType::Sound) == HRT_EVENT_SOUND &&
+              static_cast<int>(hrt::EventType::Marker) == HRT_EVENT_MARKER);
+static_assert(HRT_NO_INDEX == hrt::kNoIndex);
+
+struct hrt_project {
+  std::atomic<uint32_t> refs{1};
+  std::shared_ptr<const hrt::Project> project;
+  std::vector<std::string> warnings;
+  // Every string of the model, NUL-terminated: the model's own string table is not.
+  std::string arena;
+  std::unordered_map<uint64_t, size_t> arenaOffset;   // (offset << 32 | size) in the table → arena
+  std::vector<std::string> soundPaths;                // per Project::sounds; "" when not on disk
+  std::vector<std::string> sheetPaths;                // per Project::sheets; "" when not on disk
+
+  const char* cstr(hrt::StringRef s) const {
+    if (s.size == 0) return "";
+    const auto it = arenaOffset.find((uint64_t{s.offset} << 32) | s.size);
+    return it == arenaOffset.end() ? "" : arena.data() + it->second;
+  }
+  // A view into the model's string table (what ClipInstance returns) as a C string.
+  const char* cstr(std::string_view v) const {
+    const std::string_view table = project->strings;
+    if (v.empty() || v.data() < table.data() || v.data() + v.size() > table.data() + table.size()) return "";
+    return cstr(hrt::StringRef{static_cast<uint32_t>(v.data() - table.data()), static_cast<uint32_t>(v.size())});
+  }
+};
+
+struct hrt_instance {
+  explicit hrt_instance(hrt_project* p) : owner(p), clip(*p->project) {}
+  hrt_project* owner;
+  hrt::ClipInstance clip;
+  std::vector<hrt_event> events;                    // reused: no allocation once grown
+  std::vector<hrt::Vec2> hull;
+  std::vector<std::vector<hrt::Vec2>> polygons;
+};
+
+namespace {
+
+thread_local char lastError[1024] = "";
+
+hrt_status fail(hrt_status status, std::string_view message) noexcept {
+  const size_t n = std::min(message.size(), sizeof lastError - 1);
+  std::memcpy(lastError, message.data(), n);
+  lastError[n] = '\0';
+  return status;
+}
+
+hrt_status fail(hrt_status status, const hrt::Error& error) noexcept {
+  try {
+    return fail(status, error.toString());
+  } catch (...) {
+    return fail(status, error.message);
+  }
+}
+
+// Runs `body`, turning exceptions into statuses: nothing thrown crosses into C.
+template <class F>
+hrt_status guarded(F&& body) noexcept {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    return fail(HRT_ERROR_OUT_OF_MEMORY, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(HRT_ERROR_INTERNAL, e.what());
+  } catch (...) {
+    return fail(HRT_ERROR_INTERNAL, "unknown exception");
+  }
+}
+
+#define HRT_REQUIRE(cond, what) \
+  if (!(cond)) return fail(HRT_ERROR_INVALID_ARGUMENT, what)
+
+bool isFinite(double v) { return std::isfinite(v); }
+
+void addStrings(hrt_project& p) {
+  const hrt::Project& m = *p.project;
+  auto add = [&](hrt::StringRef s) {
+    if (s.size == 0 || uint64_t{s.offset} + s.size > m.strings.size()) return;
+    const uint64_t key = (uint64_t{s.offset} << 32) | s.size;
+    if (p.arenaOffset.count(key)) return;
+    p.arenaOffset.emplace(key, p.arena.size());
+    p.arena.append(m.strings.substr(s.offset, s.size));
+    p.arena.push_back('\0');
+  };
+  for (const hrt::Clip& c : m.clips) add(c.name);
+  for (const hrt::Play& x : m.plays) add(x.name);
+  for (const hrt::Sound& x : m.sounds) add(x.name), add(x.path);
+  for (const hrt::Anchor& x : m.anchors) add(x.node), add(x.play);
+  for (const hrt::Meta& x : m.metas) add(x.name), add(x.value), add(x.node), add(x.play);
+  for (const hrt::Skin& x : m.skins) add(x.name);
+  for (const hrt::Group& x : m.groups) add(x.name);
+  for (const hrt::SkeletonNode& x : m.nodes) add(x.name);
+  for (const hrt::SheetGroup& x : m.sheetGroups) add(x.name);
+  for (const hrt::Sheet& x : m.sheets) add(x.resolution), add(x.filename);
+}
+
+void addPaths(hrt_project& p) {
+  const hrt::Project& m = *p.project;
+  for (hrt::Index s = 0; s < m.sounds.size(); ++s) p.soundPaths.push_back(hrt::soundFilePath(m, s));
+  std::error_code ec;
+  const bool folder = !m.origin.empty() && std::filesystem::is_directory(m.origin, ec);
+  for (const hrt::Sheet& sheet : m.sheets) {
+    const bool onDisk = folder && sheet.image.count == 0 && !sheet.packed && sheet.filename.size > 0;
+    p.sheetPaths.push_back(onDisk ? (std::filesystem::path(m.origin) / std::string(m.str(sheet.filename))).string()
+                                  : std::string());
+  }
+}
+
+const hrt::Clip* clipAt(const hrt_project* p, uint32_t clip) {
+  return clip < p->project->clips.size() ? &p->project->clips[clip] : nullptr;
+}
+
+hrt_status toOptions(const hrt_play_options* in, hrt::PlayOptions& out) {
+  out = hrt::PlayOptions{};
+  if (!in) return HRT_OK;
+  HRT_REQUIRE(in->mode >= HRT_PLAY_ONCE && in->mode <= HRT_PLAY_STATIC, "play options: unknown mode");
+  HRT_REQUIRE(isFinite(in->first_frame) && isFinite(in->last_frame) && in->first_frame >= 0 && in->last_frame >= 0,
+              "play options: frames must be finite and not negative");
+  HRT_REQUIRE(isFinite(in->speed), "play options: speed must be finite");
+  HRT_REQUIRE(isFinite(in->frame_rate) && in->frame_rate >= 0, "play options: frame rate must be finite and not negative");
+  out.mode = static_cast<hrt::PlayMode>(in->mode);
+  out.passes = in->passes;
+  out.reverse = in->reverse != 0;
+  out.firstFrame = in->first_frame;
+  out.lastFrame = in->last_frame;
+  out.speed = in->speed;
+  out.frameRate = in->frame_rate;
+  out.wholeFrames = in->whole_frames != 0;
+  return HRT_OK;
+}
+
+// The clip named `name`: NOT_FOUND when absent.
+hrt_status findClip(const hrt_project* p, const char* name, hrt::Index& out) {
+  HRT_REQUIRE(name, "clip name is null");
+  out = p->project->findClip(name);
+  if (out == hrt::kNoIndex) return fail(HRT_ERROR_NOT_FOUND, std::string("no clip named '") + name + "'");
+  return HRT_OK;
+}
+
+hrt_status requireClip(const hrt_instance* in) {
+  if (in->clip.clip() == hrt::kNoIndex) return fail(HRT_ERROR_STATE, "the instance plays no clip yet");
+  return HRT_OK;
+}
+
+void toBounds(const hrt::Bounds& b, hrt_bounds* out) {
+  *out = hrt_bounds{b.x0, b.y0, b.x1, b.y1, b.empty() ? 1 : 0};
+}
+
+// play, queue and crossfade: the same checks, then one ClipInstance call.
+template <class Start>
+hrt_status startClip(hrt_instance* in, const char* clip, const hrt_play_options* options, Start start) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    hrt::Index index;
+    if (hrt_status s = findClip(in->owner, clip, index)) return s;
+    hrt::PlayOptions o;
+    if (hrt_status s = toOptions(options, o)) return s;
+    const hrt::Status started = start(std::string_view(clip), o);
+    if (!started) return fail(HRT_ERROR_INVALID_ARGUMENT, started.error());
+    return HRT_OK;
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+// ---- status and errors ------------------------------------------------------------------------
+
+const char* hrt_last_error(void) { return lastError; }
+
+hrt_status hrt_clear_error(void) {
+  lastError[0] = '\0';
+  return HRT_OK;
+}
+
+const char* hrt_status_name(hrt_status status) {
+  switch (status) {
+    case HRT_OK: return "HRT_OK";
+    case HRT_ERROR_INVALID_ARGUMENT: return "HRT_ERROR_INVALID_ARGUMENT";
+    case HRT_ERROR_LOAD: return "HRT_ERROR_LOAD";
+    case HRT_ERROR_NOT_FOUND: return "HRT_ERROR_NOT_FOUND";
+    case HRT_ERROR_STATE: return "HRT_ERROR_STATE";
+    case HRT_ERROR_BUFFER_TOO_SMALL: return "HRT_ERROR_BUFFER_TOO_SMALL";
+    case HRT_ERROR_OUT_OF_MEMORY: return "HRT_ERROR_OUT_OF_MEMORY";
+    case HRT_ERROR_INTERNAL: return "HRT_ERROR_INTERNAL";
+    default: return "unknown status";
+  }
+}
+
+hrt_status hrt_version(uint32_t* out) {
+  HRT_REQUIRE(out, "out_version is null");
+  *out = HRT_VERSION_MAJOR * 10000u + HRT_VERSION_MINOR * 100u + HRT_VERSION_PATCH;
+  return HRT_OK;
+}
+
+// ---- projects ---------------------------------------------------------------------------------
+
+hrt_status hrt_project_open(const char* path, hrt_project** out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(out, "out_project is null");
+    *out = nullptr;
+    HRT_REQUIRE(path, "path is null");
+    hrt::Result<hrt::LoadedProject> loaded = hrt::loadProject(path);
+    if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
+    auto p = std::make_unique<hrt_project>();
+    p->project = std::move(loaded->project);
+    for (const hrt::Diagnostic& d : loaded->diagnostics) p->warnings.push_back(d.toString());
+    addStrings(*p);
+    addPaths(*p);
+    *out = p.release();
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_project_retain(hrt_project* p) {
+  HRT_REQUIRE(p, "project is null");
+  p->refs.fetch_add(1, std::memory_order_relaxed);
+  return HRT_OK;
+}
+
+hrt_status hrt_project_release(hrt_project* p) {
+  HRT_REQUIRE(p, "project is null");
+  if (p->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) delete p;
+  return HRT_OK;
+}
+
+hrt_status hrt_project_warning_count(const hrt_project* p, uint32_t* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  *out = static_cast<uint32_t>(p->warnings.size());
+  return HRT_OK;
+}
+
+hrt_status hrt_project_warning(const hrt_project* p, uint32_t index, const char** out) {
+  HRT_REQUIRE(p && out, "null argument");
+  if (index >= p->warnings.size()) return fail(HRT_ERROR_NOT_FOUND, "warning index out of range");
+  *out = p->warnings[index].c_str();
+  return HRT_OK;
+}
+
+hrt_status hrt_project_clip_count(const hrt_project* p, uint32_t* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  *out = static_cast<uint32_t>(p->project->clips.size());
+  return HRT_OK;
+}
+
+hrt_status hrt_project_clip_info(const hrt_project* p, uint32_t clip, hrt_clip_info* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  const hrt::Clip* c = clipAt(p, clip);
+  if (!c) return fail(HRT_ERROR_NOT_FOUND, "clip index out of range");
+  *out = hrt_clip_info{p->cstr(c->name),  c->kind == hrt::ClipKind::Props ? HRT_CLIP_PROPS : HRT_CLIP_STAGE,
+                       c->length,         c->framerate,
+                       c->plays.count,    c->anchors.count,
+                       c->sounds.count,   c->metas.count,
+                       c->groups.count,   c->skins.count};
+  return HRT_OK;
+}
+
+hrt_status hrt_project_find_clip(const hrt_project* p, const char* name, uint32_t* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  return guarded([&] { return findClip(p, name, *out); });
+}
+
+// One element `i` of a clip's range, or NOT_FOUND.
+#define HRT_CLIP_ELEMENT(range, what)                                                        \
+  const hrt::Clip* c = clipAt(p, clip);                                                      \
+  if (!c) return fail(HRT_ERROR_NOT_FOUND, "clip index out of range");                       \
+  if (i >= c->range.count) return fail(HRT_ERROR_NOT_FOUND, what " index out of range");     \
+  const hrt::Index at = c->range.first + i
+
+hrt_status hrt_project_prop_name(const hrt_project* p, uint32_t clip, uint32_t i, const char** out) {
+  HRT_REQUIRE(p && out, "null argument");
+  HRT_CLIP_ELEMENT(plays, "prop");
+  *out = p->cstr(p->project->plays[at].name);
+  return HRT_OK;
+}
+
+hrt_status hrt_project_anchor(const hrt_project* p, uint32_t clip, uint32_t i, hrt_anchor_info* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  HRT_CLIP_ELEMENT(anchors, "anchor");
+  const hrt::Anchor& a = p->project->anchors[at];
+  *out = hrt_anchor_info{p->cstr(a.node), p->cstr(a.play)};
+  return HRT_OK;
+}
+
+hrt_status hrt_project_sound(const hrt_project* p, uint32_t clip, uint32_t i, hrt_sound_info* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  HRT_CLIP_ELEMENT(sounds, "sound");
+  const hrt::Sound& s = p->project->sounds[at];
+  const std::string& path = p->soundPaths[at];
+  *out = hrt_sound_info{p->cstr(s.name), path.empty() ? nullptr : path.c_str(), s.time};
+  return HRT_OK;
+}
+
+hrt_status hrt_project_meta(const hrt_project* p, uint32_t clip, uint32_t i, hrt_meta_info* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  HRT_CLIP_ELEMENT(metas, "meta");
+  const hrt::Meta& m = p->project->metas[at];
+  *out = hrt_meta_info{p->cstr(m.name), p->cstr(m.value), p->cstr(m.node), p->cstr(m.play)};
+  return HRT_OK;
+}
+
+hrt_status hrt_project_skin_group(const hrt_project* p, uint32_t clip, uint32_t i, const char** out) {
+  HRT_REQUIRE(p && out, "null argument");
+  HRT_CLIP_ELEMENT(groups, "skin group");
+  *out = p->cstr(p->project->groups[at].name);
+  return HRT_OK;
+}
+
+hrt_status hrt_project_skin(const hrt_project* p, uint32_t clip, uint32_t i, const char** out) {
+  HRT_REQUIRE(p && out, "null argument");
+  HRT_CLIP_ELEMENT(skins, "skin");
+  *out = p->cstr(p->project->skins[at].name);
+  return HRT_OK;
+}
+
+// ---- textures ---------------------------------------------------------------------------------
+
+hrt_status hrt_project_sheet_count(const hrt_project* p, uint32_t* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  *out = static_cast<uint32_t>(p->project->sheets.size());
+  return HRT_OK;
+}
+
+hrt_status hrt_project_sheet_info(const hrt_project* p, uint32_t sheet, hrt_sheet_info* out) {
+  HRT_REQUIRE(p && out, "null argument");
+  const hrt::Project& m = *p->project;
+  if (sheet >= m.sheets.size()) return fail(HRT_ERROR_NOT_FOUND, "sheet index out of range");
+  const hrt::Sheet& s = m.sheets[sheet];
+  // The group a sheet belongs to names it.
+  const char* name = "";
+  for (const hrt::SheetGroup& g : m.sheetGroups) {
+    if (sheet >= g.sheets.first && sheet < g.sheets.end()) name = p->cstr(g.name);
+  }
+  const std::string& path = p->sheetPaths[sheet];
+  *out = hrt_sheet_info{name,
+                        p->cstr(s.resolution),
+                        path.empty() ? nullptr : path.c_str(),
+                        s.image.count ? m.imageBytes.data() + s.image.first : nullptr,
+                        s.image.count,
+                        s.width,
+                        s.height};
+  return HRT_OK;
+}
+
+hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_t* rgba, size_t capacity,
+                                    int32_t* outWidth, int32_t* outHeight) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(p && outWidth && outHeight, "null argument");
+    if (sheet >= p->project->sheets.size()) return fail(HRT_ERROR_NOT_FOUND, "sheet index out of range");
+    hrt::Result<hrt::SheetPixels> pixels = hrt::loadSheetPixels(*p->project, sheet);
+    if (!pixels) return fail(HRT_ERROR_LOAD, pixels.error());
+    *outWidth = pixels->width;
+    *outHeight = pixels->height;
+    if (!rgba || capacity < pixels->rgba.size()) {
+      return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than width * height * 4 bytes");
+    }
+    std::memcpy(rgba, pixels->rgba.data(), pixels->rgba.size());
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_project_clip_bounds(const hrt_project* p, uint32_t clip, const char* resolution, hrt_bounds* out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(p && out, "null argument");
+    const hrt::Clip* c = clipAt(p, clip);
+    if (!c) return fail(HRT_ERROR_NOT_FOUND, "clip index out of range");
+    HRT_REQUIRE(c->kind == hrt::ClipKind::Stage, "clip bounds are for stage clips");
+    toBounds(hrt::clipBounds(*p->project, clip, resolution ? resolution : ""), out);
+    return HRT_OK;
+  });
+}
+
+// ---- instances --------------------------------------------------------------------------------
+
+hrt_status hrt_instance_create(hrt_project* p, hrt_instance** out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(out, "out_instance is null");
+    *out = nullptr;
+    HRT_REQUIRE(p, "project is null");
+    *out = new hrt_instance(p);
+    hrt_project_retain(p);
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_destroy(hrt_instance* in) {
+  HRT_REQUIRE(in, "instance is null");
+  hrt_project* owner = in->owner;
+  delete in;   // before the project it points into
+  return hrt_project_release(owner);
+}
+
+hrt_status hrt_instance_project(const hrt_instance* in, hrt_project** out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->owner;
+  return HRT_OK;
+}
+
+hrt_status hrt_play_options_default(hrt_play_options* out) {
+  HRT_REQUIRE(out, "out_options is null");
+  const hrt::PlayOptions d;
+  *out = hrt_play_options{static_cast<int32_t>(d.mode), d.passes, d.reverse, d.firstFrame, d.lastFrame,
+                          d.speed, d.frameRate, d.wholeFrames};
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_play(hrt_instance* in, const char* clip, const hrt_play_options* options) {
+  return startClip(in, clip, options, [&](std::string_view c, const hrt::PlayOptions& o) { return in->clip.play(c, o); });
+}
+
+hrt_status hrt_instance_queue(hrt_instance* in, const char* clip, const hrt_play_options* options) {
+  return startClip(in, clip, options, [&](std::string_view c, const hrt::PlayOptions& o) { return in->clip.queue(c, o); });
+}
+
+hrt_status hrt_instance_clear_queue(hrt_instance* in) {
+  HRT_REQUIRE(in, "instance is null");
+  in->clip.clearQueue();
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_crossfade(hrt_instance* in, const char* clip, double seconds, const hrt_play_options* options) {
+  HRT_REQUIRE(isFinite(seconds) && seconds >= 0, "crossfade seconds must be finite and not negative");
+  return startClip(in, clip, options,
+                   [&](std::string_view c, const hrt::PlayOptions& o) { return in->clip.crossfade(c, seconds, o); });
+}
+
+hrt_status hrt_instance_seek(hrt_instance* in, double frame) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    HRT_REQUIRE(isFinite(frame), "frame must be finite");
+    if (hrt_status s = requireClip(in)) return s;
+    in->clip.seek(frame);
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_set_speed(hrt_instance* in, double speed) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    HRT_REQUIRE(isFinite(speed), "speed must be finite");
+    in->clip.setSpeed(speed);
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_set_paused(hrt_instance* in, int32_t paused) {
+  HRT_REQUIRE(in, "instance is null");
+  in->clip.setPaused(paused != 0);
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_set_default_frame_rate(hrt_instance* in, double fps) {
+  HRT_REQUIRE(in, "instance is null");
+  HRT_REQUIRE(isFinite(fps) && fps > 0, "frame rate must be positive and finite");
+  in->clip.setDefaultFrameRate(fps);
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_add_marker(hrt_instance* in, const char* clip, double frame, uint32_t id) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    HRT_REQUIRE(isFinite(frame), "frame must be finite");
+    hrt::Index index;
+    if (hrt_status s = findClip(in->owner, clip, index)) return s;
+    in->clip.addMarker(index, frame, id);
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_clear_markers(hrt_instance* in) {
+  HRT_REQUIRE(in, "instance is null");
+  in->clip.clearMarkers();
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_update(hrt_instance* in, double seconds, const hrt_event** outEvents, size_t* outCount) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && outEvents && outCount, "null argument");
+    *outEvents = nullptr;
+    *outCount = 0;
+    HRT_REQUIRE(isFinite(seconds) && seconds >= 0, "seconds must be finite and not negative");
+    const hrt_project& p = *in->owner;
+    const std::span<const hrt::PlaybackEvent> events = in->clip.update(seconds);
+    in->events.clear();   // keeps its capacity
+    for (const hrt::PlaybackEvent& e : events) {
+      hrt_event c{};
+      c.type = static_cast<int32_t>(e.type);
+      c.clip = e.clip;
+      c.clip_name = e.clip < p.project->clips.size() ? p.cstr(p.project->clips[e.clip].name) : "";
+      c.frame = e.frame;
+      c.seconds_ago = e.secondsAgo;
+      c.prop = e.prop;
+      c.marker = e.marker;
+      if (e.sound < p.project->sounds.size()) {
+        c.sound_name = p.cstr(p.project->sounds[e.sound].name);
+        c.sound_path = p.soundPaths[e.sound].empty() ? nullptr : p.soundPaths[e.sound].c_str();
+        c.sound_offset = e.soundOffset;
+      }
+      in->events.push_back(c);
+    }
+    *outEvents = in->events.empty() ? nullptr : in->events.data();
+    *outCount = in->events.size();
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_clip(const hrt_instance* in, uint32_t* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.clip();
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_frame(const hrt_instance* in, double* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.frame();
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_frame_rate(const hrt_instance* in, double* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.frameRate();
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_playing(const hrt_instance* in, int32_t* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.playing() ? 1 : 0;
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_paused(const hrt_instance* in, int32_t* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.paused() ? 1 : 0;
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_crossfading(const hrt_instance* in, int32_t* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.crossfading() ? 1 : 0;
+  return HRT_OK;
+}
+
+// ---- looks ------------------------------------------------------------------------------------
+
+hrt_status hrt_instance_set_resolution(hrt_instance* in, const char* resolution) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && resolution, "null argument");
+    in->clip.setResolution(resolution);
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_set_skin(hrt_instance* in, const char* group, const char* skin) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && group && skin, "null argument");
+    const hrt::Status s = in->clip.setSkin(group, skin);
+    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_draw_settings_default(hrt_draw_settings* out) {
+  HRT_REQUIRE(out, "out_settings is null");
+  const hrt::DrawSettings d;
+  *out = hrt_draw_settings{d.step, {d.tint.r, d.tint.g, d.tint.b, d.tint.a}};
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_set_draw_settings(hrt_instance* in, const hrt_draw_settings* settings) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && settings, "null argument");
+    HRT_REQUIRE(settings->mesh_step >= 1 && settings->mesh_step <= 1000, "mesh_step must be within 1 … 1000");
+    for (float t : settings->tint) HRT_REQUIRE(std::isfinite(t) && t >= 0, "tint must be finite and not negative");
+    hrt::DrawSettings d;
+    d.step = settings->mesh_step;
+    d.tint = {settings->tint[0], settings->tint[1], settings->tint[2], settings->tint[3]};
+    in->clip.setDrawSettings(d);
+    return HRT_OK;
+  });
+}
+
+// ---- draw data --------------------------------------------------------------------------------
+
+hrt_status hrt_instance_draw_data(hrt_instance* in, hrt_draw_data* out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && out, "null argument");
+    *out = hrt_draw_data{};
+    if (hrt_status s = requireClip(in)) return s;
+    const hrt::DrawData& d = in->clip.drawData();
+    // Layout-identical structs (static_asserts above): the buffers are handed out in place.
+    out->vertices = reinterpret_cast<const hrt_vertex*>(d.vertices.data());
+    out->vertex_count = static_cast<uint32_t>(d.vertices.size());
+    out->indices = d.indices.data();
+    out->index_count = static_cast<uint32_t>(d.indices.size());
+    out->batches = reinterpret_cast<const hrt_batch*>(d.batches.data());
+    out->batch_count = static_cast<uint32_t>(d.batches.size());
+    return HRT_OK;
+  });
+}
+
+// ---- anchors, locators, metadata --------------------------------------------------------------
+
+hrt_status hrt_instance_locator(const hrt_instance* in, const char* node, hrt_locator* out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && node && out, "null argument");
+    if (hrt_status s = requireClip(in)) return s;
+    const hrt::Locator l = in->clip.locator(node);
+    if (!l.valid) return fail(HRT_ERROR_NOT_FOUND, std::string("no node named '") + node + "' in the current clip");
+    *out = hrt_locator{l.x, l.y, l.z, l.rotationDegrees, l.scaleX, l.scaleY};
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_anchor_count(const hrt_instance* in, uint32_t* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  if (hrt_status s = requireClip(in)) return s;
+  *out = static_cast<uint32_t>(in->clip.anchors().size());
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_anchor(const hrt_instance* in, uint32_t anchor, hrt_anchor_info* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  if (hrt_status s = requireClip(in)) return s;
+  const std::span<const hrt::Anchor> anchors = in->clip.anchors();
+  if (anchor >= anchors.size()) return fail(HRT_ERROR_NOT_FOUND, "anchor index out of range");
+  *out = hrt_anchor_info{in->owner->cstr(anchors[anchor].node), in->owner->cstr(anchors[anchor].play)};
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_meta_value(const hrt_instance* in, const char* name, const char* node, const char** out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && name && out, "null argument");
+    if (hrt_status s = requireClip(in)) return s;
+    *out = in->owner->cstr(in->clip.metaValue(name, node ? std::string_view(node) : std::string_view()));
+    return HRT_OK;
+  });
+}
+
+// ---- props ------------------------------------------------------------------------------------
+
+hrt_status hrt_instance_attach_prop(hrt_instance* in, const char* propsClip, const char* prop, const char* anchorNode,
+                                    const char* parentPlay, uint32_t* out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && prop && anchorNode && out, "null argument");
+    *out = HRT_NO_INDEX;
+    hrt::Index clip;
+    if (hrt_status s = findClip(in->owner, propsClip, clip)) return s;
+    if (in->owner->project->clips[clip].kind != hrt::ClipKind::Props) {
+      return fail(HRT_ERROR_INVALID_ARGUMENT, std::string("'") + propsClip + "' is not a props clip");
+    }
+    const hrt::Result<hrt::PropId> id =
+        in->clip.attachProp(propsClip, prop, anchorNode, parentPlay ? std::string_view(parentPlay) : std::string_view());
+    if (!id) return fail(HRT_ERROR_NOT_FOUND, id.error());
+    *out = *id;
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_play_prop(hrt_instance* in, uint32_t prop, const hrt_play_options* options) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    hrt::PlayOptions o;
+    if (hrt_status s = toOptions(options, o)) return s;
+    const hrt::Status s = in->clip.playProp(prop, o);
+    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_detach_prop(hrt_instance* in, uint32_t prop) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    const hrt::Status s = in->clip.detachProp(prop);
+    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_prop_shown(const hrt_instance* in, uint32_t prop, int32_t* out) {
+  HRT_REQUIRE(in && out, "null argument");
+  *out = in->clip.propPose(prop) ? 1 : 0;
+  return HRT_OK;
+}
+
+// ---- queries ----------------------------------------------------------------------------------
+
+hrt_status hrt_instance_bounds(hrt_instance* in, hrt_bounds* out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && out, "null argument");
+    if (hrt_status s = requireClip(in)) return s;
+    toBounds(in->clip.bounds(), out);
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_convex_hull(hrt_instance* in, const hrt_point** outPoints, size_t* outCount) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && outPoints && outCount, "null argument");
+    *outPoints = nullptr;
+    *outCount = 0;
+    if (hrt_status s = requireClip(in)) return s;
+    in->clip.convexHull(in->hull);
+    *outPoints = reinterpret_cast<const hrt_point*>(in->hull.data());
+    *outCount = in->hull.size();
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_outline_polygons(hrt_instance* in, uint32_t* outCount) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && outCount, "null argument");
+    *outCount = 0;
+    if (hrt_status s = requireClip(in)) return s;
+    in->clip.outlinePolygons(in->polygons);
+    *outCount = static_cast<uint32_t>(in->polygons.size());
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_outline_polygon(const hrt_instance* in, uint32_t polygon, const hrt_point** outPoints,
+                                        size_t* outCount) {
+  HRT_REQUIRE(in && outPoints && outCount, "null argument");
+  if (polygon >= in->polygons.size()) return fail(HRT_ERROR_NOT_FOUND, "polygon index out of range");
+  *outPoints = reinterpret_cast<const hrt_point*>(in->polygons[polygon].data());
+  *outCount = in->polygons[polygon].size();
+  return HRT_OK;
+}
+
+hrt_status hrt_instance_node_at(hrt_instance* in, double x, double y, hrt_node_hit* out) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && out, "null argument");
+    HRT_REQUIRE(isFinite(x) && isFinite(y), "the point must be finite");
+    *out = hrt_node_hit{nullptr, HRT_NO_INDEX, HRT_NO_INDEX, HRT_NO_INDEX};
+    if (hrt_status s = requireClip(in)) return s;
+    hrt::DrawingHit hit;
+    if (!in->clip.drawingAt(x, y, hit)) return HRT_OK;
+    const hrt::Project& m = *in->owner->project;
+    out->node_name = hit.node < m.nodes.size() ? in->owner->cstr(m.nodes[hit.node].name) : "";
+    out->node = hit.node;
+    out->pose_index = hit.poseIndex;
+    out->prop = hit.prop;
+    return HRT_OK;
+  });
+}
+
+}  // extern "C"
