@@ -86,6 +86,31 @@ target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
 
+# Installation: headers, both libraries, the CLI, a CMake package (find_package(hrt): hrt::hrt,
+# hrt::hrt_static) and hrt.pc. Both files are relocatable: they find the prefix from where they are.
+install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES capi/hrt.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt)
+install(TARGETS hrt_shared EXPORT hrtTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hrt_core EXPORT hrtStaticTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(HRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hrt)
+install(EXPORT hrtTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
+install(EXPORT hrtStaticTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/hrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hrtConfig.cmake
+                              INSTALL_DESTINATION ${HRT_CMAKE_DIR})
+# 0.x: a new minor version may break the API.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hrtConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hrtConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hrtConfigVersion.cmake
+        DESTINATION ${HRT_CMAKE_DIR})
+file(RELATIVE_PATH HRT_PC_PREFIX_FROM_PCDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" HRT_PC_PREFIX_FROM_PCDIR "${HRT_PC_PREFIX_FROM_PCDIR}")
+configure_file(cmake/hrt.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hrt.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hrt.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
 # libFuzzer targets (fuzz/README.md, scripts/fuzz.sh); clang only. The library is compiled a second
 # time, instrumented for coverage and with ASan + UBSan (hrt_fuzz_core), so hrt_core, the CLI and
 # the tests of the same tree are unchanged. Build them with the `hrt_fuzz` target.
@@ -144,6 +169,8 @@ if(HRT_BUILD_TESTS)
   add_dependencies(hrt_tests hrt)
   include(GoogleTest)
   gtest_discover_tests(hrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  add_subdirectory(tests/capi)
+  add_subdirectory(tests/install)
 endif()
 
 if(HRT_BUILD_BENCH)
