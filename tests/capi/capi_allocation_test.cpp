@@ -1,0 +1,115 @@
+// The C API adds no allocation per frame to what hrt::ClipInstance does: the same frames played
+// through hrt.h and through ClipInstance, after warm-up, allocate equally often.
+//   capi_allocation_test DEMO_FOLDER   (exit 77: skipped, allocation counting is off under ASan)
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "hrt/hrt.h"
+#include "hrt/load.hpp"
+#include "hrt/playback.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define HRT_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HRT_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef HRT_COUNT_ALLOCATIONS
+#define HRT_COUNT_ALLOCATIONS 1
+#endif
+
+#if HRT_COUNT_ALLOCATIONS
+namespace {
+std::atomic<long> gAllocations{0};
+}
+void* operator new(std::size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+constexpr double kStep = 1.0 / 60;
+constexpr int kWarmUp = 120, kMeasured = 240;   // Hop_Walk loops every 40 steps
+
+bool ok(hrt_status s) {
+  if (s != HRT_OK) std::fprintf(stderr, "capi_allocation_test: %s\n", hrt_last_error());
+  return s == HRT_OK;
+}
+
+// One frame through the C API: update, draw data, bounds, hull, a locator.
+bool frameC(hrt_instance* in) {
+  const hrt_event* events;
+  size_t count;
+  hrt_draw_data draw;
+  hrt_bounds bounds;
+  const hrt_point* hull;
+  size_t hullCount;
+  hrt_locator hand;
+  return ok(hrt_instance_update(in, kStep, &events, &count)) && ok(hrt_instance_draw_data(in, &draw)) &&
+         ok(hrt_instance_bounds(in, &bounds)) && ok(hrt_instance_convex_hull(in, &hull, &hullCount)) &&
+         ok(hrt_instance_locator(in, "Hop_Hand_R", &hand));
+}
+
+// The same frame through ClipInstance.
+void frameCpp(hrt::ClipInstance& in, std::vector<hrt::Vec2>& hull) {
+  in.update(kStep);
+  in.drawData();
+  in.bounds();
+  in.convexHull(hull);
+  in.locator("Hop_Hand_R");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) return 2;
+  hrt_project* project = nullptr;
+  hrt_instance* instance = nullptr;
+  uint32_t prop = 0;
+  if (!ok(hrt_project_open(argv[1], &project)) || !ok(hrt_instance_create(project, &instance)) ||
+      !ok(hrt_instance_play(instance, "Hop_Walk", nullptr)) ||
+      !ok(hrt_instance_attach_prop(instance, "Hop_Props", "Hop_Balloon", "Hop_Hand_R", nullptr, &prop)) ||
+      !ok(hrt_instance_play_prop(instance, prop, nullptr))) {
+    return 1;
+  }
+  for (int i = 0; i < kWarmUp; ++i) {
+    if (!frameC(instance)) return 1;
+  }
+  long before = gAllocations.load();
+  for (int i = 0; i < kMeasured; ++i) frameC(instance);
+  const long viaC = gAllocations.load() - before;
+  hrt_instance_destroy(instance);
+  hrt_project_release(project);
+
+  auto loaded = hrt::loadProject(argv[1]);
+  if (!loaded) return 1;
+  hrt::ClipInstance cpp(*loaded->project);
+  std::vector<hrt::Vec2> hull;
+  if (!cpp.play("Hop_Walk")) return 1;
+  auto attached = cpp.attachProp("Hop_Props", "Hop_Balloon", "Hop_Hand_R");
+  if (!attached || !cpp.playProp(*attached, {})) return 1;
+  for (int i = 0; i < kWarmUp; ++i) frameCpp(cpp, hull);
+  before = gAllocations.load();
+  for (int i = 0; i < kMeasured; ++i) frameCpp(cpp, hull);
+  const long viaCpp = gAllocations.load() - before;
+
+  std::printf("allocations in %d frames after warm-up: C API %ld, ClipInstance %ld\n", kMeasured, viaC, viaCpp);
+  return viaC == viaCpp ? 0 : 1;
+}
+#else
+int main() {
+  std::puts("capi_allocation_test skipped: allocation counting is disabled under AddressSanitizer");
+  return 77;
+}
+#endif
