@@ -157,6 +157,8 @@ if(HRT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  # tests/capi/ has programs of its own (tests/capi/CMakeLists.txt).
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/capi/")
   # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
   add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp)
   target_include_directories(hrt_tests PRIVATE src tests fuzz)

@@ -265,6 +265,7 @@ static void test_errors(void) {
   CHECK_OK(hrt_instance_play(instance, "Hop_Idle", NULL));
   CHECK_OK(hrt_instance_update(instance, 0, &events, &count));
   CHECK_FAILS(hrt_instance_seek(instance, NAN), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_crossfade(instance, "Hop_Props", 0.2, NULL), HRT_ERROR_INVALID_ARGUMENT); /* other skeleton */
   CHECK_FAILS(hrt_instance_locator(instance, "Hop_Tail", &locator), HRT_ERROR_NOT_FOUND);
   CHECK_FAILS(hrt_instance_locator(instance, NULL, &locator), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_instance_anchor(instance, 5, &(hrt_anchor_info){0}), HRT_ERROR_NOT_FOUND);
