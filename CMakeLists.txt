@@ -48,14 +48,44 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
-# The library: every layer under src/ (one folder per layer, see docs/architecture.md).
+include(GNUInstallDirs)
+
+# The library: every layer under src/ (one folder per layer, see docs/architecture.md) and the C API
+# (capi/). Compiled once, position-independent, into an OBJECT library; hrt_core (static, libhrt.a,
+# exported as hrt::hrt_static) and hrt_shared (libhrt.so, exported as hrt::hrt) are both made of
+# those objects. The CLI, tests and benchmarks link hrt_core. See docs/packaging.md.
 file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(hrt_core STATIC ${HRT_SOURCES})
-target_include_directories(hrt_core PUBLIC include PRIVATE src)
-target_include_directories(hrt_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(hrt_core PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING PUBLIC nlohmann_json::nlohmann_json)
-target_compile_options(hrt_core PRIVATE ${HRT_WARNINGS})
-set_target_properties(hrt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Consumers write #include <hrt/hrt.h> (its installed place); the build tree gets the same path.
+configure_file(capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
+set(HRT_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(hrt_objects OBJECT ${HRT_SOURCES} capi/hrt_c.cpp)
+target_include_directories(hrt_objects PUBLIC ${HRT_PUBLIC_INCLUDES} PRIVATE src)
+target_include_directories(hrt_objects SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(hrt_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+target_compile_options(hrt_objects PRIVATE ${HRT_WARNINGS})
+set_target_properties(hrt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+foreach(lib IN ITEMS hrt_core hrt_shared)
+  if(lib STREQUAL hrt_core)
+    add_library(${lib} STATIC $<TARGET_OBJECTS:hrt_objects>)
+    set_target_properties(${lib} PROPERTIES EXPORT_NAME hrt_static)
+  else()
+    add_library(${lib} SHARED $<TARGET_OBJECTS:hrt_objects>)
+    set_target_properties(${lib} PROPERTIES EXPORT_NAME hrt VERSION ${PROJECT_VERSION}
+                          SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  endif()
+  set_target_properties(${lib} PROPERTIES OUTPUT_NAME hrt)
+  target_include_directories(${lib} PUBLIC ${HRT_PUBLIC_INCLUDES})
+  target_compile_features(${lib} PUBLIC cxx_std_20)
+  # Static: pugixml, libzip and polyclipping become part of the link interface (hrtConfig.cmake
+  # finds them).
+  target_link_libraries(${lib} PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+endforeach()
+# The test oracles use nlohmann-json through hrt_core; installed consumers do not need it.
+target_link_libraries(hrt_core PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+add_library(hrt::hrt ALIAS hrt_shared)
+add_library(hrt::hrt_static ALIAS hrt_core)
 
 # The command-line tool.
 file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)
@@ -64,6 +94,31 @@ target_include_directories(hrt PRIVATE src)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
+
+# Installation: headers, both libraries, the CLI, a CMake package (find_package(hrt): hrt::hrt,
+# hrt::hrt_static) and hrt.pc. Both files are relocatable: they find the prefix from where they are.
+install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES capi/hrt.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt)
+install(TARGETS hrt_shared EXPORT hrtTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hrt_core EXPORT hrtStaticTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(HRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hrt)
+install(EXPORT hrtTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
+install(EXPORT hrtStaticTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/hrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hrtConfig.cmake
+                              INSTALL_DESTINATION ${HRT_CMAKE_DIR})
+# 0.x: a new minor version may break the API.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hrtConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hrtConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hrtConfigVersion.cmake
+        DESTINATION ${HRT_CMAKE_DIR})
+file(RELATIVE_PATH HRT_PC_PREFIX_FROM_PCDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" HRT_PC_PREFIX_FROM_PCDIR "${HRT_PC_PREFIX_FROM_PCDIR}")
+configure_file(cmake/hrt.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hrt.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hrt.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # libFuzzer targets (fuzz/README.md, scripts/fuzz.sh); clang only. The library is compiled a second
 # time, instrumented for coverage and with ASan + UBSan (hrt_fuzz_core), so hrt_core, the CLI and
@@ -111,6 +166,8 @@ if(HRT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  # tests/capi/ has programs of its own (tests/capi/CMakeLists.txt).
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/capi/")
   if(HRT_SANITIZE_THREAD)
     # The ThreadSanitizer tree only runs the multi-threaded tests (test.sh: ctest -R Thread), which
     # by convention have "Thread" in their suite or test name: build just the files declaring one.
@@ -135,6 +192,8 @@ if(HRT_BUILD_TESTS)
   add_dependencies(hrt_tests hrt)
   include(GoogleTest)
   gtest_discover_tests(hrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  add_subdirectory(tests/capi)
+  add_subdirectory(tests/install)
 endif()
 
 if(HRT_BUILD_BENCH)
