@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,20 @@
 #include "hrt/project.hpp"
 
 namespace hrt {
+
+namespace eval {
+struct ClipPlan;
+
+// Internal to evaluation, kept per instance: where the current frame falls on the keys of one
+// timing group of curves (src/eval/curve_segments.hpp).
+enum class SegmentMode : uint8_t { First, Last, Hold, Inside };
+struct SegmentState {
+  uint32_t right = 0;        // the segment's right key R (its left key L is right − 1)
+  SegmentMode mode = SegmentMode::First;   // First/Last: y of that end; Hold: y_L; Inside: at u
+  float u = 0;               // bezier parameter (Inside)
+  float hint = -1;           // Newton's starting guess, kept between frames (never changes results)
+};
+}  // namespace eval
 
 struct Vec2 {
   double x = 0, y = 0;
@@ -95,12 +110,12 @@ class ClipPose {
   double frame() const { return frame_; }
   // Every node of every play: play p's nodes start at playNodeOffset(p), in skeleton order.
   std::span<const NodePose> nodes() const { return nodes_; }
-  Index playNodeOffset(Index play) const { return playNodeOffset_[play]; }
+  Index playNodeOffset(Index play) const;
   Index sheetOfPlay(Index play) const { return sheetOfPlay_[play]; }
   // Render order: first = drawn first (back).
   std::span<const DrawItem> draws() const { return std::span(draws_.data(), drawCount_); }
   std::span<const BonePose> bones() const { return bones_; }
-  std::span<const Index> boneIndices() const { return boneList_; }
+  std::span<const Index> boneIndices() const;
   // Locator (reference §9) of the first node with this name across plays, normal children only.
   Locator locator(std::string_view nodeName) const;
   Locator locatorOf(Index poseIndex) const;
@@ -110,34 +125,22 @@ class ClipPose {
   double channelValue(Index poseIndex, Channel channel) const;
   // Pose index -> play.
   Index playOfPose(Index poseIndex) const;
-  Index skeletonNodeOf(Index poseIndex) const { return info_[poseIndex].skeletonNode; }
+  Index skeletonNodeOf(Index poseIndex) const;
   // The node's exposures (count 0: it has no drawings).
-  Range nodeDrawing(Index poseIndex) const { return info_[poseIndex].drawing; }
+  Range nodeDrawing(Index poseIndex) const;
   // True when bones deform this node's drawings.
-  bool isDeformed(Index poseIndex) const { return info_[poseIndex].bones.count > 0; }
+  bool isDeformed(Index poseIndex) const;
+
+ // Bytes this instance owns (its own buffers and itself), not counting the plan its copies share.
+  size_t instanceBytes() const;
 
  private:
-  // What does not change from frame to frame, per pose node.
-  struct NodeInfo {
-    Index skeletonNode;
-    Index parent;            // pose index or kNoIndex
-    Index channelSet;        // Project::channelSets or kNoIndex
-    Range drawing;           // exposures
-    Index group;             // clip-relative skin group or kNoIndex
-    Index play;
-    MaskMode mask;           // applied to this node's draws when its matte shows a drawing
-    Index matte;             // pose index of the matte drawing
-    Range bones;             // into boneList_: bones that deform this node's drawing
-    uint8_t candidate;       // drawn when it shows a sprite
-    uint8_t deformMatte;     // inside a deform effect's matte subtree
-    uint8_t hasDeform;
-  };
   struct RestValues {
     double x, y, length, rotation;
   };
 
-  void buildBonesAndMasks();
-  Index exposureAt(const NodeInfo& info, float frame) const;
+  Index exposureAt(Index poseIndex, float frame) const;
+  void evaluateCurves(float frame);
   void evaluateNodes(double frame, const ClipPose* from, double fromFrame, double weight);
   void buildDrawList();
 
@@ -145,20 +148,20 @@ class ClipPose {
   Index clip_;
   double frame_ = 0;
   Affine root_;
-  std::vector<NodeInfo> info_;
-  std::vector<Index> playNodeOffset_;
+  // Everything that depends only on the clip: shared by copies of this pose (a crowd copies one).
+  std::shared_ptr<const eval::ClipPlan> plan_;
   std::vector<Index> sheetOfPlay_;
   std::vector<int32_t> skinOfGroup_;   // per clip group
   std::vector<NodePose> nodes_;
-  std::vector<Vec3> pivot_;            // per node, this frame (locators)
-  std::vector<RestValues> rest_;       // per node, this frame (bone conjugation)
-  std::vector<Affine> restEnd_, deformEnd_;   // per node, this frame (deform mattes)
+  std::vector<Vec3> pivot_;            // per node with a pivot channel, this frame (locators)
+  std::vector<RestValues> rest_;       // per node with rest channels, this frame (bone conjugation)
+  std::vector<Affine> restEnd_, deformEnd_;   // per deform-matte node, this frame
+  std::vector<eval::SegmentState> segments_;  // per timing group of the plan, this frame
+  std::vector<float> curveValues_;     // per animated curve of the plan, this frame
   std::vector<DrawItem> draws_;
   std::vector<Index> drawOrder_;
   size_t drawCount_ = 0;
   std::vector<BonePose> bones_;
-  std::vector<Index> boneList_;        // bone indices per node (NodeInfo::bones)
-  std::vector<Index> boneOfPose_;      // per pose node: bone index or kNoIndex
 };
 
 // Curve values (animation.xml), as the reference's curve views compute them.

@@ -1,73 +1,129 @@
 // Curve views, as Toon Boom's runtime evaluates them (reference §3).
 #include <cmath>
 
+#include "eval/bezier_solve.hpp"
 #include "eval/catmull.hpp"
+#include "eval/curve_segments.hpp"
 #include "hrt/evaluate.hpp"
 
 namespace hrt {
 
-
 namespace {
 
-float lerp(float a, float b, float t) { return a + (b - a) * t; }
-
-// de Casteljau on one coordinate of a cubic bezier.
-float bezierCoord(float p0, float p1, float p2, float p3, float u) {
-  const float a = lerp(p0, p1, u), b = lerp(p1, p2, u), c = lerp(p2, p3, u);
-  const float d = lerp(a, b, u), e = lerp(b, c, u);
-  return lerp(d, e, u);
-}
-
-// Index of the first point whose key is after `frame`, or count when none is.
+// Index of the first point whose key is after `frame`, or n when none is: the reference's scan,
+// or (sorted keys) the same index found from the previous frame's segment or by bisection.
 template <class P>
-uint32_t firstAfter(const P* pts, uint32_t count, float frame) {
+uint32_t firstAfter(const P* pts, uint32_t n, bool sorted, float frame, uint32_t previous) {
+  if (sorted && frame == frame) {
+    if (previous >= 1 && previous < n && pts[previous - 1].x <= frame && frame < pts[previous].x) return previous;
+    uint32_t lo = 0, hi = n;   // first index in [lo, hi) with x > frame
+    while (lo < hi) {
+      const uint32_t mid = (lo + hi) / 2;
+      if (pts[mid].x <= frame) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  }
   uint32_t i = 0;
-  while (i < count && pts[i].x <= frame) ++i;
+  while (i < n && pts[i].x <= frame) ++i;
   return i;
 }
 
-float evaluateBezier(const BezierPoint* pts, uint32_t n, float frame) {
-  if (n == 1 || frame < pts[0].x) return pts[0].y;
-  if (frame > pts[n - 1].x) return pts[n - 1].y;
-  const uint32_t r = firstAfter(pts, n, frame);
-  if (r == n || r == 0) return pts[r == n ? n - 1 : 0].y;
-  const BezierPoint& L = pts[r - 1];
-  const BezierPoint& R = pts[r];
-  if (L.constSeg) return L.y;
-  float u;
+// The clamps and segment search shared by bezier and linear curves; false when no segment applies.
+template <class P>
+bool locate(const P* pts, uint32_t n, bool sorted, float frame, eval::SegmentState& s) {
+  using eval::SegmentMode;
+  if (frame < pts[0].x) {
+    s.mode = SegmentMode::First;
+    return false;
+  }
+  if (frame > pts[n - 1].x) {
+    s.mode = SegmentMode::Last;
+    return false;
+  }
+  const uint32_t r = firstAfter(pts, n, sorted, frame, s.right);
+  if (r == n || r == 0) {
+    s.mode = r == n ? SegmentMode::Last : SegmentMode::First;
+    return false;
+  }
+  if (s.right != r) s.hint = -1;
+  s.right = r;
+  return true;
+}
+
+}  // namespace
+
+namespace eval {
+
+void locateBezier(const BezierPoint* pts, uint32_t n, bool sorted, float frame, SegmentState& s) {
+  if (!locate(pts, n, sorted, frame, s)) return;
+  const BezierPoint& L = pts[s.right - 1];
+  const BezierPoint& R = pts[s.right];
+  if (L.constSeg) {
+    s.mode = SegmentMode::Hold;
+    return;
+  }
+  s.mode = SegmentMode::Inside;
   if (frame == L.x) {
-    u = 0;
+    s.u = 0;
   } else if (frame == R.x) {
-    u = 1;
+    s.u = 1;
   } else {
-    // Solve X(u) = frame by bisection, single precision, as the reference does.
-    float lo = 0, hi = 1;
-    u = 0.5f;
-    for (int it = 0; it < 52; ++it) {
-      u = 0.5f * (lo + hi);
-      // Once the midpoint equals an end, every later step returns the same u: stopping here gives
-      // the bit-identical result of all 52 steps in about half of them.
-      if (u == lo || u == hi) break;
-      const float x = bezierCoord(L.x, L.rx, R.lx, R.x, u);
-      if (std::fabs(x - frame) <= 5e-10f) break;
-      if (x < frame) {
-        lo = u;
-      } else {
-        hi = u;
-      }
+    s.u = bezierParameter(L.x, L.rx, R.lx, R.x, frame, &s.hint);
+  }
+}
+
+float bezierValue(const BezierPoint* pts, uint32_t n, const SegmentState& s) {
+  switch (s.mode) {
+    case SegmentMode::First: return pts[0].y;
+    case SegmentMode::Last: break;
+    case SegmentMode::Hold: return pts[s.right - 1].y;
+    case SegmentMode::Inside: {
+      const BezierPoint& L = pts[s.right - 1];
+      const BezierPoint& R = pts[s.right];
+      return bezierCoordinate(L.y, L.ry, R.ly, R.y, s.u);
     }
   }
-  return bezierCoord(L.y, L.ry, R.ly, R.y, u);
+  return pts[n - 1].y;
+}
+
+void locateLinear(const LinearPoint* pts, uint32_t n, bool sorted, float frame, SegmentState& s) {
+  if (locate(pts, n, sorted, frame, s)) s.mode = SegmentMode::Inside;
+}
+
+float linearValue(const LinearPoint* pts, uint32_t n, const SegmentState& s, float frame) {
+  switch (s.mode) {
+    case SegmentMode::First: return pts[0].y;
+    case SegmentMode::Last: break;
+    case SegmentMode::Hold: return pts[s.right - 1].y;
+    case SegmentMode::Inside: {
+      const LinearPoint& L = pts[s.right - 1];
+      const LinearPoint& R = pts[s.right];
+      return L.y + (frame - L.x) / (R.x - L.x) * (R.y - L.y);
+    }
+  }
+  return pts[n - 1].y;
+}
+
+}  // namespace eval
+
+namespace {
+
+float evaluateBezier(const BezierPoint* pts, uint32_t n, float frame) {
+  if (n == 1) return pts[0].y;
+  eval::SegmentState s;
+  eval::locateBezier(pts, n, false, frame, s);
+  return eval::bezierValue(pts, n, s);
 }
 
 float evaluateLinear(const LinearPoint* pts, uint32_t n, float frame) {
-  if (n == 1 || frame < pts[0].x) return pts[0].y;
-  if (frame > pts[n - 1].x) return pts[n - 1].y;
-  const uint32_t r = firstAfter(pts, n, frame);
-  if (r == n || r == 0) return pts[r == n ? n - 1 : 0].y;
-  const LinearPoint& L = pts[r - 1];
-  const LinearPoint& R = pts[r];
-  return L.y + (frame - L.x) / (R.x - L.x) * (R.y - L.y);
+  if (n == 1) return pts[0].y;
+  eval::SegmentState s;
+  eval::locateLinear(pts, n, false, frame, s);
+  return eval::linearValue(pts, n, s, frame);
 }
 
 Vec3 evaluatePivot(const PivotPoint* pts, uint32_t n, float frame) {
