@@ -57,6 +57,7 @@ class PlanBuilder {
         const ChannelSet* set = info.channelSet == kNoIndex ? nullptr : &pr_.channelSets[info.channelSet];
         info.hasDeform = set && set->hasDeform ? 1 : 0;
         info.hasTransform = set && set->hasTransform ? 1 : 0;
+        info.disjointExposures = disjoint(pr_.exposures.data() + info.drawing.first, info.drawing.count) ? 1 : 0;
         plan_.info.push_back(info);
         plan_.candidates += info.candidate;
       }
@@ -64,6 +65,15 @@ class PlanBuilder {
     plan_.playNodeOffset.push_back(static_cast<Index>(plan_.info.size()));
     plan_.boneOfPose.assign(plan_.info.size(), kNoIndex);
     plan_.nodes.resize(plan_.info.size());
+  }
+
+  // Sorted by start and each ending (in float, as the lookup computes it) before the next starts.
+  static bool disjoint(const Exposure* e, uint32_t n) {
+    for (uint32_t k = 0; k < n; ++k) {
+      if (!(e[k].repeat >= 0)) return false;
+      if (k + 1 < n && !(e[k].frame + e[k].repeat <= e[k + 1].frame)) return false;
+    }
+    return true;
   }
 
   // Effects apply to everything beneath the effect node: a node's effects are its own and those of
@@ -245,6 +255,8 @@ class PlanBuilder {
     if (info.hasDeform && node.restConstant) {
       node.pa = restFrame(v.restX, v.restY, v.restRotation, v.restLength);
       node.paInverse = model::inverse(node.pa);
+      node.restCos = std::cos(v.restRotation);
+      node.restSin = std::sin(v.restRotation);
     }
     // Constant when nothing it reads moves: its own values and the rest frames it is conjugated by.
     bool constant = node.sourceCount == 0;
@@ -255,7 +267,10 @@ class PlanBuilder {
     }
     node.constant = constant ? 1 : 0;
     if (constant) {
-      node.local = nodeLocal(v, info.hasTransform, info.hasDeform, node.localZ);
+      CosSin deform;
+      node.local = nodeLocal(v, info.hasTransform, info.hasDeform, node.localZ, deform);
+      node.deformCos = deform.c;
+      node.deformSin = deform.s;
       if (info.hasDeform) {
         for (Index a = info.parent; a != kNoIndex && plan_.info[a].hasDeform; a = plan_.info[a].parent) {
           node.local = model::multiply(model::multiply(plan_.nodes[a].pa, node.local), plan_.nodes[a].paInverse);
@@ -281,7 +296,7 @@ Affine restFrame(double x, double y, double rotation, double length) {
   return pa;
 }
 
-Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ) {
+Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform) {
   using namespace model;
   Affine local;
   localZ = 0;
@@ -297,7 +312,11 @@ Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double&
   if (hasDeform) {
     // Maps the bone's rest end frame onto its deformed end frame (reference §4).
     translate(local, v.deformX, v.deformY);
-    if (v.deformRotation != 0) rotate(local, v.deformRotation);
+    deform = {};
+    if (v.deformRotation != 0) {
+      deform = {std::cos(v.deformRotation), std::sin(v.deformRotation)};
+      rotateCosSin(local, deform.c, deform.s);
+    }
     translate(local, v.deformLength - v.restLength, 0);
     if (v.restRotation != 0) rotate(local, -v.restRotation);
     translate(local, -v.restX, -v.restY);

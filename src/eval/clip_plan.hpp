@@ -29,6 +29,7 @@ struct PlanNodeInfo {
   uint8_t deformMatte;     // inside a deform effect's matte subtree
   uint8_t hasDeform;
   uint8_t hasTransform;
+  uint8_t disjointExposures;   // sorted, non-overlapping: at most one covers any frame
 };
 
 // Curves with identical key timing: one segment search (and bezier solve) per frame for all.
@@ -65,6 +66,8 @@ struct PlanNode {
   Affine local;
   double localZ = 0;
   Affine pa, paInverse;      // P = T(rx, ry) · R(rθ) · T(rL, 0), conjugating deformed children
+  double restCos = 1, restSin = 0;   // of the rest rotation, when restConstant
+  double deformCos = 1, deformSin = 0;   // of the deform rotation, when constant
   Index restSlot = kNoIndex;    // hasDeform: its rest values in the instance
   Index matteSlot = kNoIndex;   // deformMatte: its rest/deform end frames in the instance
   Index pivotSlot = kNoIndex;   // has a pivot channel: its pivot in the instance (locators)
@@ -89,7 +92,12 @@ std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip
 // Local = T(p + o) · R(θ) · K(s) · S · T(−p), then the deform part, without the conjugation by
 // ancestors' rest frames (reference §4). Rotations and skews of exactly 0 are skipped (they would
 // multiply by 1 and add 0).
-Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ);
+// `deform` receives cos and sin of the deform rotation (1, 0 without it), which the deform-matte
+// frames reuse.
+struct CosSin {
+  double c = 1, s = 0;
+};
+Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform);
 // P = T(rx, ry) · R(rθ) · T(rL, 0) of a node with rest values.
 Affine restFrame(double x, double y, double rotation, double length);
 

@@ -64,9 +64,31 @@ Index ClipPose::exposureAt(Index poseIndex, float frame) const {
   const eval::PlanNodeInfo& info = plan_->info[poseIndex];
   const int32_t skin = info.group == kNoIndex ? kAllSkins : skinOfGroup_[info.group];
   const Exposure* e = pr.exposures.data() + info.drawing.first;
+  auto shows = [&](uint32_t k) {
+    return (skin == kAllSkins || e[k].skinId < 0 || e[k].skinId == skin) && frame >= e[k].frame &&
+           frame < e[k].frame + e[k].repeat;
+  };
+  if (info.disjointExposures) {
+    // At most one exposure covers the frame, so the first that does is the only one: try the one
+    // shown last frame, else the last one starting at or before the frame.
+    const Index previous = nodes_[poseIndex].exposure;
+    if (previous != kNoIndex && previous - info.drawing.first < info.drawing.count &&
+        shows(previous - info.drawing.first)) {
+      return previous;
+    }
+    uint32_t lo = 0, hi = info.drawing.count;   // first k with e[k].frame > frame
+    while (lo < hi) {
+      const uint32_t mid = (lo + hi) / 2;
+      if (e[mid].frame <= frame) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo > 0 && shows(lo - 1) ? info.drawing.first + lo - 1 : kNoIndex;
+  }
   for (uint32_t k = 0; k < info.drawing.count; ++k) {
-    if (skin != kAllSkins && e[k].skinId >= 0 && e[k].skinId != skin) continue;
-    if (frame >= e[k].frame && frame < e[k].frame + e[k].repeat) return info.drawing.first + k;
+    if (shows(k)) return info.drawing.first + k;
   }
   return kNoIndex;
 }
@@ -132,6 +154,7 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
     const NodeValues* values = &pn.base;
     Affine local;
     double localZ = 0;
+    CosSin deformRotation{pn.deformCos, pn.deformSin};
     if (!from && pn.constant) {
       local = pn.local;
       localZ = pn.localZ;
@@ -177,7 +200,7 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
         }
       }
       values = &v;
-      local = nodeLocal(v, hasTransform, info.hasDeform, localZ);
+      local = nodeLocal(v, hasTransform, info.hasDeform, localZ, deformRotation);
       if (info.hasDeform) {
         for (Index a = info.parent; a != kNoIndex && plan.info[a].hasDeform; a = plan.info[a].parent) {
           const PlanNode& an = plan.nodes[a];
@@ -203,11 +226,10 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
       pose.z = nodes_[info.parent].z + localZ;
     }
     pose.opacity = static_cast<float>(val.opacity);
-    pose.exposure = kNoIndex;
-    if (info.drawing.count > 0 || (fromDrawings && from->plan_->info[i].drawing.count > 0)) {
-      pose.exposure = fromDrawings ? from->exposureAt(static_cast<Index>(i), static_cast<float>(fromFrame))
-                                   : exposureAt(static_cast<Index>(i), fframe);
-    }
+    // exposureAt reads the last frame's exposure as a hint before it is replaced.
+    pose.exposure = fromDrawings ? from->exposureAt(static_cast<Index>(i), static_cast<float>(fromFrame))
+                    : info.drawing.count > 0 ? exposureAt(static_cast<Index>(i), fframe)
+                                             : kNoIndex;
     pose.sprite = kNoIndex;
     const Index sheet = sheetOfPlay_[info.play];
     if (pose.exposure != kNoIndex && sheet != kNoIndex) {
@@ -223,14 +245,20 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
       const Affine& parentDeformEnd = parentInMatte ? deformEnd_[parentSlot] : parentModel;
       Affine rs = parentRestEnd;
       translate(rs, val.restX, val.restY);
-      if (val.restRotation != 0) rotate(rs, val.restRotation);
+      if (val.restRotation != 0) {
+        if (!from && pn.restConstant) {
+          rotateCosSin(rs, pn.restCos, pn.restSin);
+        } else {
+          rotate(rs, val.restRotation);
+        }
+      }
       Affine re = rs;
       translate(re, val.restLength, 0);
       Affine ds = pose.world, de = pose.world;
       if (info.hasDeform) {
         ds = parentDeformEnd;
         translate(ds, val.deformX, val.deformY);
-        if (val.deformRotation != 0) rotate(ds, val.deformRotation);
+        if (val.deformRotation != 0) rotateCosSin(ds, deformRotation.c, deformRotation.s);
         de = ds;
         translate(de, val.deformLength, 0);
       }
@@ -259,14 +287,21 @@ void ClipPose::buildDrawList() {
   const Clip& c = pr.clips[clip_];
   for (Index p = c.plays.count; p-- > 0;) {
     const size_t first = drawCount_;
-    for (Index i = plan.playNodeOffset[p]; i < plan.playNodeOffset[p + 1]; ++i) {
+    // Collected from the last node back, so that equal z (the common case) is already in order and
+    // insertion sort does little; the order is total, so the result is the one any sort gives.
+    for (Index i = plan.playNodeOffset[p + 1]; i-- > plan.playNodeOffset[p];) {
       if (plan.info[i].candidate && nodes_[i].sprite != kNoIndex) drawOrder_[drawCount_++] = i;
     }
-    std::sort(drawOrder_.begin() + static_cast<std::ptrdiff_t>(first),
-              drawOrder_.begin() + static_cast<std::ptrdiff_t>(drawCount_), [&](Index a, Index b) {
-                if (nodes_[a].z != nodes_[b].z) return nodes_[a].z < nodes_[b].z;
-                return a > b;
-              });
+    auto before = [&](Index a, Index b) {
+      if (nodes_[a].z != nodes_[b].z) return nodes_[a].z < nodes_[b].z;
+      return a > b;
+    };
+    for (size_t k = first + 1; k < drawCount_; ++k) {
+      const Index x = drawOrder_[k];
+      size_t j = k;
+      for (; j > first && before(x, drawOrder_[j - 1]); --j) drawOrder_[j] = drawOrder_[j - 1];
+      drawOrder_[j] = x;
+    }
   }
   size_t out = 0;
   for (size_t k = 0; k < drawCount_; ++k) {

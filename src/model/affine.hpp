@@ -21,14 +21,18 @@ inline void translate(Affine& m, double x, double y) {   // m := m · T(x, y)
   m.ty += m.b * x + m.d * y;
 }
 
-inline void rotate(Affine& m, double radians) {   // m := m · R(θ)
-  const double c = std::cos(radians), s = std::sin(radians);
+// m := m · R(θ) with c = cos θ and s = sin θ computed already (the same result as rotate(m, θ)).
+inline void rotateCosSin(Affine& m, double c, double s) {
   const double a = m.a * c + m.c * s, b = m.b * c + m.d * s;
   const double cc = -m.a * s + m.c * c, d = -m.b * s + m.d * c;
   m.a = a;
   m.b = b;
   m.c = cc;
   m.d = d;
+}
+
+inline void rotate(Affine& m, double radians) {   // m := m · R(θ)
+  rotateCosSin(m, std::cos(radians), std::sin(radians));
 }
 
 inline void scale(Affine& m, double sx, double sy) {   // m := m · S(sx, sy)
