@@ -50,8 +50,8 @@ set_target_properties(hrt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command-line tool.
 file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)
-add_executable(hrt ${HRT_CLI_SOURCES})
-target_include_directories(hrt PRIVATE src)
+add_executable(hrt ${HRT_CLI_SOURCES} tools/common/allocation_counter.cpp)
+target_include_directories(hrt PRIVATE src tools)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
@@ -103,8 +103,9 @@ if(HRT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
-  add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp)
-  target_include_directories(hrt_tests PRIVATE src tests fuzz)
+  # allocation_counter: the counting operator new the allocation tests read (as hrt bench does).
+  add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp tools/common/allocation_counter.cpp)
+  target_include_directories(hrt_tests PRIVATE src tests fuzz tools)
   target_include_directories(hrt_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   target_link_libraries(hrt_tests PRIVATE hrt_core GTest::gtest GTest::gtest_main PkgConfig::LIBZIP PkgConfig::PUGIXML)
   target_compile_options(hrt_tests PRIVATE ${HRT_WARNINGS})

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
 
@@ -137,6 +138,42 @@ TEST(Cli, TbgSamplesLoadFromTheirArchives) {
     EXPECT_EQ(folder.out.substr(folder.out.find(",\"clip\"")), archive.out.substr(archive.out.find(",\"clip\"")))
         << name;
   }
+}
+
+// hrt bench with few, short repetitions (a quick run): every key, each with a plausible value.
+TEST(Cli, BenchPrintsEveryFigureAsJson) {
+  CliRun run = hrt("bench " + quoted(kDemo) +
+                   " --clip Hop_Walk --json --repetitions 2 --min-time 1 --crowd 12 --threads 2 --step 10");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(run.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << run.out;
+  for (const char* key : {"load_ms", "nodes", "drawn_nodes", "eval_ns_per_frame", "eval_ns_per_node", "frame_ns",
+                          "vertices", "allocations_per_frame", "instance_bytes", "crowd_instances_per_16ms",
+                          "crowd_threads", "crowd_instances_per_16ms_one_thread"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j.value("clip", ""), "Hop_Walk");
+  EXPECT_GT(j.value("load_ms", 0.0), 0);
+  const double nodes = j.value("nodes", 0.0);
+  EXPECT_GT(nodes, 10);
+  EXPECT_GT(j.value("drawn_nodes", 0.0), 0);
+  EXPECT_LE(j.value("drawn_nodes", 0.0), nodes);
+  const double evalNs = j.value("eval_ns_per_frame", 0.0);
+  EXPECT_GT(evalNs, 0);
+  EXPECT_NEAR(j.value("eval_ns_per_node", 0.0), evalNs / nodes, 1e-6 * evalNs);
+  EXPECT_GT(j.value("frame_ns", 0.0), 0);
+  EXPECT_GT(j.value("vertices", 0.0), 4);   // Hop's body is deformed: a mesh, not a quad per draw
+  if (!j["allocations_per_frame"].is_null()) {   // null: not counted (AddressSanitizer build)
+    EXPECT_EQ(j["allocations_per_frame"].get<double>(), 0);
+  }
+  EXPECT_GT(j.value("instance_bytes", 0.0), nodes * 64);   // at least a world matrix and z per node
+  EXPECT_GT(j.value("crowd_instances_per_16ms", 0.0), 0);
+  EXPECT_EQ(j.value("crowd_threads", 0), 2);
+
+  CliRun table = hrt("bench " + quoted(kDemo) + " --repetitions 1 --min-time 0 --crowd 2");
+  EXPECT_EQ(table.status, 0);
+  EXPECT_NE(table.out.find("evaluation per node"), std::string::npos) << table.out;
+  EXPECT_EQ(hrt("bench " + quoted(kDemo) + " --clip NoSuchClip --repetitions 1 --min-time 0").status, 2);
 }
 
 }  // namespace

@@ -1,41 +1,17 @@
 // Evaluating a frame allocates nothing once a ClipPose exists (DESIGN.md "Data").
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
-#include <new>
 
+#include "hrt/crowd.hpp"
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
+#include "hrt/thread_pool.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define HRT_COUNT_ALLOCATIONS 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define HRT_COUNT_ALLOCATIONS 0
-#endif
-#endif
-#ifndef HRT_COUNT_ALLOCATIONS
-#define HRT_COUNT_ALLOCATIONS 1
-#endif
-
-#if HRT_COUNT_ALLOCATIONS
-namespace {
-std::atomic<long> gAllocations{0};
-}
-void* operator new(std::size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#endif
+#include "common/allocation_counter.hpp"
 
 namespace hrt {
 namespace {
@@ -44,10 +20,7 @@ std::string demoExport() { return std::string(HRT_SOURCE_DIR) + "/examples/demo"
 std::string sample(const char* name) { return std::string(HRT_SOURCE_DIR) + "/../shared/samples/" + name; }
 
 void expectNoAllocationPerFrame(const std::string& path) {
-#if !HRT_COUNT_ALLOCATIONS
-  (void)path;
-  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
-#else
+  if (!cli::countingAllocations()) GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
   auto loaded = loadProject(path);
   ASSERT_TRUE(loaded) << loaded.error().toString();
   const Project& p = *loaded->project;
@@ -56,7 +29,7 @@ void expectNoAllocationPerFrame(const std::string& path) {
     DeformWeights weights(pose, 20);
     std::vector<Vec2> mesh(4096 * 4);
     pose.evaluate(1);
-    const long before = gAllocations.load();
+    const long before = cli::allocationCount();
     for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
       pose.evaluate(f);
       for (const DrawItem& d : pose.draws()) {
@@ -66,9 +39,8 @@ void expectNoAllocationPerFrame(const std::string& path) {
         skinVertices(pose, d, meshGrid(s.w, s.h, 20), w, std::span(mesh).first(w.size()));
       }
     }
-    EXPECT_EQ(gAllocations.load() - before, 0) << "clip " << p.str(p.clips[c].name);
+    EXPECT_EQ(cli::allocationCount() - before, 0) << "clip " << p.str(p.clips[c].name);
   }
-#endif
 }
 
 TEST(EvalAllocation, DemoExportEvaluatesWithoutAllocating) { expectNoAllocationPerFrame(demoExport()); }
@@ -76,6 +48,32 @@ TEST(EvalAllocation, DemoExportEvaluatesWithoutAllocating) { expectNoAllocationP
 TEST(EvalAllocation, WishlingEvaluatesWithoutAllocating) {
   if (!std::filesystem::exists(sample("wishling"))) GTEST_SKIP() << "../shared/samples not found";
   expectNoAllocationPerFrame(sample("wishling"));
+}
+
+// A whole frame of a crowd (evaluation and draw data of every instance, on two threads) allocates
+// nothing once every instance has been updated once.
+TEST(EvalAllocation, CrowdFramesAllocateNothingAfterWarmUp) {
+  if (!cli::countingAllocations()) GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+  auto loaded = loadProject(demoExport());
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  const Project& p = *loaded->project;
+  for (Index c = 0; c < p.clips.size(); ++c) {
+    const double length = std::max(1.0f, p.clips[c].length);
+    Crowd crowd(ClipPose(p, c), DrawSettings{}, 9, 2);
+    ThreadPool pool(2);
+    std::vector<double> frames(crowd.size());
+    // Warm-up over the whole clip: every instance meets its largest frame.
+    for (double f = 1; f <= length; f += 0.5) {
+      for (size_t i = 0; i < frames.size(); ++i) frames[i] = std::fmod(f + static_cast<double>(i), length) + 1;
+      crowd.update(pool, frames);
+    }
+    const long before = cli::allocationCount();
+    for (double f = 1; f <= length; f += 0.5) {
+      for (size_t i = 0; i < frames.size(); ++i) frames[i] = std::fmod(f + static_cast<double>(i), length) + 1;
+      crowd.update(pool, frames);
+    }
+    EXPECT_EQ(cli::allocationCount() - before, 0) << "clip " << p.str(p.clips[c].name);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // 2 bad usage or an export that cannot be loaded.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,16 @@ struct RenderArgs {
   double fps = 0;
 };
 int runRender(const RenderArgs& args);
+
+struct BenchArgs {
+  std::string input, clip;   // clip: empty = the first stage clip
+  int step = 20;
+  unsigned threads = 1;
+  bool json = false;
+  int repetitions = 7;
+  double minTimeMs = 100;    // per repetition
+  size_t crowd = 2000;       // instances in the crowd measurement
+};
+int runBench(const BenchArgs& args);
 
 }  // namespace hrt::cli

@@ -1,4 +1,4 @@
-// hrt: command-line tools over the library (info, validate, pose, convert, render).
+// hrt: command-line tools over the library (info, validate, pose, convert, render, bench).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -49,6 +49,18 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--contact-sheet", render.contactSheet, "COLSxROWS grid of frames in one PNG");
   renderCmd->add_option("-o,--output", render.output, "out.png, frames_%03d.png or out.gif")->required();
 
+  BenchArgs bench;
+  auto* benchCmd = app.add_subcommand("bench", "Measure load, evaluation, draw data, memory and crowd size");
+  benchCmd->add_option("INPUT", bench.input, "export folder, .tbg or .hrt")->required();
+  benchCmd->add_option("--clip", bench.clip, "clip name (default: the first stage clip)");
+  benchCmd->add_option("--step", bench.step, "discretization step of deformed drawings")->check(CLI::Range(1, 200));
+  benchCmd->add_option("--threads", bench.threads, "threads of the crowd update")->check(CLI::Range(1, 64));
+  benchCmd->add_flag("--json", bench.json, "print one JSON object");
+  benchCmd->add_option("--repetitions", bench.repetitions, "repetitions per measurement (median)")
+      ->check(CLI::Range(1, 1000));
+  benchCmd->add_option("--min-time", bench.minTimeMs, "milliseconds per repetition")->check(CLI::Range(0.0, 60000.0));
+  benchCmd->add_option("--crowd", bench.crowd, "instances in the crowd measurement")->check(CLI::Range(1, 1000000));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,5 +72,6 @@ int main(int argc, char** argv) {
   if (*poseCmd) return runPose(pose);
   if (*convertCmd) return runConvert(convert);
   if (*renderCmd) return runRender(render);
+  if (*benchCmd) return runBench(bench);
   return kExitFailure;
 }

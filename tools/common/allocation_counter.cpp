@@ -1,0 +1,40 @@
+#include "common/allocation_counter.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define HRT_CLI_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HRT_CLI_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef HRT_CLI_COUNT_ALLOCATIONS
+#define HRT_CLI_COUNT_ALLOCATIONS 1
+#endif
+
+namespace {
+std::atomic<long> gAllocations{0};
+}
+
+#if HRT_CLI_COUNT_ALLOCATIONS
+void* operator new(std::size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
+
+namespace hrt::cli {
+
+bool countingAllocations() { return HRT_CLI_COUNT_ALLOCATIONS != 0; }
+long allocationCount() { return gAllocations.load(std::memory_order_relaxed); }
+
+}  // namespace hrt::cli

@@ -1,0 +1,11 @@
+// Heap allocations made through operator new by this process, for `hrt bench` and the allocation
+// tests: linking allocation_counter.cpp replaces the global operator new. Counting is off under
+// AddressSanitizer, which has its own allocator.
+#pragma once
+
+namespace hrt::cli {
+
+bool countingAllocations();
+long allocationCount();
+
+}  // namespace hrt::cli
