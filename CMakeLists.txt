@@ -40,6 +40,7 @@ if(HRT_SANITIZE_THREAD)
   add_link_options(-fsanitize=thread)
 endif()
 
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
@@ -62,7 +63,7 @@ set(HRT_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
 add_library(hrt_objects OBJECT ${HRT_SOURCES} capi/hrt_c.cpp)
 target_include_directories(hrt_objects PUBLIC ${HRT_PUBLIC_INCLUDES} PRIVATE src)
 target_include_directories(hrt_objects SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(hrt_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+target_link_libraries(hrt_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING Threads::Threads)
 target_compile_options(hrt_objects PRIVATE ${HRT_WARNINGS})
 set_target_properties(hrt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -80,7 +81,7 @@ foreach(lib IN ITEMS hrt_core hrt_shared)
   target_compile_features(${lib} PUBLIC cxx_std_20)
   # Static: pugixml, libzip and polyclipping become part of the link interface (hrtConfig.cmake
   # finds them).
-  target_link_libraries(${lib} PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+  target_link_libraries(${lib} PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING Threads::Threads)
 endforeach()
 # The test oracles use nlohmann-json through hrt_core; installed consumers do not need it.
 target_link_libraries(hrt_core PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
@@ -89,8 +90,8 @@ add_library(hrt::hrt_static ALIAS hrt_core)
 
 # The command-line tool.
 file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)
-add_executable(hrt ${HRT_CLI_SOURCES})
-target_include_directories(hrt PRIVATE src)
+add_executable(hrt ${HRT_CLI_SOURCES} tools/common/allocation_counter.cpp)
+target_include_directories(hrt PRIVATE src tools)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
@@ -181,8 +182,9 @@ if(HRT_BUILD_TESTS)
     set(HRT_TEST_SOURCES ${HRT_THREAD_TEST_SOURCES})
   endif()
   # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
-  add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp)
-  target_include_directories(hrt_tests PRIVATE src tests fuzz)
+  # allocation_counter: the counting operator new the allocation tests read (as hrt bench does).
+  add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp tools/common/allocation_counter.cpp)
+  target_include_directories(hrt_tests PRIVATE src tests fuzz tools)
   target_include_directories(hrt_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   target_link_libraries(hrt_tests PRIVATE hrt_core GTest::gtest GTest::gtest_main PkgConfig::LIBZIP PkgConfig::PUGIXML)
   target_compile_options(hrt_tests PRIVATE ${HRT_WARNINGS})

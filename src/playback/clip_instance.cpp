@@ -289,7 +289,7 @@ std::string_view ClipInstance::metaValue(std::string_view name, std::string_view
 }
 
 size_t ClipInstance::memoryBytes() const {
-  auto slotBytes = [](const Slot& s) { return sizeof(Slot) - sizeof(ClipPose) + s.pose.memoryBytes() + s.cues.capacity() * sizeof(Cue); };
+  auto slotBytes = [](const Slot& s) { return sizeof(Slot) - sizeof(ClipPose) + s.pose.instanceBytes() + s.cues.capacity() * sizeof(Cue); };
   size_t bytes = sizeof(*this) + slots_.capacity() * sizeof(slots_[0]) + props_.capacity() * sizeof(props_[0]) +
                  propOrder_.capacity() * sizeof(Prop*) + queue_.capacity() * sizeof(Queued) +
                  events_.capacity() * sizeof(PlaybackEvent) + markers_.capacity() * sizeof(Marker) +

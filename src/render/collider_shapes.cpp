@@ -37,18 +37,21 @@ void convexHull(const DrawData& data, std::vector<Vec2>& out) {
   std::sort(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   out.erase(std::unique(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }),
             out.end());
-  if (out.size() < 3) return;
-  const std::vector<Vec2> points = out;
-  out.clear();
+  const size_t n = out.size();
+  if (n < 3) return;
+  // The hull is built after the sorted points in the same buffer, then moved to the front: a
+  // caller reusing `out` allocates nothing once it has grown.
+  out.reserve(2 * n + 1);
   for (int pass = 0; pass < 2; ++pass) {   // lower hull left to right, then upper right to left
     const size_t floor = out.size();
-    for (size_t k = 0; k < points.size(); ++k) {
-      const Vec2& p = pass == 0 ? points[k] : points[points.size() - 1 - k];
+    for (size_t k = 0; k < n; ++k) {
+      const Vec2 p = pass == 0 ? out[k] : out[n - 1 - k];
       while (out.size() >= floor + 2 && cross(out[out.size() - 2], out.back(), p) <= 0) out.pop_back();
       out.push_back(p);
     }
     out.pop_back();   // the last point starts the other half
   }
+  out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
 void outlinePolygons(const DrawData& data, std::vector<std::vector<Vec2>>& out) {

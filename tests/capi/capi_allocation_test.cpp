@@ -1,41 +1,13 @@
 // The C API adds no allocation per frame to what hrt::ClipInstance does: the same frames played
-// through hrt.h and through ClipInstance, after warm-up, allocate equally often.
+// through hrt.h and through ClipInstance, after warm-up, allocate equally often (never).
 //   capi_allocation_test DEMO_FOLDER   (exit 77: skipped, allocation counting is off under ASan)
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "common/allocation_counter.hpp"
 #include "hrt/hrt.h"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define HRT_COUNT_ALLOCATIONS 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define HRT_COUNT_ALLOCATIONS 0
-#endif
-#endif
-#ifndef HRT_COUNT_ALLOCATIONS
-#define HRT_COUNT_ALLOCATIONS 1
-#endif
-
-#if HRT_COUNT_ALLOCATIONS
-namespace {
-std::atomic<long> gAllocations{0};
-}
-void* operator new(std::size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -74,6 +46,10 @@ void frameCpp(hrt::ClipInstance& in, std::vector<hrt::Vec2>& hull) {
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
+  if (!hrt::cli::countingAllocations()) {
+    std::puts("capi_allocation_test skipped: allocation counting is disabled under AddressSanitizer");
+    return 77;
+  }
   hrt_project* project = nullptr;
   hrt_instance* instance = nullptr;
   uint32_t prop = 0;
@@ -86,9 +62,9 @@ int main(int argc, char** argv) {
   for (int i = 0; i < kWarmUp; ++i) {
     if (!frameC(instance)) return 1;
   }
-  long before = gAllocations.load();
+  long before = hrt::cli::allocationCount();
   for (int i = 0; i < kMeasured; ++i) frameC(instance);
-  const long viaC = gAllocations.load() - before;
+  const long viaC = hrt::cli::allocationCount() - before;
   hrt_instance_destroy(instance);
   hrt_project_release(project);
 
@@ -100,16 +76,10 @@ int main(int argc, char** argv) {
   auto attached = cpp.attachProp("Hop_Props", "Hop_Balloon", "Hop_Hand_R");
   if (!attached || !cpp.playProp(*attached, {})) return 1;
   for (int i = 0; i < kWarmUp; ++i) frameCpp(cpp, hull);
-  before = gAllocations.load();
+  before = hrt::cli::allocationCount();
   for (int i = 0; i < kMeasured; ++i) frameCpp(cpp, hull);
-  const long viaCpp = gAllocations.load() - before;
+  const long viaCpp = hrt::cli::allocationCount() - before;
 
   std::printf("allocations in %d frames after warm-up: C API %ld, ClipInstance %ld\n", kMeasured, viaC, viaCpp);
-  return viaC == viaCpp ? 0 : 1;
+  return viaC == viaCpp && viaC == 0 ? 0 : 1;
 }
-#else
-int main() {
-  std::puts("capi_allocation_test skipped: allocation counting is disabled under AddressSanitizer");
-  return 77;
-}
-#endif

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -54,5 +55,16 @@ struct PlayArgs {
   double seconds = 2, rate = 60, speed = 1, fps = 0;
 };
 int runPlay(const PlayArgs& args);
+
+struct BenchArgs {
+  std::string input, clip;   // clip: empty = the first stage clip
+  int step = 20;
+  unsigned threads = 1;
+  bool json = false;
+  int repetitions = 7;
+  double minTimeMs = 100;    // per repetition
+  size_t crowd = 2000;       // instances in the crowd measurement
+};
+int runBench(const BenchArgs& args);
 
 }  // namespace hrt::cli

@@ -1,4 +1,4 @@
-// hrt: command-line tools over the library (info, validate, pose, convert, render, play).
+// hrt: command-line tools over the library (info, validate, pose, convert, render, play, bench).
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -66,6 +66,18 @@ int main(int argc, char** argv) {
   playCmd->add_option("--marker", play.markers, "a marker at this frame of --clip (repeatable)");
   playCmd->add_flag("--json", play.json, "print the events as JSON");
 
+  BenchArgs bench;
+  auto* benchCmd = app.add_subcommand("bench", "Measure load, evaluation, draw data, memory and crowd size");
+  benchCmd->add_option("INPUT", bench.input, "export folder, .tbg or .hrt")->required();
+  benchCmd->add_option("--clip", bench.clip, "clip name (default: the first stage clip)");
+  benchCmd->add_option("--step", bench.step, "discretization step of deformed drawings")->check(CLI::Range(1, 200));
+  benchCmd->add_option("--threads", bench.threads, "threads of the crowd update")->check(CLI::Range(1, 64));
+  benchCmd->add_flag("--json", bench.json, "print one JSON object");
+  benchCmd->add_option("--repetitions", bench.repetitions, "repetitions per measurement (median)")
+      ->check(CLI::Range(1, 1000));
+  benchCmd->add_option("--min-time", bench.minTimeMs, "milliseconds per repetition")->check(CLI::Range(0.0, 60000.0));
+  benchCmd->add_option("--crowd", bench.crowd, "instances in the crowd measurement")->check(CLI::Range(1, 1000000));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -78,5 +90,6 @@ int main(int argc, char** argv) {
   if (*convertCmd) return runConvert(convert);
   if (*renderCmd) return runRender(render);
   if (*playCmd) return runPlay(play);
+  if (*benchCmd) return runBench(bench);
   return kExitFailure;
 }
