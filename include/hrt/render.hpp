@@ -77,6 +77,12 @@ struct DrawSettings {
 class DrawDataBuilder {
  public:
   DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings);
+  // A copy shares nothing and rebuilds its own per-sprite grid cache on first use.
+  DrawDataBuilder(const DrawDataBuilder& other);
+  DrawDataBuilder& operator=(const DrawDataBuilder& other);
+  DrawDataBuilder(DrawDataBuilder&&) noexcept;
+  DrawDataBuilder& operator=(DrawDataBuilder&&) noexcept;
+  ~DrawDataBuilder();
   // Fills `out` (cleared first) from an evaluated pose. Allocates nothing once `out` has grown to
   // the clip's largest frame.
   void build(const ClipPose& pose, DrawData& out);
@@ -92,6 +98,20 @@ class DrawDataBuilder {
   std::vector<Vec2> scratchVertices_;
   std::vector<BoneMatrices> scratchBones_;   // per bone of the pose, computed once per frame
   std::vector<uint32_t> scratchSlots_;       // per bone of the pose: its place in a draw's bone list
+  // What does not change from frame to frame in a deformed drawing (reference §10 caches the weights
+  // per sprite the same way): the sprite-space grid, UVs, triangle indices and the weights grouped
+  // in runs of vertices sharing their bones. Made on the first frame a (node, sprite) is drawn.
+  struct SkinPlan;
+  std::vector<SkinPlan> plans_;
+  std::vector<Index> planOfNode_;            // per pose node: its first plan (chained), or kNoIndex
+  std::vector<Affine> scratchSlotMatrices_;  // per frame and draw: region matrix · draw matrix
+  // While building: how many vertices and indices of `out` hold this frame's data. build() writes
+  // over the previous frame's elements instead of clearing them (growing after a clear would
+  // zero-fill every element first) and trims the rest at the end.
+  size_t vertexEnd_ = 0, indexEnd_ = 0;
+  Index planFor(const ClipPose& pose, const DrawItem& d, std::span<const VertexWeight> weights);
+  void appendPlanned(SkinPlan& plan, const DrawItem& d, DrawData& out);
+  void appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
 };
 
 // Lower-level building blocks, shared with tests that draw reference data: one sprite quad (or a

@@ -1,6 +1,8 @@
 // Draw data: an evaluated frame as batches of textured triangles (reference §8, §10, §11, §12).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include "model/affine.hpp"
@@ -68,6 +70,27 @@ void sheetSize(const Sheet& sheet, double& w, double& h) {
   h = sheet.height > 0 ? sheet.height : 1;
 }
 
+// Where the next vertices and indices go: [0, nv) and [0, ni) of `out` hold the data written so
+// far. Elements past them (left from the previous frame by DrawDataBuilder::build) are written
+// over before the vectors grow, so growing never zero-fills what is about to be written.
+struct Cursor {
+  DrawData& out;
+  size_t& nv;
+  size_t& ni;
+  RenderVertex* vertices(size_t n) {
+    if (nv + n > out.vertices.size()) out.vertices.resize(nv + n);
+    RenderVertex* p = out.vertices.data() + nv;
+    nv += n;
+    return p;
+  }
+  uint32_t* indices(size_t n) {
+    if (ni + n > out.indices.size()) out.indices.resize(ni + n);
+    uint32_t* p = out.indices.data() + ni;
+    ni += n;
+    return p;
+  }
+};
+
 // Appends `count` indices to the last batch when it has the same texture and mask, else starts one.
 void addIndices(DrawData& out, Index sheet, MaskMode mode, Index matteSheet, const float rect[4], uint32_t first,
                 uint32_t count) {
@@ -88,7 +111,8 @@ void addIndices(DrawData& out, Index sheet, MaskMode mode, Index matteSheet, con
 // winding). `flip`: the grid is mirrored in world space, so the triangles are wound the other way.
 void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid, std::span<const Vec2> world,
                 std::span<const Vec2> rest, bool flip, float opacity, const Color& tint, const MaskSpec& mask,
-                DrawData& out) {
+                Cursor& cur) {
+  DrawData& out = cur.out;
   const Sprite& s = project.sprites[sprite];
   double sheetW, sheetH;
   sheetSize(project.sheets[sheet], sheetW, sheetH);
@@ -120,10 +144,9 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
 
   const Rgba8 color = vertexColor(tint, opacity);
   const auto cols = static_cast<uint32_t>(grid.cols), rows = static_cast<uint32_t>(grid.rows);
-  const auto base = static_cast<uint32_t>(out.vertices.size());
+  const auto base = static_cast<uint32_t>(cur.nv);
   const double du = (uv.u1 - uv.u0) / (cols - 1), dv = (uv.v1 - uv.v0) / (rows - 1);
-  out.vertices.resize(size_t{base} + size_t{cols} * rows);
-  RenderVertex* vx = out.vertices.data() + base;
+  RenderVertex* vx = cur.vertices(size_t{cols} * rows);
   for (uint32_t r = 0; r < rows; ++r) {
     const auto v = static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + dv * r);
     for (uint32_t c = 0; c < cols; ++c, ++vx) {
@@ -147,9 +170,9 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
     }
   }
 
-  const auto first = static_cast<uint32_t>(out.indices.size());
-  out.indices.resize(size_t{first} + 6 * size_t{cols - 1} * (rows - 1));
-  uint32_t* idx = out.indices.data() + first;
+  const auto first = static_cast<uint32_t>(cur.ni);
+  const size_t indexCount = 6 * size_t{cols - 1} * (rows - 1);
+  uint32_t* idx = cur.indices(indexCount);
   for (uint32_t r = 0; r + 1 < rows; ++r) {
     for (uint32_t c = 0; c + 1 < cols; ++c, idx += 6) {
       const uint32_t tl = base + r * cols + c, tr = tl + 1, bl = tl + cols, br = bl + 1;
@@ -162,23 +185,305 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
       idx[5] = flip ? br : tr;
     }
   }
-  addIndices(out, sheet, mode, matteSheet, matteRect, first, static_cast<uint32_t>(out.indices.size()) - first);
+  addIndices(out, sheet, mode, matteSheet, matteRect, first, static_cast<uint32_t>(indexCount));
 }
 
 bool validSprite(const Project& project, Index sheet, Index sprite) {
   return sheet < project.sheets.size() && sprite < project.sprites.size();
 }
 
-bool fitsIndices(const DrawData& out, size_t vertexCount) {
-  return out.vertices.size() + vertexCount <= std::numeric_limits<uint32_t>::max();
+bool fitsIndices(const Cursor& cur, size_t vertexCount) {
+  return cur.nv + vertexCount <= std::numeric_limits<uint32_t>::max();
 }
 
-void recordItem(const DrawItem& d, uint32_t firstIndex, DrawData& out) {
-  const auto count = static_cast<uint32_t>(out.indices.size()) - firstIndex;
-  if (count > 0) out.items.push_back({d.poseIndex, d.node, firstIndex, count, kNoIndex});
+void recordItem(const DrawItem& d, uint32_t firstIndex, Cursor& cur) {
+  const auto count = static_cast<uint32_t>(cur.ni) - firstIndex;
+  if (count > 0) cur.out.items.push_back({d.poseIndex, d.node, firstIndex, count, kNoIndex});
 }
+
+void appendQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
+                const Color& tint, const MaskSpec& mask, Cursor& cur) {
+  if (!validSprite(project, sheet, sprite) || !fitsIndices(cur, 4)) return;
+  const Sprite& s = project.sprites[sprite];
+  const double hw = s.w * 0.5, hh = s.h * 0.5;   // the fx renderer's half-sizes (§8)
+  Vec2 corners[4];
+  model::apply(matrix, -hw, hh, corners[0].x, corners[0].y);    // top-left
+  model::apply(matrix, hw, hh, corners[1].x, corners[1].y);     // top-right
+  model::apply(matrix, -hw, -hh, corners[2].x, corners[2].y);   // bottom-left
+  model::apply(matrix, hw, -hh, corners[3].x, corners[3].y);    // bottom-right
+  const bool flip = matrix.a * matrix.d - matrix.b * matrix.c < 0;
+  appendGrid(project, sheet, sprite, MeshGrid{2, 2}, corners, corners, flip, opacity, tint, mask, cur);
+}
+
+void appendMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid, std::span<const Vec2> skinnedVertices,
+                std::span<const Vec2> unskinnedVertices, float opacity, const Color& tint, const MaskSpec& mask,
+                Cursor& cur) {
+  if (!validSprite(project, sheet, sprite) || grid.cols < 2 || grid.rows < 2) return;
+  const size_t count = size_t(grid.cols) * size_t(grid.rows);
+  if (skinnedVertices.size() < count || !fitsIndices(cur, count)) return;
+  // Without rest positions the drawn ones stand in for them (an unskinned mesh).
+  const std::span<const Vec2> rest = unskinnedVertices.size() >= count ? unskinnedVertices : skinnedVertices;
+  // Orientation of the unskinned grid: in sprite space (TR − TL) × (BL − TL) is negative.
+  const Vec2 tl = rest[0], tr = rest[size_t(grid.cols) - 1], bl = rest[count - size_t(grid.cols)];
+  const bool flip = (tr.x - tl.x) * (bl.y - tl.y) - (tr.y - tl.y) * (bl.x - tl.x) > 0;
+  appendGrid(project, sheet, sprite, grid, skinnedVertices, rest, flip, opacity, tint, mask, cur);
+}
+
+// The inner loops of appendPlanned, also compiled for AVX2 and chosen at run time (no FMA: the
+// results are the same bit for bit on every x86-64).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define HRT_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HRT_VECTOR_CLONES
+#endif
+
+static_assert(offsetof(RenderVertex, a) == offsetof(RenderVertex, r) + 3 && sizeof(Rgba8) == 4,
+              "the colour is stored as one 32-bit word");
+
+HRT_VECTOR_CLONES
+void offsetIndices(const uint32_t* __restrict row, size_t n, uint32_t offset, uint32_t* __restrict out) {
+  for (size_t k = 0; k < n; ++k) out[k] = row[k] + offset;
+}
+
+// Vertex k: position (a·x[k] + rx, b·x[k] + ry), texture coordinates (u[k], v), colour rgba.
+HRT_VECTOR_CLONES
+void skinRunSingle(RenderVertex* __restrict o, const double* __restrict x, const float* __restrict u, float v,
+                   uint32_t rgba, uint32_t count, double a, double b, double rx, double ry) {
+  for (uint32_t k = 0; k < count; ++k) {
+    RenderVertex& q = o[k];
+    q.x = static_cast<float>(a * x[k] + rx);
+    q.y = static_cast<float>(b * x[k] + ry);
+    q.u = u[k];
+    q.v = v;
+    q.mu = 0;
+    q.mv = 0;
+    std::memcpy(reinterpret_cast<unsigned char*>(&q) + offsetof(RenderVertex, r), &rgba, sizeof rgba);
+  }
+}
+
+// The same with two matrices m = {a0, b0, rx0, ry0, a1, b1, rx1, ry1} blended by w0[k], w1[k].
+HRT_VECTOR_CLONES
+void skinRunBlend(RenderVertex* __restrict o, const double* __restrict x, const float* __restrict u, float v,
+                  uint32_t rgba, uint32_t count, const double* __restrict w0, const double* __restrict w1,
+                  const double* __restrict m) {
+  const double a0 = m[0], b0 = m[1], rx0 = m[2], ry0 = m[3], a1 = m[4], b1 = m[5], rx1 = m[6], ry1 = m[7];
+  for (uint32_t k = 0; k < count; ++k) {
+    RenderVertex& q = o[k];
+    q.x = static_cast<float>(w0[k] * (a0 * x[k] + rx0) + w1[k] * (a1 * x[k] + rx1));
+    q.y = static_cast<float>(w0[k] * (b0 * x[k] + ry0) + w1[k] * (b1 * x[k] + ry1));
+    q.u = u[k];
+    q.v = v;
+    q.mu = 0;
+    q.mv = 0;
+    std::memcpy(reinterpret_cast<unsigned char*>(&q) + offsetof(RenderVertex, r), &rgba, sizeof rgba);
+  }
+}
+
+// A local slot standing for the draw's own matrix (a vertex no bone influences stays at rest).
+constexpr uint32_t kRestSlot = std::numeric_limits<uint32_t>::max();
+
+// Consecutive vertices of one grid row skinned by the same one or two region matrices.
+struct SkinRun {
+  uint32_t first;      // vertex index (row · cols + first column)
+  uint32_t count;
+  uint32_t row;
+  uint16_t slot0, slot1;   // into SkinPlan::slots
+  bool blend;          // two weights per vertex (SkinPlan::w0 / w1), else weight 1 on slot0
+};
 
 }  // namespace
+
+struct DrawDataBuilder::SkinPlan {
+  const VertexWeight* weights = nullptr;   // the DeformWeights range it was made from (the key)
+  Index sprite = kNoIndex, sheet = kNoIndex;
+  uint32_t cols = 0, rows = 0;
+  Index nextOfNode = kNoIndex;             // the node's next plan (another sprite)
+  std::vector<double> gx, gy;              // sprite-space grid: x per column, y per row (gridVertices)
+  std::vector<float> u, v;                 // texture coordinates per column / row (appendGrid's)
+  std::vector<uint32_t> rowIndices[2];     // the triangles of the first row of cells; [1] mirrored
+  std::vector<uint32_t> slots;             // 3 · bone + region, or kRestSlot
+  std::vector<SkinRun> runs;
+  std::vector<double> w0, w1;              // per vertex, used by blend runs
+};
+
+DrawDataBuilder::DrawDataBuilder(const DrawDataBuilder& other)
+    : settings_(other.settings_),
+      weights_(other.weights_),
+      scratchWeights_(other.scratchWeights_),
+      scratchVertices_(other.scratchVertices_),
+      scratchBones_(other.scratchBones_),
+      scratchSlots_(other.scratchSlots_),
+      planOfNode_(other.planOfNode_.size(), kNoIndex) {}   // plans point into other's weights
+
+DrawDataBuilder& DrawDataBuilder::operator=(const DrawDataBuilder& other) {
+  if (this != &other) *this = DrawDataBuilder(other);
+  return *this;
+}
+
+DrawDataBuilder::DrawDataBuilder(DrawDataBuilder&&) noexcept = default;
+DrawDataBuilder& DrawDataBuilder::operator=(DrawDataBuilder&&) noexcept = default;
+DrawDataBuilder::~DrawDataBuilder() = default;
+
+Index DrawDataBuilder::planFor(const ClipPose& pose, const DrawItem& d, std::span<const VertexWeight> weights) {
+  if (d.poseIndex >= planOfNode_.size()) return kNoIndex;
+  for (Index p = planOfNode_[d.poseIndex]; p != kNoIndex; p = plans_[p].nextOfNode) {
+    const SkinPlan& plan = plans_[p];
+    if (plan.weights == weights.data() && plan.sprite == d.sprite && plan.sheet == d.sheet) return p;
+  }
+  const Project& pr = pose.project();
+  const Sprite& s = pr.sprites[d.sprite];
+  const MeshGrid grid = meshGrid(s.w, s.h, weights_.step());
+  if (grid.cols < 2 || grid.rows < 2) return kNoIndex;
+  const auto cols = static_cast<uint32_t>(grid.cols), rows = static_cast<uint32_t>(grid.rows);
+  const size_t count = size_t{cols} * rows;
+  if (weights.size() != count || plans_.size() >= kNoIndex - 1) return kNoIndex;
+  const size_t boneCount = pose.bones().size();
+
+  SkinPlan plan;
+  plan.weights = weights.data();
+  plan.sprite = d.sprite;
+  plan.sheet = d.sheet;
+  plan.cols = cols;
+  plan.rows = rows;
+  // The same arithmetic as gridVertices, so that D · (gx, gy) is its rest position bit for bit.
+  const double w = s.w, h = s.h;
+  const int xs = grid.cols - 1, ys = grid.rows - 1;
+  plan.gx.resize(cols);
+  plan.gy.resize(rows);
+  for (int c = 0; c < grid.cols; ++c) plan.gx[static_cast<size_t>(c)] = -w / 2 + w * c / xs;
+  for (int r = 0; r < grid.rows; ++r) plan.gy[static_cast<size_t>(r)] = h / 2 - h * r / ys;
+
+  // UVs as appendGrid computes them.
+  double sheetW, sheetH;
+  sheetSize(pr.sheets[d.sheet], sheetW, sheetH);
+  const UvRect uv = uvRect(s, sheetW, sheetH);
+  const double du = (uv.u1 - uv.u0) / (cols - 1), dv = (uv.v1 - uv.v0) / (rows - 1);
+  plan.u.resize(cols);
+  plan.v.resize(rows);
+  for (uint32_t c = 0; c < cols; ++c) plan.u[c] = static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + du * c);
+  for (uint32_t r = 0; r < rows; ++r) plan.v[r] = static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + dv * r);
+
+  for (int f = 0; f < 2; ++f) {
+    const bool flip = f == 1;
+    std::vector<uint32_t>& idx = plan.rowIndices[f];
+    idx.reserve(6 * size_t{cols - 1});
+    for (uint32_t c = 0; c + 1 < cols; ++c) {
+      const uint32_t tl = c, tr = tl + 1, bl = tl + cols, br = bl + 1;
+      idx.insert(idx.end(), {tl, flip ? br : bl, flip ? bl : br, tl, flip ? tr : br, flip ? br : tr});
+    }
+  }
+
+  // Influences → local slots and runs.
+  auto slotOf = [&](uint32_t global) -> uint16_t {
+    for (size_t k = 0; k < plan.slots.size(); ++k) {
+      if (plan.slots[k] == global) return static_cast<uint16_t>(k);
+    }
+    plan.slots.push_back(global);
+    return static_cast<uint16_t>(plan.slots.size() - 1);
+  };
+  plan.w0.assign(count, 0);
+  plan.w1.assign(count, 0);
+  for (uint32_t r = 0; r < rows; ++r) {
+    for (uint32_t c = 0; c < cols; ++c) {
+      const size_t i = size_t{r} * cols + c;
+      const VertexWeight& vw = weights[i];
+      uint16_t s0, s1;
+      bool blend = false;
+      for (int k = 0; k < 2; ++k) {
+        if (vw.bone[k] != kNoIndex && (vw.bone[k] >= boneCount || static_cast<int>(vw.region[k]) > 2)) return kNoIndex;
+      }
+      if (plan.slots.size() > 0xfff0) return kNoIndex;
+      if (vw.bone[0] == kNoIndex) {
+        s0 = s1 = slotOf(kRestSlot);
+      } else if (vw.bone[1] == kNoIndex && vw.weight[0] == 1.0f) {
+        s0 = s1 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
+      } else {
+        blend = true;
+        s0 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
+        s1 = vw.bone[1] == kNoIndex ? s0 : slotOf(3 * vw.bone[1] + static_cast<uint32_t>(vw.region[1]));
+        plan.w0[i] = vw.weight[0];
+        plan.w1[i] = vw.bone[1] == kNoIndex ? 0.0 : double{vw.weight[1]};
+      }
+      SkinRun* last = plan.runs.empty() ? nullptr : &plan.runs.back();
+      if (c > 0 && last && last->blend == blend && last->slot0 == s0 && last->slot1 == s1) {
+        ++last->count;
+      } else {
+        plan.runs.push_back(SkinRun{static_cast<uint32_t>(i), 1, r, s0, s1, blend});
+      }
+    }
+  }
+
+  plan.nextOfNode = planOfNode_[d.poseIndex];
+  plans_.push_back(std::move(plan));
+  planOfNode_[d.poseIndex] = static_cast<Index>(plans_.size() - 1);
+  if (scratchSlotMatrices_.size() < plans_.back().slots.size()) scratchSlotMatrices_.resize(plans_.back().slots.size());
+  return static_cast<Index>(plans_.size() - 1);
+}
+
+// A deformed drawing without a mask from its plan: the cached vertices, indices and runs, with
+// only the positions computed. Position = Σ wₖ · (Mₖ · D) · (gx, gy), the linear blend of
+// appendSpriteMesh(skinGrid(gridVertices)) regrouped (double precision, within rounding of it).
+void DrawDataBuilder::appendPlanned(SkinPlan& plan, const DrawItem& d, DrawData& out) {
+  Cursor cur{out, vertexEnd_, indexEnd_};
+  const uint32_t cols = plan.cols, rows = plan.rows;
+  const size_t count = size_t{cols} * rows;
+  if (!fitsIndices(cur, count)) return;   // nothing drawn, as appendSpriteMesh
+  const Affine& D = d.matrix;
+  // Orientation of the unskinned grid, as appendSpriteMesh computes it.
+  Vec2 tl, tr, bl;
+  model::apply(D, plan.gx[0], plan.gy[0], tl.x, tl.y);
+  model::apply(D, plan.gx[cols - 1], plan.gy[0], tr.x, tr.y);
+  model::apply(D, plan.gx[0], plan.gy[rows - 1], bl.x, bl.y);
+  const bool flip = (tr.x - tl.x) * (bl.y - tl.y) - (tr.y - tl.y) * (bl.x - tl.x) > 0;
+  const Rgba8 color = vertexColor(settings_.tint, d.opacity);
+  uint32_t rgba;
+  std::memcpy(&rgba, &color, sizeof rgba);
+
+  const size_t nSlots = plan.slots.size();
+  Affine* n = scratchSlotMatrices_.data();
+  for (size_t k = 0; k < nSlots; ++k) {
+    const uint32_t g = plan.slots[k];
+    if (g == kRestSlot) {
+      n[k] = D;
+    } else {
+      n[k] = model::multiply(eval::regionMatrix(scratchBones_[g / 3], static_cast<BoneRegion>(g % 3)), D);
+    }
+  }
+
+  const auto base = static_cast<uint32_t>(cur.nv);
+  RenderVertex* vx = cur.vertices(count);
+  const double* gx = plan.gx.data();
+  const float* u = plan.u.data();
+  for (const SkinRun& run : plan.runs) {
+    const double y = plan.gy[run.row];
+    const float v = plan.v[run.row];
+    const uint32_t c0 = run.first - run.row * cols;
+    const double* x = gx + c0;
+    const float* uc = u + c0;
+    RenderVertex* o = vx + run.first;
+    const Affine& m0 = n[run.slot0];
+    const double a0 = m0.a, b0 = m0.b, rx0 = m0.c * y + m0.tx, ry0 = m0.d * y + m0.ty;
+    if (!run.blend) {
+      skinRunSingle(o, x, uc, v, rgba, run.count, a0, b0, rx0, ry0);
+      continue;
+    }
+    const Affine& m1 = n[run.slot1];
+    const double a1 = m1.a, b1 = m1.b, rx1 = m1.c * y + m1.tx, ry1 = m1.d * y + m1.ty;
+    const double* w0 = plan.w0.data() + run.first;
+    const double* w1 = plan.w1.data() + run.first;
+    const double m[8] = {a0, b0, rx0, ry0, a1, b1, rx1, ry1};
+    skinRunBlend(o, x, uc, v, rgba, run.count, w0, w1, m);
+  }
+
+  // Triangles: the first row's, moved down one row of vertices at a time.
+  const auto first = static_cast<uint32_t>(cur.ni);
+  const std::vector<uint32_t>& row = plan.rowIndices[flip ? 1 : 0];
+  const size_t perRow = row.size();
+  uint32_t* idx = cur.indices(perRow * (rows - 1));
+  for (uint32_t r = 0; r + 1 < rows; ++r, idx += perRow) offsetIndices(row.data(), perRow, base + r * cols, idx);
+  const float noRect[4] = {0, 0, 0, 0};
+  addIndices(out, d.sheet, MaskMode::None, kNoIndex, noRect, first, static_cast<uint32_t>(perRow * (rows - 1)));
+}
 
 void DrawData::clear() {
   vertices.clear();
@@ -192,41 +497,51 @@ void DrawData::clear() {
 
 void appendSpriteQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
                       const Color& tint, const MaskSpec& mask, DrawData& out) {
-  if (!validSprite(project, sheet, sprite) || !fitsIndices(out, 4)) return;
-  const Sprite& s = project.sprites[sprite];
-  const double hw = s.w * 0.5, hh = s.h * 0.5;   // the fx renderer's half-sizes (§8)
-  Vec2 corners[4];
-  model::apply(matrix, -hw, hh, corners[0].x, corners[0].y);    // top-left
-  model::apply(matrix, hw, hh, corners[1].x, corners[1].y);     // top-right
-  model::apply(matrix, -hw, -hh, corners[2].x, corners[2].y);   // bottom-left
-  model::apply(matrix, hw, -hh, corners[3].x, corners[3].y);    // bottom-right
-  const bool flip = matrix.a * matrix.d - matrix.b * matrix.c < 0;
-  appendGrid(project, sheet, sprite, MeshGrid{2, 2}, corners, corners, flip, opacity, tint, mask, out);
+  size_t nv = out.vertices.size(), ni = out.indices.size();
+  Cursor cur{out, nv, ni};
+  appendQuad(project, sheet, sprite, matrix, opacity, tint, mask, cur);
 }
 
 void appendSpriteMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid,
                       std::span<const Vec2> skinnedVertices, std::span<const Vec2> unskinnedVertices,
                       float opacity, const Color& tint, const MaskSpec& mask, DrawData& out) {
-  if (!validSprite(project, sheet, sprite) || grid.cols < 2 || grid.rows < 2) return;
-  const size_t count = size_t(grid.cols) * size_t(grid.rows);
-  if (skinnedVertices.size() < count || !fitsIndices(out, count)) return;
-  // Without rest positions the drawn ones stand in for them (an unskinned mesh).
-  const std::span<const Vec2> rest = unskinnedVertices.size() >= count ? unskinnedVertices : skinnedVertices;
-  // Orientation of the unskinned grid: in sprite space (TR − TL) × (BL − TL) is negative.
-  const Vec2 tl = rest[0], tr = rest[size_t(grid.cols) - 1], bl = rest[count - size_t(grid.cols)];
-  const bool flip = (tr.x - tl.x) * (bl.y - tl.y) - (tr.y - tl.y) * (bl.x - tl.x) > 0;
-  appendGrid(project, sheet, sprite, grid, skinnedVertices, rest, flip, opacity, tint, mask, out);
+  size_t nv = out.vertices.size(), ni = out.indices.size();
+  Cursor cur{out, nv, ni};
+  appendMesh(project, sheet, sprite, grid, skinnedVertices, unskinnedVertices, opacity, tint, mask, cur);
 }
 
 DrawDataBuilder::DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings)
-    : settings_(settings), weights_(configured, settings.step) {}
+    : settings_(settings), weights_(configured, settings.step), planOfNode_(configured.nodes().size(), kNoIndex) {}
 
 void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
-  out.clear();
-  append(pose, 0, pose.draws().size(), out);
+  // Vertices and indices are not cleared: the previous frame's are written over (Cursor).
+  out.batches.clear();
+  out.skinned.clear();
+  out.boneMatrices.clear();
+  out.influences.clear();
+  out.items.clear();
+  vertexEnd_ = 0;
+  indexEnd_ = 0;
+  appendDraws(pose, 0, pose.draws().size(), out);
 }
 
 void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
+  vertexEnd_ = out.vertices.size();
+  indexEnd_ = out.indices.size();
+  appendDraws(pose, firstDraw, drawCount, out);
+}
+
+void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
+  struct Trim {   // whatever happens, out ends with exactly the elements written
+    DrawData& out;
+    const size_t& nv;
+    const size_t& ni;
+    ~Trim() {
+      out.vertices.resize(nv);
+      out.indices.resize(ni);
+    }
+  } trim{out, vertexEnd_, indexEnd_};
+  Cursor cur{out, vertexEnd_, indexEnd_};
   const Project& pr = pose.project();
   const auto draws = pose.draws();
   const size_t boneCount = pose.bones().size();
@@ -236,10 +551,10 @@ void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t draw
     const DrawItem& d = draws[di];
     if (!validSprite(pr, d.sheet, d.sprite)) continue;
     const MaskSpec mask{d.mask, d.matteSprite, d.matteMatrix};
-    const auto firstIndex = static_cast<uint32_t>(out.indices.size());
+    const auto firstIndex = static_cast<uint32_t>(cur.ni);
     if (d.bones.count == 0) {
-      appendSpriteQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings_.tint, mask, out);
-      recordItem(d, firstIndex, out);
+      appendQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings_.tint, mask, cur);
+      recordItem(d, firstIndex, cur);
       continue;
     }
 
@@ -259,15 +574,25 @@ void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t draw
       computeWeights(pose, d, grid, w);
       weights = w;
     }
+    const size_t firstVertex = cur.nv;
+    const Index plan = mask.mode == MaskMode::None && weights.data() != scratchWeights_.data()
+                           ? planFor(pose, d, weights)
+                           : kNoIndex;
     if (scratchVertices_.size() < 2 * count) scratchVertices_.resize(2 * count);
     const std::span<Vec2> rest = std::span(scratchVertices_).first(count);
-    const std::span<Vec2> skinned = std::span(scratchVertices_).subspan(count, count);
-    gridVertices(d, s, grid, rest);
-    render::skinGrid(std::span(scratchBones_).first(boneCount), weights, rest, skinned);
-    const size_t firstVertex = out.vertices.size();
-    appendSpriteMesh(pr, d.sheet, d.sprite, grid, skinned, rest, d.opacity, settings_.tint, mask, out);
-    recordItem(d, firstIndex, out);
-    if (!settings_.gpuSkinning || out.vertices.size() == firstVertex) continue;
+    if (plan != kNoIndex) {
+      appendPlanned(plans_[plan], d, out);
+      recordItem(d, firstIndex, cur);
+      if (!settings_.gpuSkinning || cur.nv == firstVertex) continue;
+      gridVertices(d, s, grid, rest);
+    } else {
+      const std::span<Vec2> skinned = std::span(scratchVertices_).subspan(count, count);
+      gridVertices(d, s, grid, rest);
+      render::skinGrid(std::span(scratchBones_).first(boneCount), weights, rest, skinned);
+      appendMesh(pr, d.sheet, d.sprite, grid, skinned, rest, d.opacity, settings_.tint, mask, cur);
+      recordItem(d, firstIndex, cur);
+      if (!settings_.gpuSkinning || cur.nv == firstVertex) continue;
+    }
 
     // What a GPU needs to skin the same vertices: slot 0 identity, bone k of the draw's list at
     // 1 + 3k + region (pre, mid, post), two influences and the rest position per vertex.

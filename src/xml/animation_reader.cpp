@@ -14,12 +14,15 @@ using detail::Context;
 bool is(pugi::xml_node node, const char* name) { return std::strcmp(node.name(), name) == 0; }
 
 AttrLinkDoc readAttrLink(Context& cx, pugi::xml_node node) {
-  cx.checkAttributes(node, {"node", "attr", "timedvalue", "value"});
+  const char* v[4];
+  cx.readAttributes(node, {"node", "attr", "timedvalue", "value"}, v);
   AttrLinkDoc link;
-  link.node = cx.text(node, "node", true);
-  link.attr = cx.text(node, "attr", true);
-  link.timedValue = cx.optText(node, "timedvalue");
-  link.value = cx.optNumber(node, "value");
+  if (v[0] == nullptr) cx.warn(node, "<attrlink> has no 'node' attribute");
+  link.node = v[0] != nullptr ? v[0] : "";
+  if (v[1] == nullptr) cx.warn(node, "<attrlink> has no 'attr' attribute");
+  link.attr = v[1] != nullptr ? v[1] : "";
+  if (v[2] != nullptr) link.timedValue = std::string(v[2]);
+  if (v[3] != nullptr) link.value = cx.number(node, "value", v[3], 0);
   link.line = cx.line(node);
   if (!link.timedValue && !link.value) {
     cx.warn(node, "attrlink has neither value nor timedvalue");
@@ -29,47 +32,48 @@ AttrLinkDoc readAttrLink(Context& cx, pugi::xml_node node) {
   return link;
 }
 
+bool isTrue(const char* value) { return value != nullptr && std::strcmp(value, "true") == 0; }
+
 // Missing attributes keep CurvePointDoc's defaults (the SDK's: 0, lockedInTime/start -1).
 CurvePointDoc readPoint(Context& cx, pugi::xml_node node, CurveKind kind) {
   CurvePointDoc pt;
   pt.line = cx.line(node);
+  const char* v[8];
   switch (kind) {
     case CurveKind::Bezier:
-      cx.checkAttributes(node, {"x", "y", "lx", "ly", "rx", "ry", "constSeg"});
-      pt.x = cx.frameNumber(node, "x", 0);
-      pt.y = cx.number(node, "y", 0);
-      pt.lx = cx.frameNumber(node, "lx", 0);
-      pt.ly = cx.number(node, "ly", 0);
-      pt.rx = cx.frameNumber(node, "rx", 0);
-      pt.ry = cx.number(node, "ry", 0);
+      cx.readAttributes(node, {"x", "y", "lx", "ly", "rx", "ry", "constSeg"}, v);
+      pt.x = cx.frameNumber(node, "x", v[0], 0);
+      pt.y = cx.number(node, "y", v[1], 0);
+      pt.lx = cx.frameNumber(node, "lx", v[2], 0);
+      pt.ly = cx.number(node, "ly", v[3], 0);
+      pt.rx = cx.frameNumber(node, "rx", v[4], 0);
+      pt.ry = cx.number(node, "ry", v[5], 0);
+      pt.constSeg = isTrue(v[6]);
       break;
     case CurveKind::Linear:
-      cx.checkAttributes(node, {"x", "y"});
-      pt.x = cx.frameNumber(node, "x", 0);
-      pt.y = cx.number(node, "y", 0);
+      cx.readAttributes(node, {"x", "y"}, v);
+      pt.x = cx.frameNumber(node, "x", v[0], 0);
+      pt.y = cx.number(node, "y", v[1], 0);
       break;
     case CurveKind::Catmull:
       // x/y/z are positions here, not frames; the format document also allows constSeg.
-      cx.checkAttributes(node, {"x", "y", "z", "tension", "continuity", "bias", "lockedInTime",
-                                "constSeg"});
-      pt.x = cx.number(node, "x", 0);
-      pt.y = cx.number(node, "y", 0);
-      pt.z = cx.number(node, "z", 0);
-      pt.tension = cx.number(node, "tension", 0);
-      pt.continuity = cx.number(node, "continuity", 0);
-      pt.bias = cx.number(node, "bias", 0);
-      pt.lockedInTime = cx.frameNumber(node, "lockedInTime", -1);
+      cx.readAttributes(node, {"x", "y", "z", "tension", "continuity", "bias", "lockedInTime", "constSeg"}, v);
+      pt.x = cx.number(node, "x", v[0], 0);
+      pt.y = cx.number(node, "y", v[1], 0);
+      pt.z = cx.number(node, "z", v[2], 0);
+      pt.tension = cx.number(node, "tension", v[3], 0);
+      pt.continuity = cx.number(node, "continuity", v[4], 0);
+      pt.bias = cx.number(node, "bias", v[5], 0);
+      pt.lockedInTime = cx.frameNumber(node, "lockedInTime", v[6], -1);
+      pt.constSeg = isTrue(v[7]);
       break;
     case CurveKind::Pivot:
-      cx.checkAttributes(node, {"x", "y", "z", "start"});
-      pt.x = cx.number(node, "x", 0);
-      pt.y = cx.number(node, "y", 0);
-      pt.z = cx.number(node, "z", 0);
-      pt.start = cx.frameNumber(node, "start", -1);
+      cx.readAttributes(node, {"x", "y", "z", "start"}, v);
+      pt.x = cx.number(node, "x", v[0], 0);
+      pt.y = cx.number(node, "y", v[1], 0);
+      pt.z = cx.number(node, "z", v[2], 0);
+      pt.start = cx.frameNumber(node, "start", v[3], -1);
       break;
-  }
-  if (kind == CurveKind::Bezier || kind == CurveKind::Catmull) {
-    pt.constSeg = std::strcmp(node.attribute("constSeg").value(), "true") == 0;
   }
   return pt;
 }

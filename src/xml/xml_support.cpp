@@ -63,18 +63,17 @@ bool parseInt(std::string_view text, int32_t& out) {
   return true;
 }
 
-LineIndex::LineIndex(std::string_view text) {
-  starts_.push_back(0);
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') starts_.push_back(i + 1);
-  }
-}
-
-uint32_t LineIndex::lineOf(std::ptrdiff_t offset) const {
+uint32_t LineIndex::lineOf(std::ptrdiff_t offset) {
   if (offset < 0) return 0;
-  const auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(offset));
-  const auto line = static_cast<std::size_t>(it - starts_.begin());  // >= 1: starts_[0] == 0
-  return static_cast<uint32_t>(std::min<std::size_t>(line, std::numeric_limits<uint32_t>::max()));
+  const std::size_t to = std::min(static_cast<std::size_t>(offset), text_.size());
+  const char* p = text_.data();
+  if (to >= offset_) {
+    line_ += static_cast<std::size_t>(std::count(p + offset_, p + to, '\n'));
+  } else {
+    line_ -= static_cast<std::size_t>(std::count(p + to, p + offset_, '\n'));
+  }
+  offset_ = to;
+  return static_cast<uint32_t>(std::min<std::size_t>(line_, std::numeric_limits<uint32_t>::max()));
 }
 
 Context::Context(std::string_view text, const std::string& file, const LoadLimits& limits,
@@ -132,6 +131,27 @@ std::string Context::quote(std::string_view value) {
 std::string Context::elementName(pugi::xml_node node) const {
   const std::string_view name = node.name();
   return std::string(name.substr(0, kMaxQuoted)) + (name.size() > kMaxQuoted ? "..." : "");
+}
+
+void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known,
+                             const char** values) {
+  const std::size_t n = known.size();
+  for (std::size_t k = 0; k < n; ++k) values[k] = nullptr;
+  for (pugi::xml_attribute a : node.attributes()) {
+    const std::string_view name = a.name();
+    const char* raw = a.value();
+    const std::string_view value = raw;
+    if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
+      fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
+                     std::to_string(limits_.maxStringLength) + " bytes");
+    }
+    const auto it = std::find(known.begin(), known.end(), name);
+    if (it == known.end()) {
+      warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
+    } else if (values[it - known.begin()] == nullptr) {
+      values[it - known.begin()] = raw;
+    }
+  }
 }
 
 void Context::checkAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known) {
@@ -192,6 +212,25 @@ std::optional<double> Context::optNumber(pugi::xml_node node, const char* name) 
                    "> is not a finite number: " + quote(a.value()));
   }
   return value;
+}
+
+double Context::number(pugi::xml_node node, const char* name, const char* value, double fallback) {
+  if (value == nullptr) return fallback;
+  double out = 0;
+  if (!parseDouble(value, out)) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) +
+                   "> is not a finite number: " + quote(value));
+  }
+  return out;
+}
+
+double Context::frameNumber(pugi::xml_node node, const char* name, const char* value, double fallback) {
+  const double out = number(node, name, value, fallback);
+  if (value != nullptr && std::fabs(out) > limits_.maxFrame) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " + quote(value) +
+                   ", beyond the frame limit " + std::to_string(static_cast<int64_t>(limits_.maxFrame)));
+  }
+  return out;
 }
 
 double Context::number(pugi::xml_node node, const char* name, double fallback) {

@@ -29,14 +29,18 @@ bool parseDouble(std::string_view text, double& out);
 bool parseInt(std::string_view text, int32_t& out);
 std::string_view trimSpaces(std::string_view text);
 
-// Maps byte offsets of the parsed buffer to 1-based lines; built once per file.
+// Maps byte offsets of the parsed buffer to 1-based lines. Readers ask in file order, so it counts
+// the newlines between the previous offset asked and this one (either direction): exact, and
+// linear in the file over a whole read.
 class LineIndex {
  public:
-  explicit LineIndex(std::string_view text);
-  uint32_t lineOf(std::ptrdiff_t offset) const;
+  explicit LineIndex(std::string_view text) : text_(text) {}
+  uint32_t lineOf(std::ptrdiff_t offset);
 
  private:
-  std::vector<std::size_t> starts_;   // offset of the first byte of each line
+  std::string_view text_;
+  std::size_t offset_ = 0;   // the last offset asked (clamped to the text)
+  std::size_t line_ = 1;     // its line
 };
 
 // One file being read: where messages go, the limits, and attribute helpers that fail or warn
@@ -59,6 +63,9 @@ class Context {
 
   // Warns about attributes not in `known`; fails on over-long names or values.
   void checkAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known);
+  // checkAttributes, also giving the value of each known attribute (the first of its name, as
+  // node.attribute() finds it), or null when absent. `values` has known.size() entries.
+  void readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known, const char** values);
   // Child elements in file order; warns about stray text. Fails on over-long element names.
   std::vector<pugi::xml_node> children(pugi::xml_node node);
   void warnUnknownElement(pugi::xml_node node);
@@ -68,6 +75,9 @@ class Context {
   std::optional<std::string> optText(pugi::xml_node node, const char* name);
 
   std::optional<double> optNumber(pugi::xml_node node, const char* name);
+  // The same checks and messages, for a value already looked up (null: absent).
+  double number(pugi::xml_node node, const char* name, const char* value, double fallback);
+  double frameNumber(pugi::xml_node node, const char* name, const char* value, double fallback);
   double number(pugi::xml_node node, const char* name, double fallback);
   // A number on the time axis (frame, repeat, start, ...): also |v| <= limits.maxFrame.
   double frameNumber(pugi::xml_node node, const char* name, double fallback);
@@ -87,7 +97,7 @@ class Context {
   const std::string& file_;
   const LoadLimits& limits_;
   Diagnostics& diagnostics_;
-  LineIndex lines_;
+  mutable LineIndex lines_;
   uint32_t warnings_ = 0;
 };
 
