@@ -86,7 +86,9 @@ void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index c
     if (isDeformChannel(c)) s.hasDeform = 1;
   };
 
-  std::unordered_multimap<std::string, PendingLink> pending;
+  // Keyed by views of the document's names, which outlive this call.
+  std::unordered_multimap<std::string_view, PendingLink> pending;
+  pending.reserve(64);
   std::unordered_map<std::string, int> unknownAttrs;
   Index curve = curveBase;
   for (const auto& section : doc.sections) {
@@ -111,7 +113,7 @@ void bindChannels(const xml::AnimationDoc& doc, const std::string& file, Index c
         if (link.value) {
           create(it->second, c, ChannelRef{kNoIndex, toFloat(*link.value)});
         } else if (link.timedValue) {
-          pending.emplace(*link.timedValue, PendingLink{it->second, c});
+          pending.emplace(std::string_view(*link.timedValue), PendingLink{it->second, c});
         }
       }
     } else {

@@ -77,13 +77,13 @@ template <class P>
 Range PointPool::add(CurveKind kind, const std::vector<P>& points, std::vector<P>& array) {
   // Every float and the zero padding take part, so equal keys mean equal values.
   const size_t count = !points.empty() && constantValue(points) ? 1 : points.size();
-  std::string key(1, static_cast<char>(kind));
-  key.append(reinterpret_cast<const char*>(points.data()), count * sizeof(P));
-  auto it = ranges_.find(key);
+  key_.assign(1, static_cast<char>(kind));
+  key_.append(reinterpret_cast<const char*>(points.data()), count * sizeof(P));
+  auto it = ranges_.find(std::string_view(key_));
   if (it != ranges_.end()) return it->second;
   Range r{static_cast<Index>(array.size()), static_cast<uint32_t>(count)};
   array.insert(array.end(), points.begin(), points.begin() + static_cast<std::ptrdiff_t>(count));
-  ranges_.emplace(std::move(key), r);
+  ranges_.emplace(key_, r);
   return r;
 }
 

@@ -1,7 +1,9 @@
 // Turns one animation.xml timed value into a Curve with its points and precomputed data.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -21,7 +23,13 @@ class PointPool {
   Range add(CurveKind kind, const std::vector<P>& points, std::vector<P>& array);
 
  private:
-  std::unordered_map<std::string, Range> ranges_;
+  struct Hash {
+    using is_transparent = void;
+    size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, Range, Hash, std::equal_to<>> ranges_;
+  std::string key_;   // reused: a curve already seen costs no allocation
+
 };
 
 // Appends the curve and its points to `project`; returns the curve index.

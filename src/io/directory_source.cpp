@@ -73,18 +73,26 @@ class DirectorySource final : public ExportSource {
 
     // The size can change while we read (a file being written): read at most one byte past
     // the cap instead of trusting fstat.
+    // Read straight into the string (one copy, from the kernel), one byte past the stated size so
+    // that growth shows.
     std::string bytes;
-    bytes.reserve(static_cast<size_t>(declared));
-    char buffer[64 * 1024];
-    while (bytes.size() <= limits_.maxFileBytes) {
-      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    const uint64_t cap = limits_.maxFileBytes + uint64_t{1};
+    bytes.resize(static_cast<size_t>(std::min<uint64_t>(declared + 1, cap)));
+    size_t size = 0;
+    while (true) {
+      if (size == bytes.size()) {
+        if (bytes.size() >= cap) break;
+        bytes.resize(static_cast<size_t>(std::min<uint64_t>(uint64_t{bytes.size()} * 2 + 1, cap)));
+      }
+      const ssize_t n = ::read(fd, bytes.data() + size, bytes.size() - size);
       if (n < 0) {
         if (errno == EINTR) continue;
         return makeError(rel, 0, "cannot read: " + errnoText(errno));
       }
       if (n == 0) break;
-      bytes.append(buffer, static_cast<size_t>(n));
+      size += static_cast<size_t>(n);
     }
+    bytes.resize(size);
     if (bytes.size() > limits_.maxFileBytes) return tooLarge(rel, bytes.size());
     if (totalRead_ + bytes.size() > limits_.maxTotalBytes) return totalTooLarge(rel);
     totalRead_ += bytes.size();

@@ -1,5 +1,6 @@
 // animation.xml: <animations> → <animation name> → <attrlinks>/<timedvalues> sections in file
 // order (the order matters to binding, reference-behaviour.md §2) → attrlinks and curves.
+#include <algorithm>
 #include <cstring>
 
 #include "xml/readers.hpp"
@@ -14,15 +15,15 @@ using detail::Context;
 bool is(pugi::xml_node node, const char* name) { return std::strcmp(node.name(), name) == 0; }
 
 AttrLinkDoc readAttrLink(Context& cx, pugi::xml_node node) {
-  const char* v[4];
+  std::string_view v[4];
   cx.readAttributes(node, {"node", "attr", "timedvalue", "value"}, v);
   AttrLinkDoc link;
-  if (v[0] == nullptr) cx.warn(node, "<attrlink> has no 'node' attribute");
-  link.node = v[0] != nullptr ? v[0] : "";
-  if (v[1] == nullptr) cx.warn(node, "<attrlink> has no 'attr' attribute");
-  link.attr = v[1] != nullptr ? v[1] : "";
-  if (v[2] != nullptr) link.timedValue = std::string(v[2]);
-  if (v[3] != nullptr) link.value = cx.number(node, "value", v[3], 0);
+  if (v[0].data() == nullptr) cx.warn(node, "<attrlink> has no 'node' attribute");
+  link.node = v[0];
+  if (v[1].data() == nullptr) cx.warn(node, "<attrlink> has no 'attr' attribute");
+  link.attr = v[1];
+  if (v[2].data() != nullptr) link.timedValue = std::string(v[2]);
+  if (v[3].data() != nullptr) link.value = cx.number(node, "value", v[3], 0);
   link.line = cx.line(node);
   if (!link.timedValue && !link.value) {
     cx.warn(node, "attrlink has neither value nor timedvalue");
@@ -32,13 +33,13 @@ AttrLinkDoc readAttrLink(Context& cx, pugi::xml_node node) {
   return link;
 }
 
-bool isTrue(const char* value) { return value != nullptr && std::strcmp(value, "true") == 0; }
+bool isTrue(std::string_view value) { return value == "true"; }
 
 // Missing attributes keep CurvePointDoc's defaults (the SDK's: 0, lockedInTime/start -1).
 CurvePointDoc readPoint(Context& cx, pugi::xml_node node, CurveKind kind) {
   CurvePointDoc pt;
   pt.line = cx.line(node);
-  const char* v[8];
+  std::string_view v[8];
   switch (kind) {
     case CurveKind::Bezier:
       cx.readAttributes(node, {"x", "y", "lx", "ly", "rx", "ry", "constSeg"}, v);
@@ -107,7 +108,9 @@ TimedValueDoc readCurve(Context& cx, pugi::xml_node node, CurveKind kind) {
   }
   curve.name = cx.text(node, "name", true);
   const uint32_t maxPoints = cx.limits().maxPointsPerCurve;
-  for (pugi::xml_node child : cx.children(node)) {
+  const std::vector<pugi::xml_node> children = cx.children(node);
+  curve.points.reserve(std::min<std::size_t>(children.size(), maxPoints));
+  for (pugi::xml_node child : children) {
     if (!is(child, "pt")) {
       cx.warnUnknownElement(child);
       continue;

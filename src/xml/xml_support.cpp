@@ -23,6 +23,17 @@ bool hasNegativeExponent(std::string_view s) {
   return e != std::string_view::npos && e + 1 < s.size() && s[e + 1] == '-';
 }
 
+std::size_t newlines(const char* p, const char* end) {
+  std::size_t n = 0;
+  while (p < end) {
+    const void* hit = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    if (hit == nullptr) break;
+    ++n;
+    p = static_cast<const char*>(hit) + 1;
+  }
+  return n;
+}
+
 }  // namespace
 
 std::string_view trimSpaces(std::string_view text) {
@@ -68,9 +79,9 @@ uint32_t LineIndex::lineOf(std::ptrdiff_t offset) {
   const std::size_t to = std::min(static_cast<std::size_t>(offset), text_.size());
   const char* p = text_.data();
   if (to >= offset_) {
-    line_ += static_cast<std::size_t>(std::count(p + offset_, p + to, '\n'));
+    line_ += newlines(p + offset_, p + to);
   } else {
-    line_ -= static_cast<std::size_t>(std::count(p + to, p + offset_, '\n'));
+    line_ -= newlines(p + to, p + offset_);
   }
   offset_ = to;
   return static_cast<uint32_t>(std::min<std::size_t>(line_, std::numeric_limits<uint32_t>::max()));
@@ -134,13 +145,12 @@ std::string Context::elementName(pugi::xml_node node) const {
 }
 
 void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known,
-                             const char** values) {
+                             std::string_view* values) {
   const std::size_t n = known.size();
-  for (std::size_t k = 0; k < n; ++k) values[k] = nullptr;
+  for (std::size_t k = 0; k < n; ++k) values[k] = std::string_view();
   for (pugi::xml_attribute a : node.attributes()) {
     const std::string_view name = a.name();
-    const char* raw = a.value();
-    const std::string_view value = raw;
+    const std::string_view value = a.value();
     if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
       fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
                      std::to_string(limits_.maxStringLength) + " bytes");
@@ -148,8 +158,8 @@ void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::str
     const auto it = std::find(known.begin(), known.end(), name);
     if (it == known.end()) {
       warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
-    } else if (values[it - known.begin()] == nullptr) {
-      values[it - known.begin()] = raw;
+    } else if (values[it - known.begin()].data() == nullptr) {
+      values[it - known.begin()] = value;
     }
   }
 }
@@ -170,6 +180,9 @@ void Context::checkAttributes(pugi::xml_node node, std::initializer_list<std::st
 
 std::vector<pugi::xml_node> Context::children(pugi::xml_node node) {
   std::vector<pugi::xml_node> out;
+  std::size_t count = 0;
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) ++count;
+  out.reserve(count);
   for (pugi::xml_node child : node.children()) {
     if (child.type() == pugi::node_element) {
       if (std::strlen(child.name()) > limits_.maxStringLength) {
@@ -214,8 +227,8 @@ std::optional<double> Context::optNumber(pugi::xml_node node, const char* name) 
   return value;
 }
 
-double Context::number(pugi::xml_node node, const char* name, const char* value, double fallback) {
-  if (value == nullptr) return fallback;
+double Context::number(pugi::xml_node node, const char* name, std::string_view value, double fallback) {
+  if (value.data() == nullptr) return fallback;
   double out = 0;
   if (!parseDouble(value, out)) {
     fail(node, std::string("attribute '") + name + "' of <" + elementName(node) +
@@ -224,9 +237,9 @@ double Context::number(pugi::xml_node node, const char* name, const char* value,
   return out;
 }
 
-double Context::frameNumber(pugi::xml_node node, const char* name, const char* value, double fallback) {
+double Context::frameNumber(pugi::xml_node node, const char* name, std::string_view value, double fallback) {
   const double out = number(node, name, value, fallback);
-  if (value != nullptr && std::fabs(out) > limits_.maxFrame) {
+  if (value.data() != nullptr && std::fabs(out) > limits_.maxFrame) {
     fail(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " + quote(value) +
                    ", beyond the frame limit " + std::to_string(static_cast<int64_t>(limits_.maxFrame)));
   }

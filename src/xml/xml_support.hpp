@@ -64,8 +64,9 @@ class Context {
   // Warns about attributes not in `known`; fails on over-long names or values.
   void checkAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known);
   // checkAttributes, also giving the value of each known attribute (the first of its name, as
-  // node.attribute() finds it), or null when absent. `values` has known.size() entries.
-  void readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known, const char** values);
+  // node.attribute() finds it); absent ones have a null data(). `values` has known.size() entries.
+  void readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known,
+                      std::string_view* values);
   // Child elements in file order; warns about stray text. Fails on over-long element names.
   std::vector<pugi::xml_node> children(pugi::xml_node node);
   void warnUnknownElement(pugi::xml_node node);
@@ -76,8 +77,8 @@ class Context {
 
   std::optional<double> optNumber(pugi::xml_node node, const char* name);
   // The same checks and messages, for a value already looked up (null: absent).
-  double number(pugi::xml_node node, const char* name, const char* value, double fallback);
-  double frameNumber(pugi::xml_node node, const char* name, const char* value, double fallback);
+  double number(pugi::xml_node node, const char* name, std::string_view value, double fallback);
+  double frameNumber(pugi::xml_node node, const char* name, std::string_view value, double fallback);
   double number(pugi::xml_node node, const char* name, double fallback);
   // A number on the time axis (frame, repeat, start, ...): also |v| <= limits.maxFrame.
   double frameNumber(pugi::xml_node node, const char* name, double fallback);
