@@ -42,10 +42,42 @@ std::string_view trimSpaces(std::string_view text) {
   return text;
 }
 
+// Plain decimals ("-12.5", "3", "0.25") whose digits, read as an integer, are at most 2^53 and
+// which have at most 22 decimals: digits / 10^k with both exact as doubles is correctly rounded,
+// the same double that from_chars gives (Clinger's fast path). Anything else (exponents, longer
+// mantissas) is left to from_chars.
+static bool parseSimpleDecimal(std::string_view s, double& out) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  std::size_t i = 0;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (negative) i = 1;
+  uint64_t digits = 0;
+  int count = 0, fraction = -1;   // fraction: digits after the point, -1 without one
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      if (++count > 19) return false;   // 19 digits cannot overflow 64 bits
+      digits = digits * 10 + static_cast<uint64_t>(c - '0');
+      if (fraction >= 0) ++fraction;
+    } else if (c == '.' && fraction < 0) {
+      fraction = 0;
+    } else {
+      return false;
+    }
+  }
+  if (count == 0 || digits > (uint64_t{1} << 53) || fraction > 22) return false;
+  double value = static_cast<double>(digits);   // ≤ 2^53: exact
+  if (fraction > 0) value /= kPow10[fraction];
+  out = negative ? -value : value;
+  return true;
+}
+
 bool parseDouble(std::string_view text, double& out) {
   std::string_view s = trimSpaces(text);
   if (s.size() > 1 && s.front() == '+' && s[1] != '-') s.remove_prefix(1);  // from_chars refuses '+'
   if (s.empty()) return false;
+  if (parseSimpleDecimal(s, out)) return true;
   // from_chars accepts "inf" and "nan"; a number must start with a digit, '.' or '-'.
   const char first = s.front() == '-' && s.size() > 1 ? s[1] : s.front();
   if (!(first >= '0' && first <= '9') && first != '.') return false;
