@@ -187,11 +187,15 @@ void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::str
       fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
                      std::to_string(limits_.maxStringLength) + " bytes");
     }
-    const auto it = std::find(known.begin(), known.end(), name);
-    if (it == known.end()) {
+    std::size_t k = 0;   // the known names are short: compare size and first byte before the rest
+    for (const std::string_view& kn : known) {
+      if (kn.size() == name.size() && !name.empty() && kn[0] == name[0] && kn == name) break;
+      ++k;
+    }
+    if (k == n) {
       warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
-    } else if (values[it - known.begin()].data() == nullptr) {
-      values[it - known.begin()] = value;
+    } else if (values[k].data() == nullptr) {
+      values[k] = value;
     }
   }
 }
