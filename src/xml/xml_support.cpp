@@ -23,6 +23,17 @@ bool hasNegativeExponent(std::string_view s) {
   return e != std::string_view::npos && e + 1 < s.size() && s[e + 1] == '-';
 }
 
+std::size_t newlines(const char* p, const char* end) {
+  std::size_t n = 0;
+  while (p < end) {
+    const void* hit = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    if (hit == nullptr) break;
+    ++n;
+    p = static_cast<const char*>(hit) + 1;
+  }
+  return n;
+}
+
 }  // namespace
 
 std::string_view trimSpaces(std::string_view text) {
@@ -31,10 +42,42 @@ std::string_view trimSpaces(std::string_view text) {
   return text;
 }
 
+// Plain decimals ("-12.5", "3", "0.25") whose digits, read as an integer, are at most 2^53 and
+// which have at most 22 decimals: digits / 10^k with both exact as doubles is correctly rounded,
+// the same double that from_chars gives (Clinger's fast path). Anything else (exponents, longer
+// mantissas) is left to from_chars.
+static bool parseSimpleDecimal(std::string_view s, double& out) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  std::size_t i = 0;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (negative) i = 1;
+  uint64_t digits = 0;
+  int count = 0, fraction = -1;   // fraction: digits after the point, -1 without one
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      if (++count > 19) return false;   // 19 digits cannot overflow 64 bits
+      digits = digits * 10 + static_cast<uint64_t>(c - '0');
+      if (fraction >= 0) ++fraction;
+    } else if (c == '.' && fraction < 0) {
+      fraction = 0;
+    } else {
+      return false;
+    }
+  }
+  if (count == 0 || digits > (uint64_t{1} << 53) || fraction > 22) return false;
+  double value = static_cast<double>(digits);   // ≤ 2^53: exact
+  if (fraction > 0) value /= kPow10[fraction];
+  out = negative ? -value : value;
+  return true;
+}
+
 bool parseDouble(std::string_view text, double& out) {
   std::string_view s = trimSpaces(text);
   if (s.size() > 1 && s.front() == '+' && s[1] != '-') s.remove_prefix(1);  // from_chars refuses '+'
   if (s.empty()) return false;
+  if (parseSimpleDecimal(s, out)) return true;
   // from_chars accepts "inf" and "nan"; a number must start with a digit, '.' or '-'.
   const char first = s.front() == '-' && s.size() > 1 ? s[1] : s.front();
   if (!(first >= '0' && first <= '9') && first != '.') return false;
@@ -63,18 +106,17 @@ bool parseInt(std::string_view text, int32_t& out) {
   return true;
 }
 
-LineIndex::LineIndex(std::string_view text) {
-  starts_.push_back(0);
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') starts_.push_back(i + 1);
-  }
-}
-
-uint32_t LineIndex::lineOf(std::ptrdiff_t offset) const {
+uint32_t LineIndex::lineOf(std::ptrdiff_t offset) {
   if (offset < 0) return 0;
-  const auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(offset));
-  const auto line = static_cast<std::size_t>(it - starts_.begin());  // >= 1: starts_[0] == 0
-  return static_cast<uint32_t>(std::min<std::size_t>(line, std::numeric_limits<uint32_t>::max()));
+  const std::size_t to = std::min(static_cast<std::size_t>(offset), text_.size());
+  const char* p = text_.data();
+  if (to >= offset_) {
+    line_ += newlines(p + offset_, p + to);
+  } else {
+    line_ -= newlines(p + to, p + offset_);
+  }
+  offset_ = to;
+  return static_cast<uint32_t>(std::min<std::size_t>(line_, std::numeric_limits<uint32_t>::max()));
 }
 
 Context::Context(std::string_view text, const std::string& file, const LoadLimits& limits,
@@ -134,6 +176,30 @@ std::string Context::elementName(pugi::xml_node node) const {
   return std::string(name.substr(0, kMaxQuoted)) + (name.size() > kMaxQuoted ? "..." : "");
 }
 
+void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known,
+                             std::string_view* values) {
+  const std::size_t n = known.size();
+  for (std::size_t k = 0; k < n; ++k) values[k] = std::string_view();
+  for (pugi::xml_attribute a : node.attributes()) {
+    const std::string_view name = a.name();
+    const std::string_view value = a.value();
+    if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
+      fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
+                     std::to_string(limits_.maxStringLength) + " bytes");
+    }
+    std::size_t k = 0;   // the known names are short: compare size and first byte before the rest
+    for (const std::string_view& kn : known) {
+      if (kn.size() == name.size() && !name.empty() && kn[0] == name[0] && kn == name) break;
+      ++k;
+    }
+    if (k == n) {
+      warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
+    } else if (values[k].data() == nullptr) {
+      values[k] = value;
+    }
+  }
+}
+
 void Context::checkAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known) {
   for (pugi::xml_attribute a : node.attributes()) {
     const std::string_view name = a.name();
@@ -150,6 +216,9 @@ void Context::checkAttributes(pugi::xml_node node, std::initializer_list<std::st
 
 std::vector<pugi::xml_node> Context::children(pugi::xml_node node) {
   std::vector<pugi::xml_node> out;
+  std::size_t count = 0;
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) ++count;
+  out.reserve(count);
   for (pugi::xml_node child : node.children()) {
     if (child.type() == pugi::node_element) {
       if (std::strlen(child.name()) > limits_.maxStringLength) {
@@ -192,6 +261,25 @@ std::optional<double> Context::optNumber(pugi::xml_node node, const char* name) 
                    "> is not a finite number: " + quote(a.value()));
   }
   return value;
+}
+
+double Context::number(pugi::xml_node node, const char* name, std::string_view value, double fallback) {
+  if (value.data() == nullptr) return fallback;
+  double out = 0;
+  if (!parseDouble(value, out)) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) +
+                   "> is not a finite number: " + quote(value));
+  }
+  return out;
+}
+
+double Context::frameNumber(pugi::xml_node node, const char* name, std::string_view value, double fallback) {
+  const double out = number(node, name, value, fallback);
+  if (value.data() != nullptr && std::fabs(out) > limits_.maxFrame) {
+    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " + quote(value) +
+                   ", beyond the frame limit " + std::to_string(static_cast<int64_t>(limits_.maxFrame)));
+  }
+  return out;
 }
 
 double Context::number(pugi::xml_node node, const char* name, double fallback) {
