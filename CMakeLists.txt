@@ -49,9 +49,11 @@ target_compile_options(hrt_core PRIVATE ${HRT_WARNINGS})
 set_target_properties(hrt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command-line tool.
+# tools/common: option parsing and view framing shared with hrt-viewer.
+file(GLOB HRT_TOOLS_COMMON_SOURCES CONFIGURE_DEPENDS tools/common/*.cpp)
 file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)
-add_executable(hrt ${HRT_CLI_SOURCES})
-target_include_directories(hrt PRIVATE src)
+add_executable(hrt ${HRT_CLI_SOURCES} ${HRT_TOOLS_COMMON_SOURCES})
+target_include_directories(hrt PRIVATE src tools/common)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})

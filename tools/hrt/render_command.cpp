@@ -10,8 +10,9 @@
 #include "hrt/render.hpp"
 #include "io/atomic_write.hpp"
 #include "io/gif.hpp"
-#include "io/png.hpp"
 #include "load_or_report.hpp"
+#include "png_output.hpp"
+#include "render_framing.hpp"
 #include "report/pose_report.hpp"
 
 namespace hrt::cli {
@@ -23,30 +24,6 @@ int fail(const std::string& message) {
   return kExitFailure;
 }
 
-bool parseSize(const std::string& s, int32_t& w, int32_t& h) {
-  return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
-}
-
-bool parseView(const std::string& s, Bounds& b) {
-  return std::sscanf(s.c_str(), "%lf,%lf,%lf,%lf", &b.x0, &b.y0, &b.x1, &b.y1) == 4 && b.x1 > b.x0 &&
-         b.y1 > b.y0 && std::isfinite(b.x0 + b.x1 + b.y0 + b.y1);
-}
-
-// "#rrggbb" (opaque) or "transparent", as premultiplied RGBA bytes.
-bool parseBackground(const std::string& s, uint8_t rgba[4]) {
-  if (s == "transparent") {
-    rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
-    return true;
-  }
-  unsigned r, g, b;
-  if (s.size() != 7 || std::sscanf(s.c_str(), "#%02x%02x%02x", &r, &g, &b) != 3) return false;
-  rgba[0] = static_cast<uint8_t>(r);
-  rgba[1] = static_cast<uint8_t>(g);
-  rgba[2] = static_cast<uint8_t>(b);
-  rgba[3] = 255;
-  return true;
-}
-
 std::string formatPattern(const std::string& pattern, int n) {
   char buf[4096];
   std::snprintf(buf, sizeof buf, pattern.c_str(), n);
@@ -55,13 +32,6 @@ std::string formatPattern(const std::string& pattern, int n) {
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-Status writePng(const RasterImage& image, const std::string& path) {
-  io::Image out{image.width, image.height, image.rgba};
-  Result<std::string> png = io::encodePng(out);
-  if (!png) return png.error();
-  return io::writeFileAtomically(path, *png);
 }
 
 }  // namespace
@@ -86,9 +56,9 @@ int runRender(const RenderArgs& args) {
     if (frames.empty()) frames.push_back(1);
   }
   uint8_t background[4];
-  if (!parseBackground(args.background, background)) return fail("--background expects #rrggbb or transparent");
+  if (!tools::parseBackground(args.background, background)) return fail("--background expects #rrggbb or transparent");
   int32_t cols = 0, rows = 0;
-  if (!args.contactSheet.empty() && !parseSize(args.contactSheet, cols, rows)) {
+  if (!args.contactSheet.empty() && !tools::parseSize(args.contactSheet, cols, rows)) {
     return fail("--contact-sheet expects COLSxROWS, e.g. 4x3");
   }
   const bool gif = endsWith(args.output, ".gif");
@@ -99,20 +69,8 @@ int runRender(const RenderArgs& args) {
 
   ClipPose pose(project, clip);
   pose.setResolution(args.resolution);
-  for (const std::string& s : args.skins) {
-    const size_t eq = s.find('=');
-    bool found = false;
-    for (Index g = 0; eq != std::string::npos && g < c.groups.count; ++g) {
-      if (project.str(project.groups[c.groups.first + g].name) != s.substr(0, eq)) continue;
-      for (Index k = c.skins.first; k < c.skins.end(); ++k) {
-        if (project.str(project.skins[k].name) == s.substr(eq + 1)) {
-          pose.setSkin(g, project.skins[k].id);
-          found = true;
-        }
-      }
-    }
-    if (!found) return fail("--skin '" + s + "': no such GROUP=SKIN in clip '" + args.clip + "'");
-  }
+  const std::string badSkin = tools::applySkins(project, pose, args.skins);
+  if (!badSkin.empty()) return fail("--skin '" + badSkin + "': no such GROUP=SKIN in clip '" + args.clip + "'");
   DrawSettings drawSettings;
   drawSettings.step = args.step;
   DrawDataBuilder builder(pose, drawSettings);
@@ -130,37 +88,18 @@ int runRender(const RenderArgs& args) {
   }
 
   DrawData data;
-  Bounds view;
-  if (!args.view.empty()) {
-    if (!parseView(args.view, view)) return fail("--view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1");
-  } else {
-    // The clip's bounding box over every frame rendered, plus a margin.
-    for (double f = 1; f <= std::max<double>(1, c.length); f += 1) {
-      pose.evaluate(f);
-      builder.build(pose, data);
-      view.add(boundsOf(data));
-    }
-    if (view.empty()) view = Bounds{-100, -100, 100, 100};
-    const double margin = 0.05 * std::max(view.x1 - view.x0, view.y1 - view.y0);
-    view = Bounds{view.x0 - margin, view.y0 - margin, view.x1 + margin, view.y1 + margin};
+  Bounds givenView;
+  if (!args.view.empty() && !tools::parseView(args.view, givenView)) {
+    return fail("--view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1");
   }
-  int32_t width = 0, height = 0;
-  if (!args.size.empty()) {
-    if (!parseSize(args.size, width, height)) return fail("--size expects WxH, e.g. 512x512");
-  } else {
-    const double aspect = (view.y1 - view.y0) / (view.x1 - view.x0);
-    width = aspect > 1 ? static_cast<int32_t>(std::lround(512 / aspect)) : 512;
-    height = aspect > 1 ? 512 : static_cast<int32_t>(std::lround(512 * aspect));
-    width = std::max(width, 1);
-    height = std::max(height, 1);
+  int32_t givenSize[2] = {0, 0};
+  if (!args.size.empty() && !tools::parseSize(args.size, givenSize[0], givenSize[1])) {
+    return fail("--size expects WxH, e.g. 512x512");
   }
-  if (args.view.empty()) {
-    // Grow the box to the image's aspect so that drawings are not stretched.
-    const double sx = (view.x1 - view.x0) / width, sy = (view.y1 - view.y0) / height;
-    const double s = std::max(sx, sy);
-    const double cx = (view.x0 + view.x1) / 2, cy = (view.y0 + view.y1) / 2;
-    view = Bounds{cx - s * width / 2, cy - s * height / 2, cx + s * width / 2, cy + s * height / 2};
-  }
+  const tools::Framing framing = tools::frameClip(pose, builder, data, args.view.empty() ? nullptr : &givenView,
+                                                  args.size.empty() ? nullptr : givenSize);
+  const Bounds& view = framing.view;
+  const int32_t width = framing.width, height = framing.height;
   const Affine worldToPixel = viewTransform(view.x0, view.y0, view.x1, view.y1, width, height);
 
   std::vector<RasterImage> images;
@@ -188,7 +127,7 @@ int runRender(const RenderArgs& args) {
                     sheet.rgba.begin() + (static_cast<ptrdiff_t>(oy + y) * sheet.width + ox) * 4);
       }
     }
-    Status s = writePng(sheet, args.output);
+    Status s = tools::writePng(sheet, args.output);
     if (!s) return fail(s.error().toString());
     std::printf("%s: contact sheet of %zu frames (%dx%d cells of %dx%d)\n", args.output.c_str(),
                 std::min(cells, images.size()), cols, rows, width, height);
@@ -207,7 +146,7 @@ int runRender(const RenderArgs& args) {
   }
   for (size_t k = 0; k < images.size(); ++k) {
     const std::string path = pattern ? formatPattern(args.output, static_cast<int>(k + 1)) : args.output;
-    Status s = writePng(images[k], path);
+    Status s = tools::writePng(images[k], path);
     if (!s) return fail(s.error().toString());
     std::printf("%s: frame %g, %dx%d\n", path.c_str(), frames[k], width, height);
   }
