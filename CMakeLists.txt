@@ -41,6 +41,8 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
 # The library: every layer under src/ (one folder per layer, see docs/architecture.md).
 file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# The OpenGL backend is its own optional target (hrt_gl below): the core never depends on GL.
+list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
 add_library(hrt_core STATIC ${HRT_SOURCES})
 target_include_directories(hrt_core PUBLIC include PRIVATE src)
 target_include_directories(hrt_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
@@ -57,6 +59,24 @@ target_include_directories(hrt PRIVATE src tools/common)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
+
+# The OpenGL 3.3 backend (hrt_gl), hrt-viewer and the SDL2 example: built when libepoxy (GL
+# loader), SDL2 and Dear ImGui are found (scripts/install-deps.sh installs them).
+option(HRT_BUILD_VIEWER "Build the GL backend, hrt-viewer and examples/sdl2 when their libraries are found" ON)
+if(HRT_BUILD_VIEWER)
+  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+  pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+endif()
+if(HRT_BUILD_VIEWER AND EPOXY_FOUND)
+  file(GLOB HRT_GL_SOURCES CONFIGURE_DEPENDS src/render/gl/*.cpp)
+  add_library(hrt_gl STATIC ${HRT_GL_SOURCES})
+  target_include_directories(hrt_gl PRIVATE src)
+  target_link_libraries(hrt_gl PUBLIC hrt_core PkgConfig::EPOXY)
+  target_compile_options(hrt_gl PRIVATE ${HRT_WARNINGS})
+else()
+  message(STATUS "hrt: libepoxy not found: no OpenGL backend, viewer or SDL2 example")
+endif()
 
 # libFuzzer targets (fuzz/README.md, scripts/fuzz.sh); clang only. The library is compiled a second
 # time, instrumented for coverage and with ASan + UBSan (hrt_fuzz_core), so hrt_core, the CLI and
