@@ -77,6 +77,12 @@ if(HRT_BUILD_VIEWER AND EPOXY_FOUND)
 else()
   message(STATUS "hrt: libepoxy not found: no OpenGL backend, viewer or SDL2 example")
 endif()
+if(SDL2_FOUND)
+  add_executable(hrt_example_sdl2 examples/sdl2/main.cpp)
+  target_include_directories(hrt_example_sdl2 SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS})
+  target_link_libraries(hrt_example_sdl2 PRIVATE hrt_core ${SDL2_LINK_LIBRARIES})
+  target_compile_options(hrt_example_sdl2 PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
+endif()
 
 # libFuzzer targets (fuzz/README.md, scripts/fuzz.sh); clang only. The library is compiled a second
 # time, instrumented for coverage and with ASan + UBSan (hrt_fuzz_core), so hrt_core, the CLI and
