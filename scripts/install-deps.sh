@@ -21,6 +21,12 @@ PACKAGES=(
   libgmock-dev         # GoogleMock
   libbenchmark-dev     # Google Benchmark
   python3              # demo.sh pretty-printing, helper scripts
+  libepoxy-dev         # OpenGL loader of the GL backend (hrt_gl)
+  libsdl2-dev          # hrt-viewer and examples/sdl2: window, input, audio
+  libimgui-dev         # hrt-viewer's UI (Dear ImGui 1.86 with its SDL2 and OpenGL3 backends)
+  libgl1-mesa-dri      # Mesa's software OpenGL (llvmpipe) for the viewer tests
+  xvfb                 # virtual X server: the viewer tests run under xvfb-run
+  xauth                # xvfb-run needs it
 )
 
 missing=()

@@ -8,24 +8,11 @@
 #include "binary/project_file.hpp"
 #include "commands.hpp"
 #include "load_or_report.hpp"
+#include "model_names.hpp"
 
 namespace hrt::cli {
 
 namespace {
-
-const char* kindName(NodeKind k) {
-  switch (k) {
-    case NodeKind::Peg: return "peg";
-    case NodeKind::Read: return "read";
-    case NodeKind::Bone: return "bone";
-    case NodeKind::Cutter: return "cutter";
-    case NodeKind::InverseCutter: return "inverseCutter";
-    case NodeKind::Matte: return "matte";
-    case NodeKind::Deform: return "deform";
-    case NodeKind::DeformRoot: return "deformRoot";
-  }
-  return "?";
-}
 
 std::string s(const Project& p, StringRef r) { return std::string(p.str(r)); }
 
@@ -85,7 +72,7 @@ int runInfo(const InfoArgs& args) {
   std::printf("skeletons: %zu\n", p.skeletons.size());
   for (const Skeleton& sk : p.skeletons) {
     std::map<std::string, int> kinds;
-    for (Index i = sk.nodes.first; i < sk.nodes.end(); ++i) kinds[kindName(p.nodes[i].kind)]++;
+    for (Index i = sk.nodes.first; i < sk.nodes.end(); ++i) kinds[tools::nodeKindName(p.nodes[i].kind)]++;
     std::printf("  '%s': %u nodes (", s(p, sk.name).c_str(), sk.nodes.count);
     bool first = true;
     for (const auto& [k, n] : kinds) {

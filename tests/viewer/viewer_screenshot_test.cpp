@@ -1,0 +1,128 @@
+// The viewer's GL screenshots (Mesa software GL under Xvfb) against `hrt render`'s software
+// rasteriser for the same frame, view and background: plain drawings, bones and cutters on the
+// demo, and samples from ../shared when present. The two differ only in rounding (GL filters with
+// 8-bit texel weights and snaps vertices differently), so a small tolerance is allowed; the
+// maximum and mean channel difference of every frame are printed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hrt/limits.hpp"
+#include "io/png.hpp"
+#include "viewer/viewer_process.hpp"
+
+namespace hrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxChannelDifference = 8;   // out of 255; measured: at most 3 (docs/rendering.md)
+constexpr double kMeanChannelDifference = 0.1;   // measured: at most 0.05
+
+struct Case {
+  std::string exportPath, clip, frame, size, view, background;
+  bool gpuSkinning = false;
+};
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Difference {
+  int max = 0;
+  double mean = 0;
+};
+
+Difference compare(const io::Image& a, const io::Image& b) {
+  Difference d;
+  double sum = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    const int delta = std::abs(int{a.rgba[i]} - int{b.rgba[i]});
+    d.max = std::max(d.max, delta);
+    sum += delta;
+  }
+  d.mean = a.rgba.empty() ? 0 : sum / static_cast<double>(a.rgba.size());
+  return d;
+}
+
+void expectSameImage(const Case& c, const std::string& name) {
+  const std::optional<std::string> prefix = test::displayPrefix();
+  if (!prefix) GTEST_SKIP() << "no X display and no xvfb-run/Xvfb (scripts/install-deps.sh installs xvfb), or no viewer built";
+#ifdef HRT_VIEWER_PATH
+  const fs::path dir = fs::temp_directory_path() / ("hrt_viewer_shot_" + std::to_string(getpid()) + "_" + name);
+  fs::create_directories(dir);
+  std::string common = " " + test::quoted(c.exportPath) + " --clip " + test::quoted(c.clip) + " --frame " + c.frame +
+                       " --background " + test::quoted(c.background);
+  if (!c.size.empty()) common += " --size " + c.size;
+  if (!c.view.empty()) common += " --view " + c.view;
+  const fs::path software = dir / "software.png", gl = dir / "gl.png";
+  const test::ViewerRun render = test::runCommand(std::string(HRT_CLI_PATH) + " render" + common + " -o " + test::quoted(software));
+  ASSERT_EQ(render.status, 0) << render.output;
+  const test::ViewerRun shot = test::runCommand(*prefix + HRT_VIEWER_PATH + common + (c.gpuSkinning ? " --gpu-skinning" : "") +
+                                                " --screenshot " + test::quoted(gl) + " --exit");
+  ASSERT_EQ(shot.status, 0) << shot.output;
+
+  Result<io::Image> a = io::decodePng(readFile(software), software.string(), LoadLimits{});
+  Result<io::Image> b = io::decodePng(readFile(gl), gl.string(), LoadLimits{});
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->width, b->width);
+  ASSERT_EQ(a->height, b->height);
+  const Difference d = compare(*a, *b);
+  std::printf("[ viewer   ] %s %s frame %s%s: %dx%d, max channel difference %d, mean %.4f\n", name.c_str(), c.clip.c_str(),
+              c.frame.c_str(), c.gpuSkinning ? " (GPU skinning)" : "", a->width, a->height, d.max, d.mean);
+  EXPECT_LE(d.max, kMaxChannelDifference);
+  EXPECT_LE(d.mean, kMeanChannelDifference);
+  fs::remove_all(dir);
+#endif
+}
+
+const std::string kDemo = std::string(HRT_SOURCE_DIR) + "/examples/demo";
+const fs::path kSamples = fs::path(HRT_SOURCE_DIR) / ".." / "shared" / "samples";
+
+// Hop_Idle frame 1: quads, the antenna's bones, the mouth's cutter and the belly's inverse cutter.
+TEST(ViewerScreenshot, DemoIdleMatchesSoftware) {
+  expectSameImage({kDemo, "Hop_Idle", "1", "256x256", "", "#336699"}, "idle1");
+}
+
+// The automatic view and size of `hrt render` (no --view, no --size), mid-walk on a catmull path.
+TEST(ViewerScreenshot, DemoWalkAutomaticFramingMatchesSoftware) {
+  expectSameImage({kDemo, "Hop_Walk", "9", "", "", "#ffffff"}, "walk9");
+}
+
+// A fractional frame, a view zoomed on the face (mouth cutter, magnified texels) and transparency.
+TEST(ViewerScreenshot, DemoWaveZoomedTransparentMatchesSoftware) {
+  expectSameImage({kDemo, "Hop_Wave", "6.5", "320x200", "-80,40,80,140", "transparent"}, "wave6");
+}
+
+// Skinned in the vertex shader from the bone matrices instead of the CPU-skinned vertices.
+TEST(ViewerScreenshot, DemoIdleGpuSkinningMatchesSoftware) {
+  expectSameImage({kDemo, "Hop_Idle", "13", "256x256", "-60,100,60,240", "#202020", true}, "idle13gpu");
+}
+
+void sampleCase(const std::string& sample, const std::string& clip, const std::string& frame, bool gpu,
+                const std::string& name) {
+  if (!fs::exists(kSamples / sample)) GTEST_SKIP() << "sample export " << sample << " not found under " << kSamples;
+  expectSameImage({(kSamples / sample).string(), clip, frame, "384x384", "", "#808080", gpu}, name);
+}
+
+// wishling: many bone deformations, cutters and inverse cutters in one character.
+TEST(ViewerScreenshot, SampleWishlingIdleMatchesSoftware) { sampleCase("wishling", "Wishling_Idle", "10", false, "wishling"); }
+TEST(ViewerScreenshot, SampleWishlingRunGpuSkinningMatchesSoftware) {
+  sampleCase("wishling", "Wishling_Run", "5", true, "wishlinggpu");
+}
+// spaceduck: the oldest generation, plain quads only.
+TEST(ViewerScreenshot, SampleSpaceduckMatchesSoftware) { sampleCase("spaceduck", "SD_run_SD_run", "12", false, "spaceduck"); }
+// A .tbg archive with loose sprites packed into a sheet at load.
+TEST(ViewerScreenshot, SampleTbgSlyMatchesSoftware) {
+  sampleCase("tbg_sly_character", "Sly_Fox-P_sly_idle", "30", false, "sly");
+}
+
+}  // namespace
+}  // namespace hrt

@@ -1,0 +1,17 @@
+// Overlays drawn over the stage with Dear ImGui's background draw list: skeleton, bones, anchors,
+// bounding box and draw order, and the node selected in the inspector.
+#pragma once
+
+#include "hrt/project.hpp"
+#include "stage.hpp"
+
+namespace hrt::viewer {
+
+struct OverlayFlags {
+  bool skeleton = false, bones = false, anchors = false, bounds = false, drawOrder = false;
+};
+
+// `worldToScreen` maps world units to ImGui's screen coordinates.
+void drawOverlays(const Stage& stage, const OverlayFlags& flags, const Affine& worldToScreen, Index selectedNode);
+
+}  // namespace hrt::viewer

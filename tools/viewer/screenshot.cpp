@@ -1,0 +1,75 @@
+// hrt-viewer --screenshot --exit: the same options, defaults and framing as `hrt render` for one
+// frame, drawn by the GL backend into an offscreen target and written as a PNG.
+#include "screenshot.hpp"
+
+#include <cstdio>
+
+#include "gl_window.hpp"
+#include "hrt/gl_renderer.hpp"
+#include "hrt/load.hpp"
+#include "png_output.hpp"
+#include "render_framing.hpp"
+#include "sheet_textures.hpp"
+
+namespace hrt::viewer {
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "hrt-viewer: error: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int runScreenshot(const ViewerOptions& o) {
+  if (o.input.empty()) return fail("--screenshot needs an export");
+  Result<LoadedProject> loaded = loadProject(o.input);
+  if (!loaded) return fail(loaded.error().toString());
+  const Project& project = *loaded->project;
+  Index clip = o.clip.empty() ? 0 : project.findClip(o.clip);
+  if (clip == kNoIndex || clip >= project.clips.size()) return fail(o.input + ": no clip named '" + o.clip + "'");
+  uint8_t background[4];
+  if (!tools::parseBackground(o.background, background)) return fail("--background expects #rrggbb or transparent");
+
+  ClipPose pose(project, clip);
+  pose.setResolution(o.resolution);
+  const std::string badSkin = tools::applySkins(project, pose, o.skins);
+  if (!badSkin.empty()) return fail("--skin '" + badSkin + "': no such GROUP=SKIN in the clip");
+  DrawSettings settings;
+  settings.step = o.step;
+  settings.gpuSkinning = o.gpuSkinning;
+  DrawDataBuilder builder(pose, settings);
+  DrawData data;
+  Bounds view;
+  if (!o.view.empty() && !tools::parseView(o.view, view)) return fail("--view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1");
+  int32_t size[2] = {0, 0};
+  if (!o.size.empty() && !tools::parseSize(o.size, size[0], size[1])) return fail("--size expects WxH, e.g. 512x512");
+  const tools::Framing framing =
+      tools::frameClip(pose, builder, data, o.view.empty() ? nullptr : &view, o.size.empty() ? nullptr : size);
+
+  Result<std::unique_ptr<GlWindow>> window = GlWindow::open("hrt-viewer", 64, 64, false);
+  if (!window) return fail(window.error().toString());
+  Result<std::unique_ptr<GlRenderer>> renderer = GlRenderer::create();
+  if (!renderer) return fail(renderer.error().toString());
+  Status textures = uploadClipTextures(pose, **renderer);
+  if (!textures) return fail(textures.error().toString());
+  GlImageTarget target;
+  Status made = target.resize(framing.width, framing.height);
+  if (!made) return fail(made.error().toString());
+
+  pose.evaluate(o.frame);
+  builder.build(pose, data);
+  target.clear(background);
+  const Bounds& v = framing.view;
+  (*renderer)->draw(data, viewTransform(v.x0, v.y0, v.x1, v.y1, framing.width, framing.height), framing.width,
+                    framing.height, o.gpuSkinning);
+  RasterImage image;
+  target.read(image);
+  Status written = tools::writePng(image, o.screenshot);
+  if (!written) return fail(written.error().toString());
+  std::printf("%s: frame %g, %dx%d (OpenGL)\n", o.screenshot.c_str(), o.frame, framing.width, framing.height);
+  return 0;
+}
+
+}  // namespace hrt::viewer

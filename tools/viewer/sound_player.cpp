@@ -1,0 +1,94 @@
+// SDL2 audio for sound events (sound_player.hpp).
+#include "sound_player.hpp"
+
+#include <cstring>
+
+#include "io/export_source.hpp"
+
+namespace hrt::viewer {
+
+SoundPlayer::~SoundPlayer() {
+  if (device_ != 0) SDL_CloseAudioDevice(device_);
+  if (triedDevice_) SDL_QuitSubSystem(SDL_INIT_AUDIO);
+}
+
+bool SoundPlayer::openDevice() {
+  if (triedDevice_) return device_ != 0;
+  triedDevice_ = true;
+  if (SDL_InitSubSystem(SDL_INIT_AUDIO) != 0) {
+    message_ = std::string("no audio: ") + SDL_GetError();
+    return false;
+  }
+  SDL_AudioSpec want{};
+  want.freq = 44100;
+  want.format = AUDIO_S16SYS;
+  want.channels = 2;
+  want.samples = 1024;
+  device_ = SDL_OpenAudioDevice(nullptr, 0, &want, &spec_, 0);
+  if (device_ == 0) {
+    message_ = std::string("no audio device: ") + SDL_GetError();
+    return false;
+  }
+  SDL_PauseAudioDevice(device_, 0);
+  return true;
+}
+
+const std::vector<uint8_t>* SoundPlayer::decoded(const Project& project, Index sound) {
+  const std::string path(project.str(project.sounds[sound].path));
+  auto found = cache_.find(path);
+  if (found != cache_.end()) return found->second.empty() ? nullptr : &found->second;
+  std::vector<uint8_t>& out = cache_[path];   // stays empty on failure: not retried every loop
+  auto source = io::openExport(project.origin, LoadLimits{});
+  if (!source) {
+    message_ = source.error().toString();
+    return nullptr;
+  }
+  Result<std::string> bytes = (*source)->read(path);
+  if (!bytes) {
+    message_ = bytes.error().toString();
+    return nullptr;
+  }
+  SDL_AudioSpec wav{};
+  Uint8* samples = nullptr;
+  Uint32 length = 0;
+  SDL_RWops* rw = SDL_RWFromConstMem(bytes->data(), static_cast<int>(bytes->size()));
+  if (SDL_LoadWAV_RW(rw, 1, &wav, &samples, &length) == nullptr) {
+    message_ = path + ": " + SDL_GetError();
+    return nullptr;
+  }
+  SDL_AudioCVT cvt;
+  if (SDL_BuildAudioCVT(&cvt, wav.format, wav.channels, wav.freq, spec_.format, spec_.channels, spec_.freq) < 0) {
+    message_ = path + ": " + SDL_GetError();
+    SDL_FreeWAV(samples);
+    return nullptr;
+  }
+  out.assign(static_cast<size_t>(length) * static_cast<size_t>(cvt.len_mult > 0 ? cvt.len_mult : 1), 0);
+  std::memcpy(out.data(), samples, length);
+  SDL_FreeWAV(samples);
+  cvt.buf = out.data();
+  cvt.len = static_cast<int>(length);
+  if (cvt.needed && SDL_ConvertAudio(&cvt) != 0) {
+    message_ = path + ": " + SDL_GetError();
+    out.clear();
+    return nullptr;
+  }
+  out.resize(static_cast<size_t>(cvt.needed ? cvt.len_cvt : static_cast<int>(length)));
+  return &out;
+}
+
+void SoundPlayer::play(const Project& project, Index sound) {
+  if (muted_ || sound >= project.sounds.size() || !openDevice()) return;
+  const std::vector<uint8_t>* samples = decoded(project, sound);
+  if (samples == nullptr) return;
+  // Queued after whatever is still playing: short effects rarely overlap in a preview.
+  if (SDL_QueueAudio(device_, samples->data(), static_cast<Uint32>(samples->size())) != 0) {
+    message_ = std::string("audio: ") + SDL_GetError();
+    return;
+  }
+  ++played_;
+  message_ = "played " + std::string(project.str(project.sounds[sound].name));
+}
+
+void SoundPlayer::forget() { cache_.clear(); }
+
+}  // namespace hrt::viewer
