@@ -2,7 +2,7 @@
 // test can drive the real UI loop — open, play, pause, switch clip … — and check the state printed
 // at exit. Commands: open PATH, clip NAME, play, pause, step N, seek F, wait N (frames), mode
 // once|loop|pingpong|reverse, speed S, fps F, resolution NAME, prop PROPSCLIP ANCHOR_INDEX,
-// detach, overlays on|off, zoom Z, fit, background #rrggbb, gpu on|off, reload, screenshot PATH
+// detach, overlays on|off|LIST (comma-separated: skeleton,bones,anchors,bounds,order), zoom Z, fit, background #rrggbb, gpu on|off, reload, screenshot PATH
 // (the whole window, UI included), select NODE (inspector), wait-reload SECONDS (until the export
 // changed on disk and was reloaded, or that long), print (the clip names).
 #pragma once

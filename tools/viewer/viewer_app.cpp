@@ -56,10 +56,16 @@ void fit(Viewer& v) {
   if (!v.st.stage) return;
   Bounds b = v.st.stage->clipBounds();
   if (b.empty()) b = Bounds{-100, -100, 100, 100};
+  // The free area between the panels (left and right columns, playback bar) on a wide window.
+  const double k = v.pixelsPerPoint;
+  const bool wide = v.drawableWidth >= 1000 * k && v.drawableHeight >= 600 * k;
+  const double left = wide ? 350 * k : 0, right = wide ? 350 * k : 0, bottom = wide ? 140 * k : 0;
+  const double areaW = std::max(v.drawableWidth - left - right, 1.0), areaH = std::max(v.drawableHeight - bottom, 1.0);
   const double w = std::max(b.x1 - b.x0, 1.0), h = std::max(b.y1 - b.y0, 1.0);
-  v.st.zoom = 0.85 * std::min(v.drawableWidth / w, v.drawableHeight / h);
-  v.st.centreX = (b.x0 + b.x1) / 2;
-  v.st.centreY = (b.y0 + b.y1) / 2;
+  v.st.zoom = 0.9 * std::min(areaW / w, areaH / h);
+  // Centre the clip in that area: shift the window's centre by the area's offset from it.
+  v.st.centreX = (b.x0 + b.x1) / 2 - (left - right) / 2 / v.st.zoom;
+  v.st.centreY = (b.y0 + b.y1) / 2 - bottom / 2 / v.st.zoom;
 }
 
 // Loads `path`. On failure the error is shown and, for a reload, the last good export stays.
@@ -238,7 +244,12 @@ int runCommand(Viewer& v, const ScriptCommand& c, bool& wantScreenshot, std::str
   }
   else if (c.name == "fit") st.requestFit = true;
   else if (c.name == "zoom") st.zoom = number > 0 ? number : st.zoom;
-  else if (c.name == "overlays") st.overlays = c.argument == "on" ? OverlayFlags{true, true, true, true, true} : OverlayFlags{};
+  else if (c.name == "overlays") {
+    // on, off, or a comma-separated list of skeleton, bones, anchors, bounds, order
+    const std::string& a = c.argument;
+    const auto has = [&](const char* name) { return a == "on" || a.find(name) != std::string::npos; };
+    st.overlays = OverlayFlags{has("skeleton"), has("bones"), has("anchors"), has("bounds"), has("order")};
+  }
   else if (c.name == "gpu") st.gpuSkinning = c.argument == "on", st.requestDrawSettings = true;
   else if (c.name == "background") {
     uint8_t rgba[4];
