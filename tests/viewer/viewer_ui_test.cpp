@@ -1,5 +1,5 @@
 // Drives the interactive viewer (its real UI loop, ImGui windows and overlays included) under
-// Xvfb with a --script: open, play, pause, switch clip, attach a prop, reload on change, and load
+// Xvfb with a --script: open, play, pause, switch clip (crossfading), attach a prop, reload on change, and load
 // errors shown instead of crashing. The state the viewer prints at exit is checked.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ TEST(ViewerUi, PlaysPausesSwitchesClipsAndPlaysSounds) {
   const test::ViewerRun r = runScript(kDemo,
                                       "wait 2; play; wait 30; pause; clip Hop_Walk; seek 1; play; wait 60; pause; "
                                       "step 1; overlays on; select Hop_Head; prop Hop_Props 0; wait 3; screenshot " +
-                                          shot.string() + "; clip Hop_Wave; mode pingpong; speed 2; play; wait 10");
+                                          shot.string() + "; crossfade 0.5; clip Hop_Wave; mode pingpong; speed 2; play; wait 10");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(stateValue(r.output, "clip"), "Hop_Wave") << r.output;
   EXPECT_EQ(stateValue(r.output, "playing"), "1") << r.output;

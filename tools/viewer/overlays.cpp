@@ -64,9 +64,8 @@ void drawAnchors(const ClipPose& pose, const Affine& m, ImDrawList* dl) {
   }
 }
 
-void drawBounds(const Stage& stage, const Affine& m, ImDrawList* dl) {
-  Bounds b = boundsOf(stage.drawData());
-  for (size_t k = 0; k < stage.props().size(); ++k) b.add(boundsOf(stage.propData(k)));
+void drawBounds(const DrawData& data, const Affine& m, ImDrawList* dl) {
+  const Bounds b = boundsOf(data);
   if (b.empty()) return;
   const ImVec2 p0 = screen(m, b.x0, b.y1), p1 = screen(m, b.x1, b.y0);
   dl->AddRect(p0, p1, IM_COL32(255, 255, 0, 200), 0.0f, 0, 1.0f);
@@ -89,11 +88,10 @@ void drawOrder(const ClipPose& pose, const Affine& m, ImDrawList* dl) {
 
 }  // namespace
 
-void drawOverlays(const Stage& stage, const OverlayFlags& flags, const Affine& m, Index selectedNode) {
-  if (stage.clip() == kNoIndex) return;
+void drawOverlays(const ClipPose& pose, const DrawData& data, const OverlayFlags& flags, const Affine& m,
+                  Index selectedNode) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  const ClipPose& pose = stage.pose();
-  if (flags.bounds) drawBounds(stage, m, dl);
+  if (flags.bounds) drawBounds(data, m, dl);
   if (flags.skeleton) drawSkeleton(pose, m, dl);
   if (flags.bones) drawBones(pose, m, dl);
   if (flags.anchors) drawAnchors(pose, m, dl);

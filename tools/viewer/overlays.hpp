@@ -2,8 +2,8 @@
 // bounding box and draw order, and the node selected in the inspector.
 #pragma once
 
-#include "hrt/project.hpp"
-#include "stage.hpp"
+#include "hrt/evaluate.hpp"
+#include "hrt/render.hpp"
 
 namespace hrt::viewer {
 
@@ -11,7 +11,8 @@ struct OverlayFlags {
   bool skeleton = false, bones = false, anchors = false, bounds = false, drawOrder = false;
 };
 
-// `worldToScreen` maps world units to ImGui's screen coordinates.
-void drawOverlays(const Stage& stage, const OverlayFlags& flags, const Affine& worldToScreen, Index selectedNode);
+// `worldToScreen` maps world units to ImGui's screen coordinates; `data` is what is drawn.
+void drawOverlays(const ClipPose& pose, const DrawData& data, const OverlayFlags& flags, const Affine& worldToScreen,
+                  Index selectedNode);
 
 }  // namespace hrt::viewer

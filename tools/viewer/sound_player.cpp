@@ -1,6 +1,7 @@
 // SDL2 audio for sound events (sound_player.hpp).
 #include "sound_player.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "io/export_source.hpp"
@@ -76,12 +77,16 @@ const std::vector<uint8_t>* SoundPlayer::decoded(const Project& project, Index s
   return &out;
 }
 
-void SoundPlayer::play(const Project& project, Index sound) {
+void SoundPlayer::play(const Project& project, Index sound, double offset) {
   if (muted_ || sound >= project.sounds.size() || !openDevice()) return;
   const std::vector<uint8_t>* samples = decoded(project, sound);
   if (samples == nullptr) return;
+  const size_t frameBytes = SDL_AUDIO_BITSIZE(spec_.format) / 8 * spec_.channels;
+  const double skipFrames = std::max(0.0, offset) * spec_.freq;
+  const size_t skip = std::min(samples->size(), static_cast<size_t>(skipFrames) * frameBytes);
+  if (skip == samples->size()) return;   // started so long ago that it is over
   // Queued after whatever is still playing: short effects rarely overlap in a preview.
-  if (SDL_QueueAudio(device_, samples->data(), static_cast<Uint32>(samples->size())) != 0) {
+  if (SDL_QueueAudio(device_, samples->data() + skip, static_cast<Uint32>(samples->size() - skip)) != 0) {
     message_ = std::string("audio: ") + SDL_GetError();
     return;
   }

@@ -21,8 +21,9 @@ class SoundPlayer {
   SoundPlayer(const SoundPlayer&) = delete;
   SoundPlayer& operator=(const SoundPlayer&) = delete;
 
-  // Plays Project::sounds[sound]. Problems are kept in lastMessage(), never thrown.
-  void play(const Project& project, Index sound);
+  // Plays Project::sounds[sound] from `offset` seconds into the file (a sound that should have
+  // started before the clip did). Problems are kept in lastMessage(), never thrown.
+  void play(const Project& project, Index sound, double offset = 0);
   void forget();   // drops decoded sounds (after a reload)
   void setMuted(bool muted) { muted_ = muted; }
   bool muted() const { return muted_; }

@@ -1,207 +1,166 @@
-// The viewer's stage (stage.hpp): a clip's pose and draw data at a playhead, and props on anchors.
+// The viewer's stage (stage.hpp): a ClipInstance and the viewer's choices for it.
 #include "stage.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "model/affine.hpp"
-
 namespace hrt::viewer {
 
-namespace {
-
-// Moves draw data by `m`: positions and the GPU-skinning matrices (rest positions stay in the
-// prop's own space, which the matrices now map to the stage). Matte UVs are relative, unchanged.
-void transformDrawData(DrawData& data, const Affine& m) {
-  for (RenderVertex& v : data.vertices) {
-    double x, y;
-    model::apply(m, v.x, v.y, x, y);
-    v.x = static_cast<float>(x);
-    v.y = static_cast<float>(y);
-  }
-  for (Affine& b : data.boneMatrices) b = model::multiply(m, b);
-}
-
-}  // namespace
-
-Stage::Stage(std::shared_ptr<const Project> project) : project_(std::move(project)) {
+Stage::Stage(std::shared_ptr<const Project> project) : project_(std::move(project)), instance_(*project_) {
   for (Index c = 0; c < project_->clips.size(); ++c) {
     if (project_->clips[c].kind == ClipKind::Stage) {
       setClip(c);
       break;
     }
   }
+  instance_.setPaused(true);
 }
 
-void Stage::setClip(Index clip) {
-  if (clip >= project_->clips.size()) return;
-  clip_ = clip;
+PlayOptions Stage::options() const {
+  PlayOptions o;
+  o.mode = mode_ == LoopMode::Once ? PlayMode::Once : mode_ == LoopMode::PingPong ? PlayMode::PingPong : PlayMode::Loop;
+  o.reverse = mode_ == LoopMode::Reverse;
+  o.speed = speed_;
+  o.frameRate = fps_;
+  return o;
+}
+
+void Stage::restart(double frame) {
+  if (clip_ == kNoIndex) return;
+  if (!instance_.play(clip_, options())) return;
+  instance_.seek(std::clamp(frame, 1.0, length()));
+  instance_.update(0);   // evaluates the frame; what a zero step reports is of no interest here
+}
+
+std::string Stage::setClip(Index clip, double fadeSeconds) {
+  if (clip >= project_->clips.size() || project_->clips[clip].kind != ClipKind::Stage) return "not a stage clip";
+  const double frame = this->frame();
+  const bool fade = fadeSeconds > 0 && clip_ != kNoIndex && clip != clip_;
+  if (fade) {
+    Status s = instance_.crossfade(project_->str(project_->clips[clip].name), fadeSeconds, options());
+    if (!s) return s.error().message;
+    clip_ = clip;
+    instance_.update(0);
+  } else {
+    clip_ = clip;
+    restart(frame);
+  }
   skins_.assign(project_->clips[clip].groups.count, kAllSkins);
-  rebuildPose();
-  // Props follow to the new clip when it has an anchor of the same node.
-  for (Prop& p : props_) rebuildProp(p);
-  seek(frame_);
-  evaluate();
+  return {};
 }
 
 void Stage::setResolution(const std::string& resolution) {
   resolution_ = resolution;
-  rebuildPose();
-  for (Prop& p : props_) rebuildProp(p);
-  evaluate();
+  instance_.setResolution(resolution);
+  instance_.update(0);
 }
 
 void Stage::setSkin(Index group, int32_t skinId) {
   if (group >= skins_.size()) return;
-  skins_[group] = skinId;
-  rebuildPose();
-  evaluate();
+  const Clip& c = project_->clips[clip_];
+  std::string_view skinName;   // "" shows every skin again
+  for (Index s = c.skins.first; s < c.skins.end(); ++s) {
+    if (project_->skins[s].id == skinId) skinName = project_->str(project_->skins[s].name);
+  }
+  if (instance_.setSkin(project_->str(project_->groups[c.groups.first + group].name), skinName)) skins_[group] = skinId;
+  instance_.update(0);
 }
 
 int32_t Stage::skin(Index group) const { return group < skins_.size() ? skins_[group] : kAllSkins; }
 
 void Stage::setDrawSettings(const DrawSettings& settings) {
   settings_ = settings;
-  rebuildPose();
-  for (Prop& p : props_) rebuildProp(p);
-  evaluate();
+  instance_.setDrawSettings(settings);
+  instance_.update(0);
 }
 
-void Stage::rebuildPose() {
+void Stage::setPlaying(bool playing) {
   if (clip_ == kNoIndex) return;
-  pose_ = std::make_unique<ClipPose>(*project_, clip_);
-  pose_->setResolution(resolution_);
-  for (Index g = 0; g < skins_.size(); ++g) pose_->setSkin(g, skins_[g]);
-  builder_ = std::make_unique<DrawDataBuilder>(*pose_, settings_);
+  // A clip played once holds its end: playing it again starts it over.
+  if (playing && !instance_.playing()) restart(1);
+  instance_.setPaused(!playing);
 }
 
-void Stage::rebuildProp(Prop& p) {
-  p.pose = std::make_unique<ClipPose>(*project_, p.propsClip);
-  p.pose->setResolution(resolution_);
-  p.builder = std::make_unique<DrawDataBuilder>(*p.pose, settings_);
+void Stage::setMode(LoopMode mode) {
+  mode_ = mode;
+  const bool wasPlaying = playing();
+  restart(frame());
+  instance_.setPaused(!wasPlaying);
 }
 
-double Stage::frameRate() const {
-  if (fpsOverride_ > 0) return fpsOverride_;
-  const double own = clip_ == kNoIndex ? 0 : project_->clips[clip_].framerate;
-  return own > 0 ? own : 24;
+void Stage::setSpeed(double speed) {
+  speed_ = speed < 0 ? 0 : speed;
+  instance_.setSpeed(speed_);
+}
+
+void Stage::setFrameRate(double fps) {
+  fps_ = fps;
+  const bool wasPlaying = playing();
+  restart(frame());
+  instance_.setPaused(!wasPlaying);
 }
 
 double Stage::length() const { return clip_ == kNoIndex ? 1 : std::max(1.0f, project_->clips[clip_].length); }
 
-void Stage::seek(double frame) { frame_ = std::clamp(frame, 1.0, length()); }
-
-void Stage::step(int frames) {
-  playing_ = false;
-  const double len = length();
-  double f = std::floor(frame_ + 1e-9) + frames;
-  if (f > len) f = mode_ == LoopMode::Once ? len : 1;
-  if (f < 1) f = mode_ == LoopMode::Once ? 1 : std::floor(len);
-  frame_ = f;
-}
-
-void Stage::update(double seconds, std::vector<Index>& sounds) {
-  if (!playing_ || clip_ == kNoIndex) return;
-  propTime_ += seconds * speed_;
-  const double len = length(), end = len + 1;   // a pass shows frames [1, length + 1)
-  const double delta = seconds * frameRate() * speed_;
-  const Clip& c = project_->clips[clip_];
-  // Sounds whose frame lies in (from, to], played forwards.
-  auto cross = [&](double from, double to) {
-    for (Index s = c.sounds.first; s < c.sounds.end(); ++s) {
-      const double t = project_->sounds[s].time;
-      if (t > from && t <= to) sounds.push_back(s);
-    }
-  };
-  const bool backward = mode_ == LoopMode::Reverse || (mode_ == LoopMode::PingPong && backward_);
-  if (!backward) {
-    double f = frame_ + delta;
-    cross(frame_, std::min(f, end));
-    if (f >= end) {
-      if (mode_ == LoopMode::Once) {
-        f = len;
-        playing_ = false;
-      } else if (mode_ == LoopMode::PingPong) {
-        f = std::max(1.0, 2 * len - f);
-        backward_ = true;
-      } else {
-        f = 1 + std::fmod(f - 1, len);
-        cross(0, f);
-      }
-    }
-    frame_ = f;
-  } else {
-    double f = frame_ - delta;
-    if (f < 1) {
-      if (mode_ == LoopMode::PingPong) {
-        f = std::min(len, 2 - f);
-        backward_ = false;
-      } else {
-        f = end - std::fmod(1 - f, len);
-      }
-    }
-    frame_ = std::clamp(f, 1.0, len + 0.999);
+void Stage::update(double seconds, std::vector<SoundCue>& sounds) {
+  if (clip_ == kNoIndex) return;
+  for (const PlaybackEvent& e : instance_.update(seconds)) {
+    if (e.type == EventType::Sound) sounds.push_back({e.sound, e.soundOffset});
   }
 }
 
-bool Stage::attachProp(Index propsClip, Index anchor) {
-  if (clip_ == kNoIndex || propsClip >= project_->clips.size()) return false;
-  if (project_->clips[propsClip].kind != ClipKind::Props || anchor >= project_->clips[clip_].anchors.count) return false;
-  Prop p;
-  p.propsClip = propsClip;
-  p.anchor = anchor;
-  rebuildProp(p);
-  props_.push_back(std::move(p));
-  propData_.resize(props_.size());
-  evaluate();
-  return true;
+void Stage::seek(double frame) {
+  if (clip_ == kNoIndex) return;
+  instance_.seek(std::clamp(frame, 1.0, length()));
+  instance_.update(0);
+}
+
+void Stage::step(int frames) {
+  if (clip_ == kNoIndex) return;
+  instance_.setPaused(true);
+  const double len = length();
+  double f = std::floor(frame() + 1e-9) + frames;
+  if (f > len) f = mode_ == LoopMode::Once ? len : 1;
+  if (f < 1) f = mode_ == LoopMode::Once ? 1 : std::floor(len);
+  seek(f);
+}
+
+std::string Stage::attachProp(Index propsClip, Index anchor) {
+  if (clip_ == kNoIndex || propsClip >= project_->clips.size()) return "no such clip";
+  const Clip& pc = project_->clips[propsClip];
+  const Clip& c = project_->clips[clip_];
+  if (pc.kind != ClipKind::Props) return "not a props clip";
+  if (anchor >= c.anchors.count) return "no such anchor";
+  const Anchor& a = project_->anchors[c.anchors.first + anchor];
+  for (Index k = 0; k < pc.plays.count; ++k) {
+    Result<PropId> id = instance_.attachProp(project_->str(pc.name), project_->str(project_->plays[pc.plays.first + k].name),
+                                             project_->str(a.node), project_->str(a.play));
+    if (!id) return id.error().message;
+    PlayOptions loop;
+    loop.mode = PlayMode::Loop;
+    instance_.playProp(*id, loop);
+    props_.push_back(*id);
+  }
+  instance_.update(0);
+  return {};
 }
 
 void Stage::detachProps() {
+  for (PropId id : props_) instance_.detachProp(id);
   props_.clear();
-  propData_.clear();
+  instance_.update(0);
 }
 
-void Stage::evaluate() {
-  if (clip_ == kNoIndex) return;
-  pose_->evaluate(frame_);
-  builder_->build(*pose_, data_);
-  const Clip& c = project_->clips[clip_];
-  for (size_t k = 0; k < props_.size(); ++k) {
-    Prop& p = props_[k];
-    // The anchor's drawn node, by name in the current clip (the prop follows into clips that have
-    // one): the prop hangs off its Model matrix, as the demo's authoring script composes it.
-    p.anchorFound = false;
-    const std::string_view name =
-        c.anchors.count == 0 ? std::string_view{} : project_->str(project_->anchors[c.anchors.first + std::min(p.anchor, c.anchors.count - 1)].node);
-    for (Index i = 0; i < pose_->nodes().size() && !p.anchorFound && !name.empty(); ++i) {
-      if (pose_->nodeDrawing(i).count == 0 || project_->str(project_->nodes[pose_->skeletonNodeOf(i)].name) != name) continue;
-      p.anchorMatrix = pose_->nodes()[i].world;
-      p.anchorFound = true;
-    }
-    const Clip& pc = project_->clips[p.propsClip];
-    const double fps = pc.framerate > 0 ? pc.framerate : frameRate();
-    const double len = std::max(1.0f, pc.length);
-    p.pose->evaluate(1 + std::fmod(propTime_ * fps, len));   // props loop on their own time
-    p.builder->build(*p.pose, propData_[k]);
-    if (!p.anchorFound) propData_[k].clear();
-    transformDrawData(propData_[k], p.anchorMatrix);
+std::vector<const ClipPose*> Stage::propPoses() const {
+  std::vector<const ClipPose*> out;
+  for (PropId id : props_) {
+    if (const ClipPose* p = instance_.propPose(id)) out.push_back(p);
   }
+  return out;
 }
 
-Bounds Stage::clipBounds() {
-  Bounds b;
-  if (clip_ == kNoIndex) return b;
-  DrawData scratch;
-  ClipPose pose(*project_, clip_);
-  pose.setResolution(resolution_);
-  DrawDataBuilder builder(pose, settings_);
-  for (double f = 1; f <= length(); f += 1) {
-    pose.evaluate(f);
-    builder.build(pose, scratch);
-    b.add(boundsOf(scratch));
-  }
-  return b;
+Bounds Stage::clipBounds() const {
+  return clip_ == kNoIndex ? Bounds{} : hrt::clipBounds(*project_, clip_, resolution_, settings_);
 }
 
 }  // namespace hrt::viewer

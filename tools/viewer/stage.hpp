@@ -1,14 +1,13 @@
-// What the viewer shows: one stage clip of a loaded project at a playhead, with props attached to
-// its anchors, as draw data. Its own minimal timing (play modes, speed, frame rate, sound cues)
-// until hrt::ClipInstance (playback/) is available to the viewer.
+// What the viewer shows: one hrt::ClipInstance (playback/) over the loaded project — the stage
+// clip at its playhead, props on anchors, skins, resolution — plus what the panels need to show
+// the choices made (mode, speed, frame rate, skin per group, attached props).
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "hrt/evaluate.hpp"
-#include "hrt/render.hpp"
+#include "hrt/playback.hpp"
 
 namespace hrt::viewer {
 
@@ -16,11 +15,14 @@ enum class LoopMode { Once, Loop, PingPong, Reverse };
 
 class Stage {
  public:
+  // Shows the project's first stage clip, paused at frame 1.
   explicit Stage(std::shared_ptr<const Project> project);
 
   const Project& project() const { return *project_; }
-  // A stage clip (props clips are attached, not shown alone). Keeps resolution, skins, mode.
-  void setClip(Index clip);
+  // Shows a stage clip (props clips are attached, not shown alone), keeping the frame where it
+  // can, the mode, speed, resolution and skins. With fadeSeconds > 0 it crossfades when the two
+  // clips can blend. Returns the error the playback layer gave, or "".
+  std::string setClip(Index clip, double fadeSeconds = 0);
   Index clip() const { return clip_; }
   void setResolution(const std::string& resolution);
   const std::string& resolution() const { return resolution_; }
@@ -30,64 +32,53 @@ class Stage {
   void setDrawSettings(const DrawSettings& settings);
 
   // ---- time ---------------------------------------------------------------------------------
-  void setPlaying(bool playing) { playing_ = playing; }
-  bool playing() const { return playing_; }
-  void setMode(LoopMode mode) { mode_ = mode; }
+  void setPlaying(bool playing);
+  bool playing() const { return clip_ != kNoIndex && !instance_.paused() && instance_.playing(); }
+  void setMode(LoopMode mode);
   LoopMode mode() const { return mode_; }
-  void setSpeed(double speed) { speed_ = speed < 0 ? 0 : speed; }
+  void setSpeed(double speed);
   double speed() const { return speed_; }
-  void setFrameRate(double fps) { fpsOverride_ = fps; }   // 0: the clip's (24 when it has none)
-  double frameRate() const;
-  // Advances by `seconds` when playing; the sounds (Project::sounds) whose time was reached are
-  // appended to `sounds`.
-  void update(double seconds, std::vector<Index>& sounds);
+  void setFrameRate(double fps);   // 0: the clip's (the instance's default, 24, when it has none)
+  double frameRate() const { return clip_ == kNoIndex ? 24 : instance_.frameRate(); }
+  // Advances by `seconds` (nothing moves while paused) and evaluates; the sounds reached are
+  // appended to `sounds` with the seconds into the file to start at.
+  struct SoundCue {
+    Index sound;
+    double offset;
+  };
+  void update(double seconds, std::vector<SoundCue>& sounds);
   void seek(double frame);   // clamped to 1 … length
-  void step(int frames);     // pauses, moves by whole frames
-  double frame() const { return frame_; }
+  void step(int frames);     // pauses, moves by whole frames (wrapping unless the mode is once)
+  double frame() const { return clip_ == kNoIndex ? 1 : instance_.frame(); }
   double length() const;
 
   // ---- props --------------------------------------------------------------------------------
-  // Attaches props clip `propsClip` at anchor `anchor` (index into the current clip's anchors).
-  bool attachProp(Index propsClip, Index anchor);
+  // Attaches every prop of props clip `propsClip` to anchor `anchor` (index into the current
+  // clip's anchors), each looping on its own time. Returns the error, or "".
+  std::string attachProp(Index propsClip, Index anchor);
   void detachProps();
-  struct Prop {
-    Index propsClip, anchor;
-    std::unique_ptr<ClipPose> pose;
-    std::unique_ptr<DrawDataBuilder> builder;
-    Affine anchorMatrix;
-    bool anchorFound = false;
-  };
-  const std::vector<Prop>& props() const { return props_; }
+  size_t propCount() const { return props_.size(); }
+  // Poses of the attached props that show in the current clip (for their textures).
+  std::vector<const ClipPose*> propPoses() const;
 
   // ---- drawing ------------------------------------------------------------------------------
-  const ClipPose& pose() const { return *pose_; }
-  // Evaluates the current frame and builds the stage's and the props' draw data.
-  void evaluate();
-  const DrawData& drawData() const { return data_; }
-  const DrawData& propData(size_t prop) const { return propData_[prop]; }
-  // Bounds of every frame of the clip (for framing the view).
-  Bounds clipBounds();
+  const ClipPose& pose() const { return instance_.pose(); }
+  const DrawData& drawData() { return instance_.drawData(); }   // props spliced in
+  Bounds clipBounds() const;   // of every frame of the clip, for framing the view
 
  private:
-  void rebuildPose();
-  void rebuildProp(Prop& prop);
+  PlayOptions options() const;
+  void restart(double frame);   // plays the clip again with the current options, at `frame`
 
   std::shared_ptr<const Project> project_;
+  ClipInstance instance_;
   Index clip_ = kNoIndex;
   std::string resolution_;
-  std::vector<int32_t> skins_;
+  std::vector<int32_t> skins_;   // per group of the current clip, for the panels
   DrawSettings settings_;
-  std::unique_ptr<ClipPose> pose_;
-  std::unique_ptr<DrawDataBuilder> builder_;
-  DrawData data_;
-  std::vector<Prop> props_;
-  std::vector<DrawData> propData_;
-  bool playing_ = false;
+  std::vector<PropId> props_;
   LoopMode mode_ = LoopMode::Loop;
-  double speed_ = 1, fpsOverride_ = 0;
-  double frame_ = 1;
-  bool backward_ = false;   // ping-pong's current direction
-  double propTime_ = 0;     // seconds props have played
+  double speed_ = 1, fps_ = 0;
 };
 
 }  // namespace hrt::viewer

@@ -36,7 +36,7 @@ struct Viewer {
   std::unique_ptr<GlWindow> window;
   std::unique_ptr<GlRenderer> renderer;
   ExportWatcher watcher;
-  std::vector<Index> sounds;   // reused: sound events of one update
+  std::vector<Stage::SoundCue> sounds;   // reused: sound events of one update
   int drawableWidth = 1, drawableHeight = 1;
   double pixelsPerPoint = 1;   // drawable pixels per ImGui (window) coordinate
   int reloads = 0;
@@ -46,8 +46,8 @@ struct Viewer {
 void uploadTextures(Viewer& v) {
   if (!v.st.stage || v.st.stage->clip() == kNoIndex) return;
   Status s = uploadClipTextures(v.st.stage->pose(), *v.renderer);
-  for (const Stage::Prop& p : v.st.stage->props()) {
-    if (s) s = uploadClipTextures(*p.pose, *v.renderer);
+  for (const ClipPose* p : v.st.stage->propPoses()) {
+    if (s) s = uploadClipTextures(*p, *v.renderer);
   }
   if (!s) v.st.error = "textures: " + s.error().toString();
 }
@@ -136,8 +136,9 @@ void stepClip(Viewer& v, int delta) {
   for (int k = 1; k <= n; ++k) {
     const auto c = static_cast<Index>(((static_cast<int>(v.st.stage->clip()) + delta * k) % n + n) % n);
     if (p.clips[c].kind == ClipKind::Stage) {
-      v.st.stage->setClip(c);
+      v.st.stage->setClip(c, v.st.crossfadeSeconds);
       v.st.selectedNode = kNoIndex;
+      v.st.requestTextures = true;
       return;
     }
   }
@@ -270,8 +271,9 @@ int runCommand(Viewer& v, const ScriptCommand& c, bool& wantScreenshot, std::str
     std::printf("hrt-viewer: script: nothing loaded for '%s'\n", c.name.c_str());
   } else if (c.name == "clip") {
     const Index clip = st.project->findClip(c.argument);
-    if (clip != kNoIndex && st.project->clips[clip].kind == ClipKind::Stage) s->setClip(clip);
-    else std::printf("hrt-viewer: script: no stage clip '%s'\n", c.argument.c_str());
+    const std::string error = clip == kNoIndex ? "no such clip" : s->setClip(clip, st.crossfadeSeconds);
+    if (!error.empty()) std::printf("hrt-viewer: script: clip '%s': %s\n", c.argument.c_str(), error.c_str());
+    st.requestTextures = true;
   } else if (c.name == "play") s->setPlaying(true);
   else if (c.name == "pause") s->setPlaying(false);
   else if (c.name == "step") s->step(c.argument.empty() ? 1 : static_cast<int>(number));
@@ -279,13 +281,15 @@ int runCommand(Viewer& v, const ScriptCommand& c, bool& wantScreenshot, std::str
   else if (c.name == "mode") s->setMode(modeNamed(c.argument));
   else if (c.name == "speed") s->setSpeed(number);
   else if (c.name == "fps") s->setFrameRate(number);
-  else if (c.name == "resolution") s->setResolution(c.argument), st.requestDrawSettings = true;
+  else if (c.name == "crossfade") st.crossfadeSeconds = std::max(0.0, number);
+  else if (c.name == "resolution") s->setResolution(c.argument), st.requestTextures = true;
   else if (c.name == "prop") {
     const size_t space = c.argument.find(' ');
     const Index props = st.project->findClip(c.argument.substr(0, space));
     const auto anchor = static_cast<Index>(space == std::string::npos ? 0 : std::atoi(c.argument.c_str() + space + 1));
-    if (!s->attachProp(props, anchor)) std::printf("hrt-viewer: script: cannot attach '%s'\n", c.argument.c_str());
-    st.requestDrawSettings = true;
+    const std::string error = s->attachProp(props, anchor);
+    if (!error.empty()) std::printf("hrt-viewer: script: cannot attach '%s': %s\n", c.argument.c_str(), error.c_str());
+    st.requestTextures = true;
   } else if (c.name == "detach") s->detachProps();
   else if (c.name == "select") st.selectedNode = s->pose().findNode(c.argument);
   else std::printf("hrt-viewer: script: unknown command '%s'\n", c.name.c_str());
@@ -298,7 +302,7 @@ void printState(const Viewer& v, int frames) {
   const std::string clip = shown ? std::string(st.project->str(st.project->clips[st.stage->clip()].name)) : "";
   std::printf("hrt-viewer: state: clip=%s frame=%.3f playing=%d props=%zu sounds=%d reloads=%d frames=%d error=%s\n",
               clip.c_str(), shown ? st.stage->frame() : 0.0, shown && st.stage->playing() ? 1 : 0,
-              shown ? st.stage->props().size() : 0, st.sound.played(), v.reloads, frames,
+              shown ? st.stage->propCount() : 0, st.sound.played(), v.reloads, frames,
               st.error.empty() ? "none" : st.error.c_str());
 }
 
@@ -391,13 +395,15 @@ int runViewer(const ViewerOptions& o) {
         DrawSettings settings;
         settings.gpuSkinning = v.st.gpuSkinning;
         stage->setDrawSettings(settings);
-        uploadTextures(v);
         v.st.requestDrawSettings = false;
       }
       v.sounds.clear();
       stage->update(seconds, v.sounds);
-      for (Index s : v.sounds) v.st.sound.play(*v.st.project, s);
-      stage->evaluate();
+      for (const Stage::SoundCue& s : v.sounds) v.st.sound.play(*v.st.project, s.sound, s.offset);
+      if (v.st.requestTextures) {   // after the update, which evaluates new clips and props
+        uploadTextures(v);
+        v.st.requestTextures = false;
+      }
     }
     if (v.st.requestFit) {
       fit(v);
@@ -415,7 +421,7 @@ int runViewer(const ViewerOptions& o) {
       const double k = 1.0 / v.pixelsPerPoint;
       Affine toScreen = worldToPixel(v);
       toScreen = Affine{toScreen.a * k, 0, 0, toScreen.d * k, toScreen.tx * k, toScreen.ty * k};
-      drawOverlays(*stage, v.st.overlays, toScreen, v.st.selectedNode);
+      drawOverlays(stage->pose(), stage->drawData(), v.st.overlays, toScreen, v.st.selectedNode);
     }
     ImGui::Render();
 
@@ -426,9 +432,6 @@ int runViewer(const ViewerOptions& o) {
     if (stage) {
       const Affine m = worldToPixel(v);
       v.renderer->draw(stage->drawData(), m, v.drawableWidth, v.drawableHeight, v.st.gpuSkinning);
-      for (size_t k = 0; k < stage->props().size(); ++k) {
-        v.renderer->draw(stage->propData(k), m, v.drawableWidth, v.drawableHeight, v.st.gpuSkinning);
-      }
     }
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (wantScreenshot) windowScreenshot(v, screenshotPath);

@@ -40,8 +40,10 @@ void clipList(ViewerState& st, ClipKind kind) {
     std::snprintf(label, sizeof label, "%s  (%g frames)", name.c_str(), static_cast<double>(p.clips[c].length));
     const bool current = st.stage && st.stage->clip() == c;
     if (ImGui::Selectable(label, current) && kind == ClipKind::Stage && !current) {
-      st.stage->setClip(c);
+      const std::string error = st.stage->setClip(c, st.crossfadeSeconds);
+      if (!error.empty()) st.error = "crossfade: " + error;
       st.selectedNode = kNoIndex;
+      st.requestTextures = true;
     }
   }
 }
@@ -76,13 +78,14 @@ void propControls(ViewerState& st) {
     ImGui::EndCombo();
   }
   if (ImGui::Button("Attach")) {
-    st.stage->attachProp(propsClips[st.propsChoice], static_cast<Index>(st.anchorChoice));
-    st.requestDrawSettings = true;   // uploads the prop's sheets too
+    const std::string error = st.stage->attachProp(propsClips[st.propsChoice], static_cast<Index>(st.anchorChoice));
+    if (!error.empty()) st.error = "prop: " + error;
+    st.requestTextures = true;   // the prop's sheets
   }
   ImGui::SameLine();
   if (ImGui::Button("Detach all")) st.stage->detachProps();
   ImGui::SameLine();
-  ImGui::Text("%zu attached", st.stage->props().size());
+  ImGui::Text("%zu attached", st.stage->propCount());
 }
 
 void looksControls(ViewerState& st) {
@@ -94,7 +97,7 @@ void looksControls(ViewerState& st) {
     for (const std::string& r : resolutions) {
       if (ImGui::Selectable(r.c_str(), r == current)) {
         st.stage->setResolution(r);
-        st.requestDrawSettings = true;
+        st.requestTextures = true;
       }
     }
     ImGui::EndCombo();
@@ -151,7 +154,11 @@ void drawExportPanel(ViewerState& st) {
     ImGui::End();
     return;
   }
-  if (ImGui::CollapsingHeader("Stages", ImGuiTreeNodeFlags_DefaultOpen)) clipList(st, ClipKind::Stage);
+  if (ImGui::CollapsingHeader("Stages", ImGuiTreeNodeFlags_DefaultOpen)) {
+    clipList(st, ClipKind::Stage);
+    float fade = static_cast<float>(st.crossfadeSeconds);
+    if (ImGui::SliderFloat("crossfade", &fade, 0.0f, 2.0f, fade > 0 ? "%.2f s" : "off")) st.crossfadeSeconds = fade;
+  }
   if (ImGui::CollapsingHeader("Props", ImGuiTreeNodeFlags_DefaultOpen)) {
     clipList(st, ClipKind::Props);
     propControls(st);

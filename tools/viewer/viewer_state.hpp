@@ -33,6 +33,7 @@ struct ViewerState {
 
   // ---- props ----
   int propsChoice = 0, anchorChoice = 0;
+  double crossfadeSeconds = 0;               // > 0: switching clips crossfades
 
   // ---- sound ----
   SoundPlayer sound;
@@ -40,6 +41,7 @@ struct ViewerState {
   // ---- requests from the UI, handled by the loop ----
   bool requestOpen = false, requestReload = false, requestFit = false, requestQuit = false;
   bool requestDrawSettings = false;          // gpuSkinning changed
+  bool requestTextures = false;              // clip, resolution or props changed: upload sheets
 };
 
 }  // namespace hrt::viewer
