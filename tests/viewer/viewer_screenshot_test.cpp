@@ -2,7 +2,7 @@
 // rasteriser for the same frame, view and background: plain drawings, bones and cutters on the
 // demo, and samples from ../shared when present. The two differ only in rounding (GL filters with
 // 8-bit texel weights and snaps vertices differently), so a small tolerance is allowed; the
-// maximum and mean channel difference of every frame are printed.
+// maximum and mean channel difference and the share of differing pixels of every frame are printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,17 +38,25 @@ std::string readFile(const fs::path& p) {
 struct Difference {
   int max = 0;
   double mean = 0;
+  double mismatched = 0;   // fraction of pixels with any channel different
 };
 
 Difference compare(const io::Image& a, const io::Image& b) {
   Difference d;
   double sum = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) {
-    const int delta = std::abs(int{a.rgba[i]} - int{b.rgba[i]});
-    d.max = std::max(d.max, delta);
-    sum += delta;
+  size_t mismatched = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4) {
+    bool differs = false;
+    for (size_t k = i; k < i + 4; ++k) {
+      const int delta = std::abs(int{a.rgba[k]} - int{b.rgba[k]});
+      d.max = std::max(d.max, delta);
+      sum += delta;
+      differs = differs || delta != 0;
+    }
+    mismatched += differs ? 1 : 0;
   }
   d.mean = a.rgba.empty() ? 0 : sum / static_cast<double>(a.rgba.size());
+  d.mismatched = a.rgba.empty() ? 0 : static_cast<double>(mismatched) / static_cast<double>(a.rgba.size() / 4);
   return d;
 }
 
@@ -75,8 +83,9 @@ void expectSameImage(const Case& c, const std::string& name) {
   ASSERT_EQ(a->width, b->width);
   ASSERT_EQ(a->height, b->height);
   const Difference d = compare(*a, *b);
-  std::printf("[ viewer   ] %s %s frame %s%s: %dx%d, max channel difference %d, mean %.4f\n", name.c_str(), c.clip.c_str(),
-              c.frame.c_str(), c.gpuSkinning ? " (GPU skinning)" : "", a->width, a->height, d.max, d.mean);
+  std::printf("[ viewer   ] %s %s frame %s%s: %dx%d, max channel difference %d, mean %.4f, pixels differing %.4f%%\n",
+              name.c_str(), c.clip.c_str(), c.frame.c_str(), c.gpuSkinning ? " (GPU skinning)" : "", a->width, a->height, d.max,
+              d.mean, 100 * d.mismatched);
   EXPECT_LE(d.max, kMaxChannelDifference);
   EXPECT_LE(d.mean, kMeanChannelDifference);
   fs::remove_all(dir);

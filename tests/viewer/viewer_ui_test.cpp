@@ -45,10 +45,12 @@ TEST(ViewerUi, PlaysPausesSwitchesClipsAndPlaysSounds) {
   const test::ViewerRun r = runScript(kDemo,
                                       "wait 2; play; wait 30; pause; clip Hop_Walk; seek 1; play; wait 60; pause; "
                                       "step 1; overlays on; select Hop_Head; prop Hop_Props 0; wait 3; screenshot " +
-                                          shot.string() + "; crossfade 0.5; clip Hop_Wave; mode pingpong; speed 2; play; wait 10");
+                                          shot.string() + "; crossfade 0.5; mode pingpong; speed 2; clip Hop_Wave; play; wait 10");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(stateValue(r.output, "clip"), "Hop_Wave") << r.output;
   EXPECT_EQ(stateValue(r.output, "playing"), "1") << r.output;
+  // 11 updates of 1/60 s into a 0.5 s fade (fades run on real time, not the clip's speed).
+  EXPECT_EQ(stateValue(r.output, "fading"), "1") << r.output;
   EXPECT_EQ(stateValue(r.output, "props"), "1") << r.output;   // the prop follows to the new clip
   EXPECT_GE(std::stoi(stateValue(r.output, "sounds").c_str() + 0), 1) << r.output;
   EXPECT_EQ(stateValue(r.output, "error"), "none") << r.output;

@@ -1,4 +1,6 @@
-// The viewer's stage (stage.hpp): a ClipInstance and the viewer's choices for it.
+// The viewer's stage (stage.hpp): a ClipInstance and the viewer's choices for it. Every change
+// goes through the playback layer, which evaluates the frame itself; time moves only in update(),
+// so no event (a sound at frame 1, say) is consumed anywhere else.
 #include "stage.hpp"
 
 #include <algorithm>
@@ -7,18 +9,19 @@
 namespace hrt::viewer {
 
 Stage::Stage(std::shared_ptr<const Project> project) : project_(std::move(project)), instance_(*project_) {
+  instance_.setPaused(true);
   for (Index c = 0; c < project_->clips.size(); ++c) {
     if (project_->clips[c].kind == ClipKind::Stage) {
       setClip(c);
       break;
     }
   }
-  instance_.setPaused(true);
 }
 
 PlayOptions Stage::options() const {
   PlayOptions o;
   o.mode = mode_ == LoopMode::Once ? PlayMode::Once : mode_ == LoopMode::PingPong ? PlayMode::PingPong : PlayMode::Loop;
+  // Reverse is a loop whose first pass runs backwards; a loop never turns, so every pass does.
   o.reverse = mode_ == LoopMode::Reverse;
   o.speed = speed_;
   o.frameRate = fps_;
@@ -26,33 +29,41 @@ PlayOptions Stage::options() const {
 }
 
 void Stage::restart(double frame) {
-  if (clip_ == kNoIndex) return;
-  if (!instance_.play(clip_, options())) return;
+  if (clip_ == kNoIndex || !instance_.play(clip_, options())) return;
   instance_.seek(std::clamp(frame, 1.0, length()));
-  instance_.update(0);   // evaluates the frame; what a zero step reports is of no interest here
 }
 
 std::string Stage::setClip(Index clip, double fadeSeconds) {
   if (clip >= project_->clips.size() || project_->clips[clip].kind != ClipKind::Stage) return "not a stage clip";
-  const double frame = this->frame();
-  const bool fade = fadeSeconds > 0 && clip_ != kNoIndex && clip != clip_;
-  if (fade) {
-    Status s = instance_.crossfade(project_->str(project_->clips[clip].name), fadeSeconds, options());
-    if (!s) return s.error().message;
-    clip_ = clip;
-    instance_.update(0);
-  } else {
-    clip_ = clip;
-    restart(frame);
+  if (fadeSeconds > 0 && clip_ != kNoIndex && clip != clip_) {
+    // Refused when the clips do not share skeletons and sheets: then the switch is outright.
+    if (instance_.crossfade(project_->str(project_->clips[clip].name), fadeSeconds, options())) {
+      clip_ = clip;
+      syncSkins();
+      return {};
+    }
   }
-  skins_.assign(project_->clips[clip].groups.count, kAllSkins);
-  return {};
+  const double frame = this->frame();
+  clip_ = clip;
+  restart(frame);
+  syncSkins();
+  return instance_.clip() == clip ? std::string() : "cannot play the clip";
+}
+
+void Stage::syncSkins() {
+  const Clip& c = project_->clips[clip_];
+  skins_.assign(c.groups.count, kAllSkins);
+  for (Index g = 0; g < c.groups.count; ++g) {
+    const std::string_view name = project_->str(project_->groups[c.groups.first + g].name);
+    for (const auto& [group, skin] : skinByGroup_) {
+      if (group == name) skins_[g] = skin;
+    }
+  }
 }
 
 void Stage::setResolution(const std::string& resolution) {
   resolution_ = resolution;
   instance_.setResolution(resolution);
-  instance_.update(0);
 }
 
 void Stage::setSkin(Index group, int32_t skinId) {
@@ -62,8 +73,11 @@ void Stage::setSkin(Index group, int32_t skinId) {
   for (Index s = c.skins.first; s < c.skins.end(); ++s) {
     if (project_->skins[s].id == skinId) skinName = project_->str(project_->skins[s].name);
   }
-  if (instance_.setSkin(project_->str(project_->groups[c.groups.first + group].name), skinName)) skins_[group] = skinId;
-  instance_.update(0);
+  const std::string groupName(project_->str(project_->groups[c.groups.first + group].name));
+  if (!instance_.setSkin(groupName, skinName)) return;
+  std::erase_if(skinByGroup_, [&](const auto& e) { return e.first == groupName; });
+  if (!skinName.empty()) skinByGroup_.emplace_back(groupName, skinId);
+  skins_[group] = skinName.empty() ? kAllSkins : skinId;
 }
 
 int32_t Stage::skin(Index group) const { return group < skins_.size() ? skins_[group] : kAllSkins; }
@@ -71,7 +85,6 @@ int32_t Stage::skin(Index group) const { return group < skins_.size() ? skins_[g
 void Stage::setDrawSettings(const DrawSettings& settings) {
   settings_ = settings;
   instance_.setDrawSettings(settings);
-  instance_.update(0);
 }
 
 void Stage::setPlaying(bool playing) {
@@ -83,21 +96,17 @@ void Stage::setPlaying(bool playing) {
 
 void Stage::setMode(LoopMode mode) {
   mode_ = mode;
-  const bool wasPlaying = playing();
   restart(frame());
-  instance_.setPaused(!wasPlaying);
 }
 
 void Stage::setSpeed(double speed) {
-  speed_ = speed < 0 ? 0 : speed;
+  speed_ = std::max(0.0, speed);
   instance_.setSpeed(speed_);
 }
 
 void Stage::setFrameRate(double fps) {
-  fps_ = fps;
-  const bool wasPlaying = playing();
+  fps_ = std::max(0.0, fps);
   restart(frame());
-  instance_.setPaused(!wasPlaying);
 }
 
 double Stage::length() const { return clip_ == kNoIndex ? 1 : std::max(1.0f, project_->clips[clip_].length); }
@@ -110,9 +119,7 @@ void Stage::update(double seconds, std::vector<SoundCue>& sounds) {
 }
 
 void Stage::seek(double frame) {
-  if (clip_ == kNoIndex) return;
-  instance_.seek(std::clamp(frame, 1.0, length()));
-  instance_.update(0);
+  if (clip_ != kNoIndex) instance_.seek(std::clamp(frame, 1.0, length()));
 }
 
 void Stage::step(int frames) {
@@ -132,23 +139,21 @@ std::string Stage::attachProp(Index propsClip, Index anchor) {
   if (pc.kind != ClipKind::Props) return "not a props clip";
   if (anchor >= c.anchors.count) return "no such anchor";
   const Anchor& a = project_->anchors[c.anchors.first + anchor];
+  PlayOptions loop;   // each prop loops on its own time, at its clip's frame rate
+  loop.mode = PlayMode::Loop;
   for (Index k = 0; k < pc.plays.count; ++k) {
     Result<PropId> id = instance_.attachProp(project_->str(pc.name), project_->str(project_->plays[pc.plays.first + k].name),
                                              project_->str(a.node), project_->str(a.play));
     if (!id) return id.error().message;
-    PlayOptions loop;
-    loop.mode = PlayMode::Loop;
-    instance_.playProp(*id, loop);
+    if (Status s = instance_.playProp(*id, loop); !s) return s.error().message;
     props_.push_back(*id);
   }
-  instance_.update(0);
   return {};
 }
 
 void Stage::detachProps() {
   for (PropId id : props_) instance_.detachProp(id);
   props_.clear();
-  instance_.update(0);
 }
 
 std::vector<const ClipPose*> Stage::propPoses() const {

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hrt/playback.hpp"
@@ -20,13 +21,16 @@ class Stage {
 
   const Project& project() const { return *project_; }
   // Shows a stage clip (props clips are attached, not shown alone), keeping the frame where it
-  // can, the mode, speed, resolution and skins. With fadeSeconds > 0 it crossfades when the two
-  // clips can blend. Returns the error the playback layer gave, or "".
+  // can, the mode, speed, resolution and skins. With fadeSeconds > 0 it crossfades from frame 1
+  // of the new clip when the two clips can blend, and switches outright when they cannot.
+  // Returns the error the playback layer gave, or "".
   std::string setClip(Index clip, double fadeSeconds = 0);
   Index clip() const { return clip_; }
+  bool crossfading() const { return instance_.crossfading(); }
   void setResolution(const std::string& resolution);
   const std::string& resolution() const { return resolution_; }
-  // Skin of a skin group of the current clip (clip-relative group index), or kAllSkins.
+  // Skin of a skin group of the current clip (clip-relative group index), or kAllSkins. The
+  // choice is kept by group name, so it holds in every clip that has the group (as in playback/).
   void setSkin(Index group, int32_t skinId);
   int32_t skin(Index group) const;
   void setDrawSettings(const DrawSettings& settings);
@@ -34,14 +38,16 @@ class Stage {
   // ---- time ---------------------------------------------------------------------------------
   void setPlaying(bool playing);
   bool playing() const { return clip_ != kNoIndex && !instance_.paused() && instance_.playing(); }
+  // Mode and frame rate restart the clip at its frame (the playback layer takes them when a clip
+  // starts), which ends a crossfade under way.
   void setMode(LoopMode mode);
   LoopMode mode() const { return mode_; }
   void setSpeed(double speed);
   double speed() const { return speed_; }
   void setFrameRate(double fps);   // 0: the clip's (the instance's default, 24, when it has none)
   double frameRate() const { return clip_ == kNoIndex ? 24 : instance_.frameRate(); }
-  // Advances by `seconds` (nothing moves while paused) and evaluates; the sounds reached are
-  // appended to `sounds` with the seconds into the file to start at.
+  // Advances by `seconds` (nothing moves while paused) and evaluates; the sounds reached by the
+  // clip and its props are appended to `sounds` with the seconds into the file to start at.
   struct SoundCue {
     Index sound;
     double offset;
@@ -68,13 +74,17 @@ class Stage {
 
  private:
   PlayOptions options() const;
-  void restart(double frame);   // plays the clip again with the current options, at `frame`
+  // Plays the clip again with the current options at `frame`, keeping paused or playing: the
+  // playback layer takes mode and frame rate only when a clip starts.
+  void restart(double frame);
+  void syncSkins();   // skins_ for the current clip's groups, from skinByGroup_
 
   std::shared_ptr<const Project> project_;
   ClipInstance instance_;
   Index clip_ = kNoIndex;
   std::string resolution_;
   std::vector<int32_t> skins_;   // per group of the current clip, for the panels
+  std::vector<std::pair<std::string, int32_t>> skinByGroup_;   // group name → skin id chosen
   DrawSettings settings_;
   std::vector<PropId> props_;
   LoopMode mode_ = LoopMode::Loop;

@@ -300,8 +300,9 @@ void printState(const Viewer& v, int frames) {
   const ViewerState& st = v.st;
   const bool shown = st.stage && st.stage->clip() != kNoIndex;
   const std::string clip = shown ? std::string(st.project->str(st.project->clips[st.stage->clip()].name)) : "";
-  std::printf("hrt-viewer: state: clip=%s frame=%.3f playing=%d props=%zu sounds=%d reloads=%d frames=%d error=%s\n",
+  std::printf("hrt-viewer: state: clip=%s frame=%.3f playing=%d fading=%d props=%zu sounds=%d reloads=%d frames=%d error=%s\n",
               clip.c_str(), shown ? st.stage->frame() : 0.0, shown && st.stage->playing() ? 1 : 0,
+              shown && st.stage->crossfading() ? 1 : 0,
               shown ? st.stage->propCount() : 0, st.sound.played(), v.reloads, frames,
               st.error.empty() ? "none" : st.error.c_str());
 }

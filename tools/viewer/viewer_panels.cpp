@@ -41,7 +41,7 @@ void clipList(ViewerState& st, ClipKind kind) {
     const bool current = st.stage && st.stage->clip() == c;
     if (ImGui::Selectable(label, current) && kind == ClipKind::Stage && !current) {
       const std::string error = st.stage->setClip(c, st.crossfadeSeconds);
-      if (!error.empty()) st.error = "crossfade: " + error;
+      if (!error.empty()) st.error = "clip: " + error;
       st.selectedNode = kNoIndex;
       st.requestTextures = true;
     }
