@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Builds hrt and runs:
-#   1. the whole test suite in a Release build in build/ with warnings as errors;
-#   2. the whole suite again in build-asan/ under AddressSanitizer + UBSan (leak checking on);
+#   1. the whole test suite in a Release build in build/ with warnings as errors, the viewer tests
+#      (tests/viewer: hrt-viewer under xvfb-run with Mesa's software GL) included;
+#   2. the whole suite again in build-asan/ under AddressSanitizer + UBSan (leak checking on). The
+#      viewer tests run here too, with leak checking off for the viewer process only: Mesa, X and
+#      SDL keep allocations until exit that LeakSanitizer would blame on the viewer, while ASan's
+#      and UBSan's other checks stay meaningful (tests/viewer/viewer_process.hpp);
 #   3. the multi-threaded tests (every test with "Thread" in its suite or test name) in
 #      build-tsan/ under ThreadSanitizer;
 #   4. every libFuzzer target (fuzz/README.md) for HRT_FUZZ_SECONDS under ASan + UBSan, after
@@ -57,6 +61,10 @@ fi
 
 section "Release build (build/, -Werror)"
 ./scripts/build.sh release || fail "Release build"
+# The viewer tests skip themselves without a viewer or a display; here, after install-deps.sh,
+# both must be there, or issue 6's "viewer tests included" would pass by skipping.
+[[ -x build/hrt-viewer ]] || fail "build/hrt-viewer was not built (SDL2, Dear ImGui or libepoxy not found by CMake)"
+[[ -n "${DISPLAY:-}" ]] || command -v xvfb-run >/dev/null || fail "no X display and no xvfb-run for the viewer tests"
 
 section "Release tests"
 run_suite release build

@@ -30,7 +30,8 @@ case "$kind" in
   tsan)
     dir=build-tsan
     args=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O1" "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1"
-          -DHRT_WERROR=OFF -DHRT_SANITIZE_THREAD=ON -DHRT_BUILD_TESTS=ON -DHRT_BUILD_BENCH=OFF)
+          -DHRT_WERROR=OFF -DHRT_SANITIZE_THREAD=ON -DHRT_BUILD_TESTS=ON -DHRT_BUILD_BENCH=OFF
+          -DHRT_BUILD_VIEWER=OFF)   # only Thread tests run here, and the viewer has none
     ;;
   *) usage ;;
 esac
