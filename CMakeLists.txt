@@ -56,6 +56,8 @@ include(GNUInstallDirs)
 # exported as hrt::hrt_static) and hrt_shared (libhrt.so, exported as hrt::hrt) are both made of
 # those objects. The CLI, tests and benchmarks link hrt_core. See docs/packaging.md.
 file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# The OpenGL backend is its own optional target (hrt_gl below): the core never depends on GL.
+list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
 # Consumers write #include <hrt/hrt.h> (its installed place); the build tree gets the same path.
 configure_file(capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
 set(HRT_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -89,12 +91,51 @@ add_library(hrt::hrt ALIAS hrt_shared)
 add_library(hrt::hrt_static ALIAS hrt_core)
 
 # The command-line tool.
+# tools/common: option parsing and view framing shared with hrt-viewer.
+file(GLOB HRT_TOOLS_COMMON_SOURCES CONFIGURE_DEPENDS tools/common/*.cpp)
+# The counting operator new is linked only into what reports allocations (hrt bench, the tests).
+list(REMOVE_ITEM HRT_TOOLS_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/common/allocation_counter.cpp)
 file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)
-add_executable(hrt ${HRT_CLI_SOURCES} tools/common/allocation_counter.cpp)
-target_include_directories(hrt PRIVATE src tools)
+add_executable(hrt ${HRT_CLI_SOURCES} ${HRT_TOOLS_COMMON_SOURCES} tools/common/allocation_counter.cpp)
+target_include_directories(hrt PRIVATE src tools/common)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
+
+# The OpenGL 3.3 backend (hrt_gl), hrt-viewer and the SDL2 example: built when libepoxy (GL
+# loader), SDL2 and Dear ImGui are found (scripts/install-deps.sh installs them).
+option(HRT_BUILD_VIEWER "Build the GL backend, hrt-viewer and examples/sdl2 when their libraries are found" ON)
+if(HRT_BUILD_VIEWER)
+  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+  pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+endif()
+if(HRT_BUILD_VIEWER AND EPOXY_FOUND)
+  file(GLOB HRT_GL_SOURCES CONFIGURE_DEPENDS src/render/gl/*.cpp)
+  add_library(hrt_gl STATIC ${HRT_GL_SOURCES})
+  target_include_directories(hrt_gl PRIVATE src)
+  target_link_libraries(hrt_gl PUBLIC hrt_core PkgConfig::EPOXY)
+  target_compile_options(hrt_gl PRIVATE ${HRT_WARNINGS})
+else()
+  message(STATUS "hrt: libepoxy not found: no OpenGL backend, viewer or SDL2 example")
+endif()
+if(TARGET hrt_gl AND SDL2_FOUND AND IMGUI_FOUND)
+  file(GLOB HRT_VIEWER_SOURCES CONFIGURE_DEPENDS tools/viewer/*.cpp)
+  add_executable(hrt-viewer ${HRT_VIEWER_SOURCES} ${HRT_TOOLS_COMMON_SOURCES})
+  target_include_directories(hrt-viewer PRIVATE src tools/common)
+  # Third-party headers as SYSTEM includes: their warnings are not ours.
+  target_include_directories(hrt-viewer SYSTEM PRIVATE ${CLI11_INCLUDE_DIR} ${SDL2_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
+  target_link_libraries(hrt-viewer PRIVATE hrt_gl ${IMGUI_LINK_LIBRARIES} ${SDL2_LINK_LIBRARIES} ${CMAKE_DL_LIBS})
+  target_compile_options(hrt-viewer PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
+elseif(HRT_BUILD_VIEWER)
+  message(STATUS "hrt: SDL2 or Dear ImGui not found: no hrt-viewer")
+endif()
+if(SDL2_FOUND)
+  add_executable(hrt_example_sdl2 examples/sdl2/main.cpp)
+  target_include_directories(hrt_example_sdl2 SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS})
+  target_link_libraries(hrt_example_sdl2 PRIVATE hrt_core ${SDL2_LINK_LIBRARIES})
+  target_compile_options(hrt_example_sdl2 PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
+endif()
 
 # Installation: headers, both libraries, the CLI, a CMake package (find_package(hrt): hrt::hrt,
 # hrt::hrt_static) and hrt.pc. Both files are relocatable: they find the prefix from where they are.
@@ -184,7 +225,7 @@ if(HRT_BUILD_TESTS)
   # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
   # allocation_counter: the counting operator new the allocation tests read (as hrt bench does).
   add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp tools/common/allocation_counter.cpp)
-  target_include_directories(hrt_tests PRIVATE src tests fuzz tools)
+  target_include_directories(hrt_tests PRIVATE src tests fuzz tools/common)
   target_include_directories(hrt_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   target_link_libraries(hrt_tests PRIVATE hrt_core GTest::gtest GTest::gtest_main PkgConfig::LIBZIP PkgConfig::PUGIXML)
   target_compile_options(hrt_tests PRIVATE ${HRT_WARNINGS})
@@ -192,6 +233,11 @@ if(HRT_BUILD_TESTS)
     HRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     HRT_CLI_PATH="$<TARGET_FILE:hrt>")
   add_dependencies(hrt_tests hrt)
+  if(TARGET hrt-viewer)
+    # tests/viewer run the viewer under Xvfb; without it they report themselves as skipped.
+    target_compile_definitions(hrt_tests PRIVATE HRT_VIEWER_PATH="$<TARGET_FILE:hrt-viewer>")
+    add_dependencies(hrt_tests hrt-viewer)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(hrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   add_subdirectory(tests/capi)

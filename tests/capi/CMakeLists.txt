@@ -25,7 +25,7 @@ endforeach()
 
 # No allocation per frame beyond ClipInstance's (a C++ program: it counts operator new).
 add_executable(capi_allocation_test capi_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tools/common/allocation_counter.cpp)
-target_include_directories(capi_allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+target_include_directories(capi_allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 target_link_libraries(capi_allocation_test PRIVATE hrt_core)
 target_compile_options(capi_allocation_test PRIVATE ${HRT_WARNINGS})
 add_test(NAME capi.allocations COMMAND capi_allocation_test ${demo})

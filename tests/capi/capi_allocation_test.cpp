@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "common/allocation_counter.hpp"
+#include "allocation_counter.hpp"
 #include "hrt/hrt.h"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"

@@ -12,7 +12,7 @@
 #include "hrt/playback.hpp"
 #include "hrt/thread_pool.hpp"
 
-#include "common/allocation_counter.hpp"
+#include "allocation_counter.hpp"
 
 namespace hrt {
 namespace {

@@ -1,4 +1,4 @@
-#include "common/allocation_counter.hpp"
+#include "allocation_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "common/allocation_counter.hpp"
+#include "allocation_counter.hpp"
 #include "hrt/crowd.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
