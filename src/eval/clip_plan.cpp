@@ -1,5 +1,6 @@
 #include "eval/clip_plan.hpp"
 
+#include <bit>
 #include <cmath>
 #include <map>
 
@@ -163,6 +164,24 @@ class PlanBuilder {
     return index;
   }
 
+  // True when a pivot curve gives the same point at every frame (`value`): evaluatePivot picks
+  // one of its points, so equal points (bit for bit) make it constant.
+  bool constantPivot(Index curve, Vec3& value) const {
+    const Curve& c = pr_.curves[curve];
+    if (c.kind != CurveKind::Pivot) return false;
+    if (c.points.count == 0) {
+      value = {};
+      return true;
+    }
+    const PivotPoint* pts = pr_.pivotPoints.data() + c.points.first;
+    auto same = [](float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); };
+    for (uint32_t k = 1; k < c.points.count; ++k) {
+      if (!same(pts[k].x, pts[0].x) || !same(pts[k].y, pts[0].y) || !same(pts[k].z, pts[0].z)) return false;
+    }
+    value = {pts[0].x, pts[0].y, pts[0].z};
+    return true;
+  }
+
   struct Source {
     bool animated = false;
     double constant = 0;
@@ -188,6 +207,7 @@ class PlanBuilder {
     PlanNode& node = plan_.nodes[i];
     node.firstSource = static_cast<uint32_t>(plan_.sources.size());
     bool restAnimated = false;
+    std::vector<double NodeValues::*> animatedSlots;
     if (info.channelSet != kNoIndex) {
       const ChannelSet& s = pr_.channelSets[info.channelSet];
       NodeValues& v = node.base;
@@ -201,6 +221,7 @@ class PlanBuilder {
         vs.slot = slot;
         vs.curve = src.curve;
         plan_.sources.push_back(vs);
+        animatedSlots.push_back(slot);
         return true;
       };
       if (s.has(Channel::XYZ) && isCurve3(pr_, pr_.channelRefs[s.ref(Channel::XYZ)])) {
@@ -229,10 +250,19 @@ class PlanBuilder {
       value(Channel::RotationZ, 0, &NodeValues::rotation);
       value(Channel::Skew, 0, &NodeValues::skew);
       if (s.has(Channel::Pivot) && isCurve3(pr_, pr_.channelRefs[s.ref(Channel::Pivot)])) {
-        ValueSource vs;
-        vs.kind = ValueSource::Kind::Pivot;
-        vs.curve = pr_.channelRefs[s.ref(Channel::Pivot)].curve;
-        plan_.sources.push_back(vs);
+        const Index curve = pr_.channelRefs[s.ref(Channel::Pivot)].curve;
+        Vec3 pivot;
+        if (constantPivot(curve, pivot)) {
+          // A step function through one point (the common case) or through equal points.
+          v.pivotX = pivot.x;
+          v.pivotY = pivot.y;
+          v.pivotZ = pivot.z;
+        } else {
+          ValueSource vs;
+          vs.kind = ValueSource::Kind::Pivot;
+          vs.curve = curve;
+          plan_.sources.push_back(vs);
+        }
         node.pivotSlot = plan_.pivotSlots++;
       }
       if (s.hasDeform) {
@@ -252,6 +282,34 @@ class PlanBuilder {
     if (info.deformMatte) node.matteSlot = plan_.matteSlots++;
     node.restConstant = restAnimated ? 0 : 1;
     const NodeValues& v = node.base;
+    auto animated = [&](double NodeValues::*slot) {
+      for (auto a : animatedSlots) {
+        if (a == slot) return true;
+      }
+      return false;
+    };
+    LocalTrig& trig = node.trig;
+    if (!animated(&NodeValues::rotation)) {
+      trig.rotation = 1;
+      trig.rotationCos = std::cos(v.rotation);
+      trig.rotationSin = std::sin(v.rotation);
+    }
+    if (!animated(&NodeValues::skew)) {
+      trig.skew = 1;
+      const double r = v.skew * model::kPi / 180.0;
+      trig.skewSin = std::sin(r);
+      trig.skewCos = std::cos(r);
+    }
+    if (!animated(&NodeValues::deformRotation)) {
+      trig.deform = 1;
+      trig.deformCos = std::cos(v.deformRotation);
+      trig.deformSin = std::sin(v.deformRotation);
+    }
+    if (!animated(&NodeValues::restRotation)) {
+      trig.rest = 1;
+      trig.restCos = std::cos(-v.restRotation);
+      trig.restSin = std::sin(-v.restRotation);
+    }
     if (info.hasDeform && node.restConstant) {
       node.pa = restFrame(v.restX, v.restY, v.restRotation, v.restLength);
       node.paInverse = model::inverse(node.pa);
@@ -296,15 +354,30 @@ Affine restFrame(double x, double y, double rotation, double length) {
   return pa;
 }
 
-Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform) {
+Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform,
+                 const LocalTrig* trig) {
   using namespace model;
+  static const LocalTrig kNone;
+  const LocalTrig& t = trig ? *trig : kNone;
   Affine local;
   localZ = 0;
   if (hasTransform) {
     const double qz = std::floor(v.z / kZQuantum + 0.5) * kZQuantum;
     translate(local, v.pivotX + v.x, v.pivotY + v.y);
-    if (v.rotation != 0) rotate(local, v.rotation);
-    if (v.skew != 0) skew(local, v.skew);
+    if (v.rotation != 0) {
+      if (t.rotation) {
+        rotateCosSin(local, t.rotationCos, t.rotationSin);
+      } else {
+        rotate(local, v.rotation);
+      }
+    }
+    if (v.skew != 0) {
+      if (t.skew) {
+        skewSinCos(local, t.skewSin, t.skewCos);
+      } else {
+        skew(local, v.skew);
+      }
+    }
     scale(local, v.scaleX, v.scaleY);
     translate(local, -v.pivotX, -v.pivotY);
     localZ = (v.pivotZ + qz) + -v.pivotZ;
@@ -314,11 +387,18 @@ Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double&
     translate(local, v.deformX, v.deformY);
     deform = {};
     if (v.deformRotation != 0) {
-      deform = {std::cos(v.deformRotation), std::sin(v.deformRotation)};
+      deform = t.deform ? CosSin{t.deformCos, t.deformSin}
+                        : CosSin{std::cos(v.deformRotation), std::sin(v.deformRotation)};
       rotateCosSin(local, deform.c, deform.s);
     }
     translate(local, v.deformLength - v.restLength, 0);
-    if (v.restRotation != 0) rotate(local, -v.restRotation);
+    if (v.restRotation != 0) {
+      if (t.rest) {
+        rotateCosSin(local, t.restCos, t.restSin);
+      } else {
+        rotate(local, -v.restRotation);
+      }
+    }
     translate(local, -v.restX, -v.restY);
   }
   return local;

@@ -58,6 +58,16 @@ struct ValueSource {
   double velocityConstant = 0;
 };
 
+// cos and sin of the angles nodeLocal rotates by that do not change from frame to frame, worked out
+// once (the same calls nodeLocal would make, so the results are bit for bit the same).
+struct LocalTrig {
+  uint8_t rotation = 0, skew = 0, deform = 0, rest = 0;   // which of the pairs below hold
+  double rotationCos = 1, rotationSin = 0;   // of θ
+  double skewSin = 0, skewCos = 1;           // of the skew in radians
+  double deformCos = 1, deformSin = 0;       // of the deform rotation
+  double restCos = 1, restSin = 0;           // of −rθ (undoing the rest rotation)
+};
+
 struct PlanNode {
   NodeValues base;           // every constant value; animated ones are overwritten per frame
   uint32_t firstSource = 0, sourceCount = 0;   // into ClipPlan::sources
@@ -71,6 +81,7 @@ struct PlanNode {
   Index restSlot = kNoIndex;    // hasDeform: its rest values in the instance
   Index matteSlot = kNoIndex;   // deformMatte: its rest/deform end frames in the instance
   Index pivotSlot = kNoIndex;   // has a pivot channel: its pivot in the instance (locators)
+  LocalTrig trig;               // of its constant angles
 };
 
 struct ClipPlan {
@@ -97,7 +108,9 @@ std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip
 struct CosSin {
   double c = 1, s = 0;
 };
-Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform);
+// `trig` (may be null) holds cos and sin of the angles that are constant.
+Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform,
+                 const LocalTrig* trig = nullptr);
 // P = T(rx, ry) · R(rθ) · T(rL, 0) of a node with rest values.
 Affine restFrame(double x, double y, double rotation, double length);
 

@@ -200,7 +200,7 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
         }
       }
       values = &v;
-      local = nodeLocal(v, hasTransform, info.hasDeform, localZ, deformRotation);
+      local = nodeLocal(v, hasTransform, info.hasDeform, localZ, deformRotation, from ? nullptr : &pn.trig);
       if (info.hasDeform) {
         for (Index a = info.parent; a != kNoIndex && plan.info[a].hasDeform; a = plan.info[a].parent) {
           const PlanNode& an = plan.nodes[a];

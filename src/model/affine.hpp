@@ -42,13 +42,17 @@ inline void scale(Affine& m, double sx, double sy) {   // m := m · S(sx, sy)
   m.d *= sy;
 }
 
-// m := m · K(s), the SDK skew [[1, sin s], [0, cos s]] with s in degrees (reference §4).
-inline void skew(Affine& m, double degrees) {
-  const double r = degrees * kPi / 180.0;
-  const double s = std::sin(r), c = std::cos(r);
+// m := m · K(s) with s = sin and c = cos of the skew in radians computed already.
+inline void skewSinCos(Affine& m, double s, double c) {
   const double cc = m.a * s + m.c * c, d = m.b * s + m.d * c;
   m.c = cc;
   m.d = d;
+}
+
+// m := m · K(s), the SDK skew [[1, sin s], [0, cos s]] with s in degrees (reference §4).
+inline void skew(Affine& m, double degrees) {
+  const double r = degrees * kPi / 180.0;
+  skewSinCos(m, std::sin(r), std::cos(r));
 }
 
 inline Affine inverse(const Affine& m) {
