@@ -3,7 +3,6 @@
 // allocates nothing.
 #pragma once
 
-#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -29,25 +28,13 @@ class ThreadPool {
   template <class Body>
   void parallelFor(size_t count, Body&& body) {
     using Fn = std::remove_reference_t<Body>;
-    run(count, 0, [](void* ctx, size_t b, size_t e, unsigned t) { (*static_cast<Fn*>(ctx))(b, e, t); },
-        const_cast<void*>(static_cast<const void*>(&body)));
-  }
-
-  // The same, except that the threads take chunks of `grain` items (the last may be shorter) in
-  // turn until none is left, so a thread the system holds back does less of the work instead of
-  // making every other thread wait for it. Which thread computes which items depends on timing:
-  // use it only where the result of an item does not depend on the thread computing it.
-  template <class Body>
-  void parallelForDynamic(size_t count, size_t grain, Body&& body) {
-    using Fn = std::remove_reference_t<Body>;
-    run(count, grain < 1 ? 1 : grain,
-        [](void* ctx, size_t b, size_t e, unsigned t) { (*static_cast<Fn*>(ctx))(b, e, t); },
+    run(count, [](void* ctx, size_t b, size_t e, unsigned t) { (*static_cast<Fn*>(ctx))(b, e, t); },
         const_cast<void*>(static_cast<const void*>(&body)));
   }
 
  private:
   using Job = void (*)(void*, size_t, size_t, unsigned);
-  void run(size_t count, size_t grain, Job job, void* context);   // grain 0: one fixed chunk per thread
+  void run(size_t count, Job job, void* context);
   void workerLoop(unsigned index);
   void chunk(unsigned index);
 
@@ -57,8 +44,6 @@ class ThreadPool {
   Job job_ = nullptr;
   void* context_ = nullptr;
   size_t count_ = 0;
-  size_t grain_ = 0;
-  std::atomic<size_t> next_{0};   // first item not yet taken (grain_ > 0)
   unsigned long generation_ = 0;
   unsigned pending_ = 0;
   bool stop_ = false;

@@ -24,12 +24,7 @@ void Crowd::update(ThreadPool& pool, std::span<const double> frames) {
     work(0, n, 0);   // a pool larger than promised: no builder per thread, so one thread does it all
     return;
   }
-  // Chunks taken in turn: on a machine shared with other work one thread is often held back, and
-  // with one fixed half each the other would wait for it. Every builder holds the same weights
-  // (copies of the first) and keeps nothing between instances, so which thread builds an
-  // instance does not change its draw data. About 16 chunks per thread keep the shared counter cold.
-  const size_t grain = std::max<size_t>(4, n / (16 * size_t{pool.size()}));
-  pool.parallelForDynamic(n, grain, work);
+  pool.parallelFor(n, work);
 }
 
 }  // namespace hrt

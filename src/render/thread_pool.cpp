@@ -1,7 +1,5 @@
 #include "hrt/thread_pool.hpp"
 
-#include <algorithm>
-
 namespace hrt {
 
 ThreadPool::ThreadPool(unsigned threads) {
@@ -18,22 +16,14 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::chunk(unsigned index) {
-  if (grain_ > 0) {
-    for (;;) {
-      const size_t begin = next_.fetch_add(grain_, std::memory_order_relaxed);
-      if (begin >= count_) return;
-      job_(context_, begin, std::min(count_, begin + grain_), index);
-    }
-  }
   const size_t n = size();
   const size_t begin = count_ * index / n, end = count_ * (index + 1) / n;
   if (begin < end) job_(context_, begin, end, index);
 }
 
-void ThreadPool::run(size_t count, size_t grain, Job job, void* context) {
+void ThreadPool::run(size_t count, Job job, void* context) {
   if (workers_.empty()) {
-    const size_t step = grain > 0 ? grain : count;
-    for (size_t begin = 0; begin < count; begin += step) job(context, begin, std::min(count, begin + step), 0);
+    if (count > 0) job(context, 0, count, 0);
     return;
   }
   {
@@ -41,8 +31,6 @@ void ThreadPool::run(size_t count, size_t grain, Job job, void* context) {
     job_ = job;
     context_ = context;
     count_ = count;
-    grain_ = grain;
-    next_.store(0, std::memory_order_relaxed);   // published to the workers by the mutex
     pending_ = static_cast<unsigned>(workers_.size());
     ++generation_;
   }

@@ -2,7 +2,6 @@
 // test.sh runs every test named *Thread*).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -84,26 +83,6 @@ TEST(CrowdThread, PoolRunsEveryItemOnceInFixedChunks) {
   }
   for (size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i], 50) << i;
   pool.parallelFor(0, [&](size_t, size_t, unsigned) { ADD_FAILURE() << "no work, no call"; });
-}
-
-TEST(CrowdThread, DynamicPoolRunsEveryItemOnceInGrainChunks) {
-  for (unsigned threads : {1u, 2u, 4u}) {
-    ThreadPool pool(threads);
-    std::vector<int> hits(1001, 0);
-    for (size_t grain : {size_t{1}, size_t{7}, size_t{64}, size_t{5000}}) {
-      std::fill(hits.begin(), hits.end(), 0);
-      for (int round = 0; round < 20; ++round) {
-        pool.parallelForDynamic(hits.size(), grain, [&](size_t begin, size_t end, unsigned thread) {
-          EXPECT_LT(thread, threads);
-          EXPECT_LT(begin, end);
-          EXPECT_LE(end - begin, grain);
-          for (size_t i = begin; i < end; ++i) ++hits[i];
-        });
-      }
-      for (size_t i = 0; i < hits.size(); ++i) EXPECT_EQ(hits[i], 20) << i << " grain " << grain;
-    }
-    pool.parallelForDynamic(0, 8, [&](size_t, size_t, unsigned) { ADD_FAILURE() << "no work, no call"; });
-  }
 }
 
 }  // namespace
