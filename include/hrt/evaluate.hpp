@@ -147,15 +147,17 @@ class ClipPose {
   const Project* project_;
   Index clip_;
   double frame_ = 0;
+  bool blended_ = false;   // the last evaluation was a crossfade
   Affine root_;
   // Everything that depends only on the clip: shared by copies of this pose (a crowd copies one).
   std::shared_ptr<const eval::ClipPlan> plan_;
   std::vector<Index> sheetOfPlay_;
   std::vector<int32_t> skinOfGroup_;   // per clip group
   std::vector<NodePose> nodes_;
-  std::vector<Vec3> pivot_;            // per node with a pivot channel, this frame (locators)
-  std::vector<RestValues> rest_;       // per node with rest channels, this frame (bone conjugation)
-  std::vector<Affine> restEnd_, deformEnd_;   // per deform-matte node, this frame
+  std::vector<Vec3> pivot_;            // per node with an animated pivot, this frame (locators); every
+                                       // node with a pivot channel once evaluated blended
+  std::vector<RestValues> rest_;       // likewise per node with animated rest values (bone conjugation)
+  std::vector<Affine> restEnd_, deformEnd_;   // per deform-matte node that is not a bone, this frame
   std::vector<eval::SegmentState> segments_;  // per timing group of the plan, this frame
   std::vector<float> curveValues_;     // per animated curve of the plan, this frame
   std::vector<DrawItem> draws_;

@@ -30,6 +30,7 @@ class PlanBuilder {
     buildNodes();
     buildBonesAndMasks();
     for (Index i = 0; i < plan_.info.size(); ++i) buildValues(i);
+    numberSlots();
   }
 
  private:
@@ -262,8 +263,9 @@ class PlanBuilder {
           vs.kind = ValueSource::Kind::Pivot;
           vs.curve = curve;
           plan_.sources.push_back(vs);
+          node.pivotAnimated = 1;
         }
-        node.pivotSlot = plan_.pivotSlots++;
+        node.pivotSlot = 0;   // numbered by numberSlots
       }
       if (s.hasDeform) {
         restAnimated = value(Channel::RestOffsetX, 0, &NodeValues::restX) | restAnimated;
@@ -278,8 +280,8 @@ class PlanBuilder {
       value(Channel::Opacity, 1, &NodeValues::opacity);
     }
     node.sourceCount = static_cast<uint32_t>(plan_.sources.size()) - node.firstSource;
-    if (info.hasDeform) node.restSlot = plan_.restSlots++;
-    if (info.deformMatte) node.matteSlot = plan_.matteSlots++;
+    if (info.hasDeform) node.restSlot = 0;   // numbered by numberSlots
+    if (info.deformMatte && plan_.boneOfPose[i] == kNoIndex) node.matteSlot = plan_.matteSlots++;
     node.restConstant = restAnimated ? 0 : 1;
     const NodeValues& v = node.base;
     auto animated = [&](double NodeValues::*slot) {
@@ -333,6 +335,21 @@ class PlanBuilder {
         for (Index a = info.parent; a != kNoIndex && plan_.info[a].hasDeform; a = plan_.info[a].parent) {
           node.local = model::multiply(model::multiply(plan_.nodes[a].pa, node.local), plan_.nodes[a].paInverse);
         }
+      }
+    }
+  }
+
+  // Rest and pivot slots: those of animated values first.
+  void numberSlots() {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (PlanNode& n : plan_.nodes) {
+        const bool restAnimated = !n.restConstant;
+        if (n.restSlot != kNoIndex && restAnimated == (pass == 0)) n.restSlot = plan_.restSlots++;
+        if (n.pivotSlot != kNoIndex && (n.pivotAnimated != 0) == (pass == 0)) n.pivotSlot = plan_.pivotSlots++;
+      }
+      if (pass == 0) {
+        plan_.animatedRestSlots = plan_.restSlots;
+        plan_.animatedPivotSlots = plan_.pivotSlots;
       }
     }
   }

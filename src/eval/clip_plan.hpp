@@ -78,9 +78,13 @@ struct PlanNode {
   Affine pa, paInverse;      // P = T(rx, ry) · R(rθ) · T(rL, 0), conjugating deformed children
   double restCos = 1, restSin = 0;   // of the rest rotation, when restConstant
   double deformCos = 1, deformSin = 0;   // of the deform rotation, when constant
-  Index restSlot = kNoIndex;    // hasDeform: its rest values in the instance
-  Index matteSlot = kNoIndex;   // deformMatte: its rest/deform end frames in the instance
-  Index pivotSlot = kNoIndex;   // has a pivot channel: its pivot in the instance (locators)
+  // Slots in the instance. Those of animated values are numbered first: an instance keeps only
+  // those until it is first evaluated blended (then every value varies).
+  Index restSlot = kNoIndex;    // hasDeform: its rest values
+  Index matteSlot = kNoIndex;   // deformMatte and not a bone: its rest/deform end frames (a bone's
+                                // are in its BonePose)
+  Index pivotSlot = kNoIndex;   // has a pivot channel: its pivot (locators)
+  uint8_t pivotAnimated = 0;    // its pivot curve is not constant
   LocalTrig trig;               // of its constant angles
 };
 
@@ -96,6 +100,7 @@ struct ClipPlan {
   std::vector<BonePose> bones;         // play, node, parentBone of every bone
   size_t candidates = 0;
   uint32_t restSlots = 0, matteSlots = 0, pivotSlots = 0;
+  uint32_t animatedRestSlots = 0, animatedPivotSlots = 0;   // the first slots: animated values
 };
 
 std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip);

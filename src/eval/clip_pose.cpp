@@ -21,8 +21,9 @@ ClipPose::ClipPose(const Project& project, Index clip)
     sheetOfPlay_.push_back(b.sheetGroup == kNoIndex ? kNoIndex : project.chooseSheet(b.sheetGroup, ""));
   }
   nodes_.resize(plan.info.size());
-  pivot_.resize(plan.pivotSlots);
-  rest_.resize(plan.restSlots);
+  // Only the animated ones until the first crossfade (evaluateNodes).
+  pivot_.resize(plan.animatedPivotSlots);
+  rest_.resize(plan.animatedRestSlots);
   restEnd_.resize(plan.matteSlots);
   deformEnd_.resize(plan.matteSlots);
   segments_.resize(plan.groups.size());
@@ -143,6 +144,12 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
   const Project& pr = *project_;
   const ClipPlan& plan = *plan_;
   frame_ = frame;
+  if (from && (pivot_.size() < plan.pivotSlots || rest_.size() < plan.restSlots)) {
+    // Blended, every rest value and pivot may differ from the plan's: they all get a slot (once).
+    pivot_.resize(plan.pivotSlots);
+    rest_.resize(plan.restSlots);
+  }
+  blended_ = from != nullptr;
   const auto fframe = static_cast<float>(frame);
   const bool fromDrawings = from && weight < 0.5;
   if (!from) evaluateCurves(fframe);
@@ -215,8 +222,8 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
       }
     }
     const NodeValues& val = *values;
-    if (pn.restSlot != kNoIndex) rest_[pn.restSlot] = {val.restX, val.restY, val.restLength, val.restRotation};
-    if (pn.pivotSlot != kNoIndex) pivot_[pn.pivotSlot] = {val.pivotX, val.pivotY, val.pivotZ};
+    if (pn.restSlot < rest_.size()) rest_[pn.restSlot] = {val.restX, val.restY, val.restLength, val.restRotation};
+    if (pn.pivotSlot < pivot_.size()) pivot_[pn.pivotSlot] = {val.pivotX, val.pivotY, val.pivotZ};
     NodePose& pose = nodes_[i];
     if (info.parent == kNoIndex) {
       pose.world = multiply(root_, local);
@@ -240,9 +247,15 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
       // Rest and deform frames of deformation matte nodes (reference §10).
       const bool parentInMatte = info.parent != kNoIndex && plan.info[info.parent].deformMatte;
       const Affine parentModel = info.parent == kNoIndex ? root_ : nodes_[info.parent].world;
+      // A bone's end frames are in its BonePose, other matte nodes' in restEnd_ and deformEnd_.
+      const Index parentBone = parentInMatte ? plan.boneOfPose[info.parent] : kNoIndex;
       const Index parentSlot = parentInMatte ? plan.nodes[info.parent].matteSlot : kNoIndex;
-      const Affine& parentRestEnd = parentInMatte ? restEnd_[parentSlot] : parentModel;
-      const Affine& parentDeformEnd = parentInMatte ? deformEnd_[parentSlot] : parentModel;
+      const Affine& parentRestEnd = !parentInMatte            ? parentModel
+                                    : parentBone != kNoIndex ? bones_[parentBone].restEnd
+                                                              : restEnd_[parentSlot];
+      const Affine& parentDeformEnd = !parentInMatte            ? parentModel
+                                      : parentBone != kNoIndex ? bones_[parentBone].deformEnd
+                                                                : deformEnd_[parentSlot];
       Affine rs = parentRestEnd;
       translate(rs, val.restX, val.restY);
       if (val.restRotation != 0) {
@@ -262,10 +275,11 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
         de = ds;
         translate(de, val.deformLength, 0);
       }
-      restEnd_[pn.matteSlot] = re;
-      deformEnd_[pn.matteSlot] = de;
       const Index bone = plan.boneOfPose[i];
-      if (bone != kNoIndex) {
+      if (bone == kNoIndex) {
+        restEnd_[pn.matteSlot] = re;
+        deformEnd_[pn.matteSlot] = de;
+      } else {
         BonePose& b = bones_[bone];
         b.restStart = rs;
         b.restEnd = re;
@@ -342,8 +356,12 @@ Locator ClipPose::locatorOf(Index poseIndex) const {
   Locator l;
   if (poseIndex >= nodes_.size()) return l;
   Affine m = nodes_[poseIndex].world;
-  const Index slot = plan_->nodes[poseIndex].pivotSlot;
-  const Vec3 p = slot == kNoIndex ? Vec3{} : pivot_[slot];
+  // The pivot: this frame's when animated or blended, else the plan's constant one.
+  const eval::PlanNode& pn = plan_->nodes[poseIndex];
+  const Index slot = pn.pivotSlot;
+  const Vec3 p = slot == kNoIndex                                           ? Vec3{}
+                 : slot < pivot_.size() && (blended_ || pn.pivotAnimated) ? pivot_[slot]
+                                                                          : Vec3{pn.base.pivotX, pn.base.pivotY, pn.base.pivotZ};
   model::translate(m, p.x, p.y);
   l.x = m.tx;
   l.y = m.ty;
