@@ -58,6 +58,16 @@ struct ValueSource {
   double velocityConstant = 0;
 };
 
+// cos and sin of the angles nodeLocal rotates by that do not change from frame to frame, worked out
+// once (the same calls nodeLocal would make, so the results are bit for bit the same).
+struct LocalTrig {
+  uint8_t rotation = 0, skew = 0, deform = 0, rest = 0;   // which of the pairs below hold
+  double rotationCos = 1, rotationSin = 0;   // of θ
+  double skewSin = 0, skewCos = 1;           // of the skew in radians
+  double deformCos = 1, deformSin = 0;       // of the deform rotation
+  double restCos = 1, restSin = 0;           // of −rθ (undoing the rest rotation)
+};
+
 struct PlanNode {
   NodeValues base;           // every constant value; animated ones are overwritten per frame
   uint32_t firstSource = 0, sourceCount = 0;   // into ClipPlan::sources
@@ -68,9 +78,14 @@ struct PlanNode {
   Affine pa, paInverse;      // P = T(rx, ry) · R(rθ) · T(rL, 0), conjugating deformed children
   double restCos = 1, restSin = 0;   // of the rest rotation, when restConstant
   double deformCos = 1, deformSin = 0;   // of the deform rotation, when constant
-  Index restSlot = kNoIndex;    // hasDeform: its rest values in the instance
-  Index matteSlot = kNoIndex;   // deformMatte: its rest/deform end frames in the instance
-  Index pivotSlot = kNoIndex;   // has a pivot channel: its pivot in the instance (locators)
+  // Slots in the instance. Those of animated values are numbered first: an instance keeps only
+  // those until it is first evaluated blended (then every value varies).
+  Index restSlot = kNoIndex;    // hasDeform: its rest values
+  Index matteSlot = kNoIndex;   // deformMatte and not a bone: its rest/deform end frames (a bone's
+                                // are in its BonePose)
+  Index pivotSlot = kNoIndex;   // has a pivot channel: its pivot (locators)
+  uint8_t pivotAnimated = 0;    // its pivot curve is not constant
+  LocalTrig trig;               // of its constant angles
 };
 
 struct ClipPlan {
@@ -85,6 +100,7 @@ struct ClipPlan {
   std::vector<BonePose> bones;         // play, node, parentBone of every bone
   size_t candidates = 0;
   uint32_t restSlots = 0, matteSlots = 0, pivotSlots = 0;
+  uint32_t animatedRestSlots = 0, animatedPivotSlots = 0;   // the first slots: animated values
 };
 
 std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip);
@@ -97,7 +113,9 @@ std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip
 struct CosSin {
   double c = 1, s = 0;
 };
-Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform);
+// `trig` (may be null) holds cos and sin of the angles that are constant.
+Affine nodeLocal(const NodeValues& v, bool hasTransform, bool hasDeform, double& localZ, CosSin& deform,
+                 const LocalTrig* trig = nullptr);
 // P = T(rx, ry) · R(rθ) · T(rL, 0) of a node with rest values.
 Affine restFrame(double x, double y, double rotation, double length);
 
