@@ -176,6 +176,17 @@ std::string Context::elementName(pugi::xml_node node) const {
   return std::string(name.substr(0, kMaxQuoted)) + (name.size() > kMaxQuoted ? "..." : "");
 }
 
+void Context::checkLength(pugi::xml_node node, std::string_view name, std::string_view value) const {
+  if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
+    fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
+                   std::to_string(limits_.maxStringLength) + " bytes");
+  }
+}
+
+void Context::warnUnknownAttribute(pugi::xml_node node, std::string_view name) {
+  warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
+}
+
 void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::string_view> known,
                              std::string_view* values) {
   const std::size_t n = known.size();
@@ -183,17 +194,14 @@ void Context::readAttributes(pugi::xml_node node, std::initializer_list<std::str
   for (pugi::xml_attribute a : node.attributes()) {
     const std::string_view name = a.name();
     const std::string_view value = a.value();
-    if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
-      fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
-                     std::to_string(limits_.maxStringLength) + " bytes");
-    }
+    checkLength(node, name, value);
     std::size_t k = 0;   // the known names are short: compare size and first byte before the rest
     for (const std::string_view& kn : known) {
       if (kn.size() == name.size() && !name.empty() && kn[0] == name[0] && kn == name) break;
       ++k;
     }
     if (k == n) {
-      warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
+      warnUnknownAttribute(node, name);
     } else if (values[k].data() == nullptr) {
       values[k] = value;
     }
@@ -204,12 +212,9 @@ void Context::checkAttributes(pugi::xml_node node, std::initializer_list<std::st
   for (pugi::xml_attribute a : node.attributes()) {
     const std::string_view name = a.name();
     const std::string_view value = a.value();
-    if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
-      fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
-                     std::to_string(limits_.maxStringLength) + " bytes");
-    }
+    checkLength(node, name, value);
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      warn(node, "unknown attribute " + quote(name) + " on <" + elementName(node) + "> ignored");
+      warnUnknownAttribute(node, name);
     }
   }
 }

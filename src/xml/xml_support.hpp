@@ -93,6 +93,8 @@ class Context {
 
  private:
   std::string elementName(pugi::xml_node node) const;
+  void checkLength(pugi::xml_node node, std::string_view name, std::string_view value) const;
+  void warnUnknownAttribute(pugi::xml_node node, std::string_view name);
 
   std::string_view text_;
   const std::string& file_;
