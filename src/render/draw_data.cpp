@@ -234,8 +234,10 @@ void appendMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid
 }
 
 // The inner loops of appendPlanned, also compiled for AVX2 and chosen at run time (no FMA: the
-// results are the same bit for bit on every x86-64).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+// results are the same bit for bit on every x86-64). Not under ThreadSanitizer: the clones' ifunc
+// resolver runs during relocation, before the TSan runtime exists, and crashes there.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
+    !defined(__SANITIZE_THREAD__)
 #define HRT_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define HRT_VECTOR_CLONES
