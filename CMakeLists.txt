@@ -139,7 +139,9 @@ endif()
 
 # Installation: headers, both libraries, the CLI, a CMake package (find_package(hrt): hrt::hrt,
 # hrt::hrt_static) and hrt.pc. Both files are relocatable: they find the prefix from where they are.
-install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+# gl_renderer.hpp stays out until hrt_gl itself is installed.
+install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "gl_renderer.hpp" EXCLUDE)
 install(FILES capi/hrt.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt)
 install(TARGETS hrt_shared EXPORT hrtTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -147,6 +149,9 @@ install(TARGETS hrt_shared EXPORT hrtTargets
 install(TARGETS hrt_core EXPORT hrtStaticTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS hrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET hrt-viewer)
+  install(TARGETS hrt-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 set(HRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hrt)
 install(EXPORT hrtTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
 install(EXPORT hrtStaticTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
