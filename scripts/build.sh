@@ -42,6 +42,13 @@ if [[ -f "$dir/CMakeCache.txt" ]] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja'
   rm -rf "$dir/CMakeCache.txt" "$dir/CMakeFiles"
 fi
 
+# ccache, when installed, makes rebuilds cheap across trees and clones; CCACHE_BASEDIR makes its
+# keys independent of where the clone is.
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+  args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
 cmake -S . -B "$dir" -G Ninja "${args[@]}"
 if [[ $# -gt 0 ]]; then
   cmake --build "$dir" --parallel "$jobs" --target "$@"

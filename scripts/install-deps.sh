@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential      # gcc, g++, make, libc headers
   cmake
   ninja-build
+  ccache               # compiler cache: rebuilds of the three trees and of other clones
   pkg-config
   clang                # second compiler; libFuzzer targets
   libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes
