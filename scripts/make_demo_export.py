@@ -8,7 +8,8 @@ authored by the hrt project (MIT licence); nothing is copied from any sample.
 
 Python 3 standard library only (PNG written with zlib + struct).
 
-    python3 scripts/make_demo_export.py            # (re)generate examples/demo
+    python3 scripts/make_demo_export.py            # (re)generate examples/demo and demo_loose.tbg
+    python3 scripts/make_demo_export.py --loose-only   # only examples/demo_loose.tbg, from examples/demo
     python3 scripts/make_demo_export.py --check    # validate examples/demo
     python3 scripts/make_demo_export.py --preview /tmp/demo_preview.png
     python3 scripts/make_demo_export.py --dump Hop_Idle 1
@@ -33,6 +34,7 @@ import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_OUT = os.path.normpath(os.path.join(HERE, "..", "examples", "demo"))
+DEFAULT_LOOSE = os.path.normpath(os.path.join(HERE, "..", "examples", "demo_loose.tbg"))
 
 SHEET = "demo"
 # resolution name -> sheet pixels per world unit
@@ -1203,6 +1205,71 @@ def generate(out):
 
 
 # ==========================================================================
+# the same export in the loose-sprite layout of Harmony 22+ .tbg archives
+
+
+def loose_padding(i):
+    """Transparent margins (left, top, right, bottom) around sprite i's rect in its own PNG: every
+    rect lies away from its PNG's corner, differently on each side, so the pivot and the rect's shift
+    from the PNG's centre (reference-behaviour.md section 8.1) are both exercised."""
+    return 3 + (i * 7) % 11, 2 + (i * 5) % 9, 4 + (i * 3) % 7, 1 + (i * 11) % 6
+
+
+def write_loose_tbg(folder, tbg):
+    """Writes the export in `folder` (spriteSheets.xml layout) as a .tbg archive whose drawings are
+    loose PNGs with .png.sprite crops: sprites/<sheet>/<resolution>/<sprite>.png and no
+    spriteSheets.xml (the demo's sprite names already end in ".png", as Harmony 22+ writes them). Each PNG is larger than its rect; the pivot is
+    chosen so that every pixel lands where the sheet sprite puts it:
+        offsetX = -pivotX + (rectX + rectWidth/2 - W/2)
+        offsetY = -pivotY + (H/2 - rectY - rectHeight/2)
+    so hrt must draw the archive exactly as it draws the folder (tests/render/golden_test.cpp)."""
+    import zipfile
+    entries = {}
+    for fn in ("stage.xml", "skeleton.xml", "animation.xml"):
+        with open(os.path.join(folder, fn), "rb") as f:
+            entries[fn] = f.read()
+    with open(os.path.join(folder, "drawingAnimation.xml"), "rb") as f:
+        entries["drawingAnimation.xml"] = f.read()  # its drw names already end in ".png"
+    for fn in sorted(os.listdir(os.path.join(folder, "audio"))):
+        with open(os.path.join(folder, "audio", fn), "rb") as f:
+            entries["audio/" + fn] = f.read()
+
+    ss = ET.parse(os.path.join(folder, "spriteSheets.xml")).getroot()
+    tmp = tbg + ".png-tmp"
+    for sheet in ss.iter("spritesheet"):
+        W0, H0, img = read_png(os.path.join(folder, sheet.get("filename")))
+        base = "sprites/%s/%s/" % (sheet.get("name"), sheet.get("resolution"))
+        for i, sp in enumerate(sheet.iter("sprite")):
+            x, y, w, h = (int(v) for v in sp.get("rect").split(","))
+            left, top, right, bottom = loose_padding(i)
+            W, H = w + left + right, h + top + bottom
+            px = bytearray(W * H * 4)
+            for j in range(h):
+                src = ((y + j) * W0 + x) * 4
+                dst = ((top + j) * W + left) * 4
+                px[dst:dst + w * 4] = img[src:src + w * 4]
+            ox, oy = float(sp.get("offsetX")), float(sp.get("offsetY"))
+            pivot_x = -ox + (left + w / 2.0 - W / 2.0)
+            pivot_y = -oy + (H / 2.0 - top - h / 2.0)
+            write_png(tmp, W, H, px)
+            with open(tmp, "rb") as f:
+                entries[base + sp.get("name")] = f.read()  # the name is the PNG's file name
+            entries[base + sp.get("name") + ".sprite"] = (
+                '<crop centreX="%s" centreY="%s" pivotX="%s" pivotY="%s" scaleX="%s" scaleY="%s" '
+                'rectX="%d" rectY="%d" rectWidth="%d" rectHeight="%d"/>\n'
+                % (fmt(pivot_x), fmt(pivot_y), fmt(pivot_x), fmt(pivot_y), sp.get("scaleX"), sp.get("scaleY"),
+                   left, top, w, h)).encode()
+    os.remove(tmp)
+    with zipfile.ZipFile(tbg + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
+        for name in sorted(entries):  # fixed order and dates: the archive is reproducible
+            info = zipfile.ZipInfo(name, date_time=(2026, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            z.writestr(info, entries[name])
+    os.replace(tbg + ".tmp", tbg)
+    print("  wrote %s (%d files)" % (tbg, len(entries)))
+
+
+# ==========================================================================
 # --check: consistency of an export folder
 
 
@@ -2211,6 +2278,8 @@ def dump(out, clip, f, res):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default=DEFAULT_OUT)
+    ap.add_argument("--loose", default=DEFAULT_LOOSE, help="where the loose-sprite .tbg goes")
+    ap.add_argument("--loose-only", action="store_true", help="only write the loose-sprite .tbg from --out")
     ap.add_argument("--check", action="store_true", help="validate the export instead of generating it")
     ap.add_argument("--preview", metavar="PNG", help="render a contact sheet of every clip")
     ap.add_argument("--res", default="sd")
@@ -2230,8 +2299,12 @@ def main():
     if a.dump:
         dump(a.out, a.dump[0], float(a.dump[1]), a.res)
         return 0
+    if a.loose_only:
+        write_loose_tbg(a.out, a.loose)
+        return 0
     print("generating", a.out)
     generate(a.out)
+    write_loose_tbg(a.out, a.loose)
     errors, notes = check(a.out)
     for e in errors:
         print("ERROR:", e)

@@ -11,7 +11,9 @@ namespace hrt::binary {
 
 inline constexpr char kMagic[8] = {'H', 'R', 'T', 'P', 'R', 'O', 'J', 0x1A};
 inline constexpr uint16_t kMajorVersion = 1;   // a reader refuses any other major version
-inline constexpr uint16_t kMinorVersion = 0;   // later minors only add sections
+inline constexpr uint16_t kMinorVersion = 1;   // later minors only add sections
+// 1.1: loose sprites placed by their pivot (reference §8.1); 1.0 files with packed sheets are refused.
+inline constexpr uint16_t kFirstMinorWithPivotPlacement = 1;
 inline constexpr uint32_t kEndianTag = 0x01020304;
 inline constexpr uint32_t kSectionAlignment = 16;
 

@@ -170,6 +170,16 @@ Result<Project> openImage(Image image, const std::string& file, const LoadLimits
     return 0;
   }, limits);
   if (!s) return s.error();
+  // Before 1.1, loose sprites (packed sheets) were placed at +centre instead of −pivot (reference
+  // §8.1): such a file draws every part off by twice its pivot, so it is refused, not drawn wrong.
+  if (h.minor < kFirstMinorWithPivotPlacement) {
+    for (const Sheet& sheet : project.sheets) {
+      if (sheet.packed) {
+        return at(file, 10, "format version 1." + std::to_string(h.minor) +
+                                " placed loose sprites wrongly (hrt before format 1.1): convert the export again");
+      }
+    }
+  }
   return project;
 }
 

@@ -3,6 +3,7 @@
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
+#include "compile/export_checks.hpp"
 #include "compile/load_source.hpp"
 #include "compile/loose_sprites.hpp"
 #include "compile/project_compiler.hpp"
@@ -143,6 +144,7 @@ Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options)
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
   if (!docs) return diagnostics;
   Result<ProjectData> project = compile::compileProject(*docs, options.limits, diagnostics);
+  compile::checkExport(*docs, project ? &project.value() : nullptr, diagnostics);
   if (project) {
     for (const Sound& s : project->sounds) {
       if (!source.exists(std::string(project->str(s.path)))) {

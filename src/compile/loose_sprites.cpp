@@ -79,6 +79,10 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
                          ", too large for a sheet of at most " +
                          std::to_string(limits.maxImageSide) + " pixels a side");
   }
+  // The quad is the crop rect, not the whole PNG: move it from the PNG's centre to the rect's
+  // (y up), so that every pixel stays where the whole PNG would put it (§8.1).
+  sprite.offsetX += sprite.sourceX + 0.5 * sprite.w - 0.5 * size->width;
+  sprite.offsetY += 0.5 * size->height - sprite.sourceY - 0.5 * sprite.h;
   sprite.sourceImage = pngPath;
   return std::optional<xml::SpriteDoc>(std::move(sprite));
 }

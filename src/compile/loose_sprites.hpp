@@ -16,6 +16,10 @@ namespace hrt::compile {
 // (reference-behaviour.md §8: "the first <spritesheet> listed"). Sprites are named after their
 // PNG file ("Hole_0.png", as drw@name spells it), in name order.
 //
+// Placement (reference-behaviour §8.1, Toon Boom's .tbg importer): the PNG's centre is drawn at
+// −pivot; the quad is the crop rect, so its offset is −pivot plus the rect centre's shift from the
+// PNG's centre (y up). Every pixel then lands where the whole PNG would put it.
+//
 // Each sprite's w×h region (the crop rect, or the whole PNG when the crop has none) is placed
 // with stb_rect_pack, surrounded by one transparent pixel of its own: neighbours are 2 pixels
 // apart and 1 from the sheet edge, so linear filtering — even half a pixel off, as the plain

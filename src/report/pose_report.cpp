@@ -157,6 +157,12 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
       w.key("sprite");
       w.string(pr.str(pr.sprites[d.sprite].name));
       w.raw(",");
+      w.key("w");
+      w.number(pr.sprites[d.sprite].w);
+      w.raw(",");
+      w.key("h");
+      w.number(pr.sprites[d.sprite].h);
+      w.raw(",");
       w.key("z");
       w.number(d.z);
       w.raw(",");

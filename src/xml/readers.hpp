@@ -26,8 +26,10 @@ Result<SpriteSheetFile> readSpriteSheets(std::string_view text, const std::strin
                                          const LoadLimits& limits, Diagnostics& diagnostics);
 
 // One loose-sprite crop file (`<crop centreX centreY pivotX pivotY scaleX scaleY angleDegrees
-// rectX rectY rectWidth rectHeight/>`), as a SpriteDoc: offset = centre, rect size = rectWidth ×
-// rectHeight, source = rectX/rectY inside the sprite's PNG. `name` becomes the sprite name.
+// rectX rectY rectWidth rectHeight/>`), as a SpriteDoc: offset = −pivot (the PNG's centre relative
+// to the node's origin; the caller adds the crop rect's shift from the PNG's centre), rect size =
+// rectWidth × rectHeight, source = rectX/rectY inside the sprite's PNG. `name` becomes the sprite
+// name.
 Result<SpriteDoc> readSpriteCrop(std::string_view text, const std::string& file,
                                  const std::string& name, const LoadLimits& limits,
                                  Diagnostics& diagnostics);

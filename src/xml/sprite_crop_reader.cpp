@@ -27,20 +27,22 @@ Result<SpriteDoc> readSpriteCrop(std::string_view text, const std::string& file,
     Context cx(text, file, limits, diagnostics);
     pugi::xml_document doc;
     const pugi::xml_node root = cx.parseRoot(doc, "crop");
-    // pivotX/pivotY equal the centre in every export seen; the SDK has no use for them.
     cx.checkAttributes(root, {"centreX", "centreY", "pivotX", "pivotY", "scaleX", "scaleY",
                               "angleDegrees", "rectX", "rectY", "rectWidth", "rectHeight"});
-    cx.optNumber(root, "pivotX");
-    cx.optNumber(root, "pivotY");
     SpriteDoc sprite;
     sprite.name = name;
     sprite.file = file;
     sprite.line = cx.line(root);
-    sprite.offsetX = cx.number(root, "centreX", 0);
-    sprite.offsetY = cx.number(root, "centreY", 0);
+    // Toon Boom's .tbg importer (reference-behaviour §8.1): the pivot is
+    // where the node's origin sits, measured from the PNG's centre, so the PNG's centre is drawn
+    // at −pivot. centre equals pivot in every export seen and stands in when pivot is absent.
+    // The caller shifts the offset to the crop rect's centre once it knows the PNG's size.
+    // angleDegrees is not read by the importer (always 0), so neither is it here.
+    sprite.offsetX = -cx.number(root, "pivotX", cx.number(root, "centreX", 0));
+    sprite.offsetY = -cx.number(root, "pivotY", cx.number(root, "centreY", 0));
     sprite.scaleX = cx.number(root, "scaleX", 1);
     sprite.scaleY = cx.number(root, "scaleY", 1);
-    sprite.angleDegrees = cx.number(root, "angleDegrees", 0);
+    cx.optNumber(root, "angleDegrees");
     sprite.sourceX = cx.integer(root, "rectX", 0);
     sprite.sourceY = cx.integer(root, "rectY", 0);
     sprite.w = readExtent(cx, root, "rectWidth");

@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 using testing::TempDir;
 
 const std::string kDemo = std::string(HRT_SOURCE_DIR) + "/examples/demo";
+const std::string kLooseDemo = std::string(HRT_SOURCE_DIR) + "/examples/demo_loose.tbg";
 
 std::shared_ptr<const Project> load(const std::string& path) {
   Result<LoadedProject> loaded = loadProject(path);
@@ -128,6 +129,30 @@ TEST(BinaryFile, NewerMinorVersionWithAnUnknownSectionIsReadable) {
   ASSERT_TRUE(p) << p.error().toString();
   EXPECT_EQ(p->clips.size(), 4u);
 }
+
+// Format 1.0 placed loose sprites at +centre; such files are refused with a way out, while 1.0
+// files of sheet exports, whose meaning did not change, still open.
+TEST(BinaryFile, MinorVersionZeroIsRefusedOnlyForLooseSprites) {
+  TempDir dir;
+  auto asMinorZero = [](std::string bytes) {
+    binary::FileHeader h;
+    std::memcpy(&h, bytes.data(), sizeof h);
+    h.minor = 0;
+    std::memcpy(bytes.data(), &h, sizeof h);
+    return bytes;
+  };
+  const std::string loose = convert(kLooseDemo, dir / "loose.hrt");
+  Result<Project> refused = open(asMinorZero(loose));
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().where.offset, 10);
+  EXPECT_NE(refused.error().message.find("convert the export again"), std::string::npos) << refused.error().message;
+  EXPECT_TRUE(open(loose));
+
+  Result<Project> sheets = open(asMinorZero(convert(kDemo, dir / "demo.hrt")));
+  EXPECT_TRUE(sheets) << sheets.error().toString();
+}
+
+TEST(BinaryFile, LooseSpriteDemoGivesTheSamePoses) { expectSamePoses(kLooseDemo); }
 
 TEST(BinaryFile, EveryPrefixIsRejectedWithAnOffset) {
   TempDir dir;

@@ -6,6 +6,10 @@
 //    order: bone weights depend on it) and resolution, and every value is compared with a fixed
 //    tolerance: draw list, matrices, z, opacity, masks, skinned meshes, node matrices, bones and
 //    locators.
+//    Loose-sprite exports, whose reference draws are null (the SDK cannot draw them), have their
+//    draws compared with ../shared/conformance-loose instead: the draws Toon Boom's .tbg importer
+//    would make from the reference's node matrices (count, order, node, sprite, z, matrix, quad
+//    size, and opacity where it is a number; masks and meshes are not modelled there).
 //  * Conformance/ConformanceCurves.MatchReference/<export>: every timed value of animation.xml,
 //    sampled with hrt::evaluateCurve / evaluateCurve3.
 //
@@ -64,6 +68,7 @@ constexpr uint64_t kMaxReportedFailures = 20;   // per test; the rest are only c
 
 fs::path conformanceDir() { return fs::path(HRT_SOURCE_DIR) / ".." / "shared" / "conformance"; }
 fs::path samplesDir() { return fs::path(HRT_SOURCE_DIR) / ".." / "shared" / "samples"; }
+fs::path looseDir() { return fs::path(HRT_SOURCE_DIR) / ".." / "shared" / "conformance-loose"; }
 
 bool dataPresent() { return fs::is_directory(conformanceDir()) && fs::is_directory(samplesDir()); }
 
@@ -486,8 +491,10 @@ void comparePoints(Checker& ck, Kind kind, const json& e, const json& a, size_t 
 
 std::string drawId(const json& d) { return text(field(d, "node")) + "/" + text(field(d, "sprite")); }
 
-void compareDraws(Checker& ck, const json& refDraws, const json& hrtDraws, const PropsQuirk& quirk) {
-  if (refDraws.is_null()) return;   // loose-sprite export: the reference could not draw it
+// `loose`: refDraws come from ../shared/conformance-loose (no masks or meshes, the quad's size,
+// opacity null where the reference sampled no value).
+void compareDraws(Checker& ck, const json& refDraws, const json& hrtDraws, const PropsQuirk& quirk,
+                  bool loose) {
   if (!refDraws.is_array() || !hrtDraws.is_array()) {
     ck.fail([] { return std::string("draws"); }, "expected an array, actual " + hrtDraws.dump().substr(0, 100));
     return;
@@ -524,6 +531,14 @@ void compareDraws(Checker& ck, const json& refDraws, const json& hrtDraws, const
     if (!quirk.active) ck.same(field(e, "play"), field(a, "play"), what("play"));
     ck.number(kZ, field(e, "z"), field(a, "z"), kTolZ, what("z"));
     compareMatrix(ck, field(e, "matrix"), field(a, "matrix"), kLinear, kTranslation, what("matrix"));
+    if (loose) {
+      if (field(e, "opacity").is_number()) {
+        ck.number(kOpacity, field(e, "opacity"), field(a, "opacity"), kTolOpacity, what("opacity"));
+      }
+      ck.same(field(e, "w"), field(a, "w"), what("w"));
+      ck.same(field(e, "h"), field(a, "h"), what("h"));
+      continue;
+    }
     ck.number(kOpacity, field(e, "opacity"), field(a, "opacity"), kTolOpacity, what("opacity"));
 
     const json& em = field(e, "mask");
@@ -689,15 +704,34 @@ TEST_P(ConformanceClip, MatchesReference) {
   const PropsQuirk quirk = detectPropsQuirk(*project, clipIndex, ref, error);
   ASSERT_TRUE(error.empty()) << label << ": " << error;
 
+  // Null reference draws (a loose-sprite export): the expected draws of conformance-loose, by frame.
+  std::map<double, json> looseDraws;
+  bool drawsNull = false;
+  for (const json& f : refFrames) drawsNull = drawsNull || field(f, "draws").is_null();
+  if (drawsNull && fs::is_directory(looseDir())) {
+    const fs::path looseFile = looseDir() / c.exportName / (c.clipName + ".json");
+    ASSERT_TRUE(fs::is_regular_file(looseFile))
+        << label << ": the reference has no draws and " << looseFile << " does not exist";
+    std::optional<json> loose = parseFile(looseFile, error);
+    ASSERT_TRUE(loose) << error;
+    for (const json& f : field(*loose, "frames")) {
+      looseDraws[field(f, "frame").get<double>()] = field(f, "draws");
+    }
+  }
+
   Checker ck(label);
   ck.same(field(ref, "kind"), field(hrt, "kind"), [] { return std::string("kind"); });
   if (refResolution.is_string()) ck.same(refResolution, field(hrt, "resolution"), [] { return std::string("resolution"); });
   const double refLength = field(ref, "length").get<double>();
   const double hrtLength = field(hrt, "length").get<double>();
   std::string note;
+  if (drawsNull) {
+    note = looseDraws.empty() ? "  [no reference draws: ../shared/conformance-loose absent]"
+                              : "  [draws from conformance-loose]";
+  }
   if (quirk.active) {
     const double own = ownLength(*project, project->clips[clipIndex]);
-    note = "  [props quirk: only play '" + quirk.propPlay + "' compared; length " + fmt(hrtLength) + " (own " +
+    note += "  [props quirk: only play '" + quirk.propPlay + "' compared; length " + fmt(hrtLength) + " (own " +
            fmt(own) + "), reference " + fmt(refLength) + "]";
     EXPECT_NEAR(hrtLength, own, kTolLength) << label << ": length must be the max over the clip's own exposures";
     EXPECT_LE(hrtLength, refLength + kTolLength) << label << ": the reference's length includes the prop's";
@@ -713,7 +747,17 @@ TEST_P(ConformanceClip, MatchesReference) {
     const json& a = hrtFrames[fi];
     ck.setFrame(field(e, "frame").get<double>());
     ck.same(field(e, "frame"), field(a, "frame"), [] { return std::string("frame"); });
-    compareDraws(ck, field(e, "draws"), field(a, "draws"), quirk);
+    const json& refDraws = field(e, "draws");
+    if (!refDraws.is_null()) {
+      compareDraws(ck, refDraws, field(a, "draws"), quirk, false);
+    } else if (!looseDraws.empty()) {
+      const auto loose = looseDraws.find(field(e, "frame").get<double>());
+      if (loose == looseDraws.end()) {
+        ck.fail([] { return std::string("draws"); }, "frame missing from conformance-loose");
+      } else {
+        compareDraws(ck, loose->second, field(a, "draws"), quirk, true);
+      }
+    }
     compareNodes(ck, field(e, "nodes"), field(a, "nodes"), quirk);
     compareBones(ck, field(e, "bones"), field(a, "bones"), quirk);
     compareLocators(ck, field(e, "locators"), field(a, "locators"), quirk);

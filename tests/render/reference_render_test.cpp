@@ -1,6 +1,11 @@
 // Renders selected conformance frames twice with the same rasteriser — from hrt's own pose and
 // from the reference's draw list and meshes (../shared/conformance) — and requires the images to
 // match. The renders are never written to the repository (the samples carry no licence).
+//
+// Loose-sprite exports have no reference draws (the SDK cannot draw them); their expected draws come
+// from ../shared/conformance-loose, which models neither masks nor meshes. For them both sides are
+// drawn as rigid, unmasked quads: hrt's draw list (its matrices, sprites and order) against the
+// expected one, each sprite found by name in the sheet.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -38,10 +43,10 @@ Index spriteNamed(const Project& p, Index sheet, const std::string& name) {
 }
 
 // Draw data from the reference's draw list for one frame.
-bool referenceDrawData(const Project& p, const ClipPose& pose, const nlohmann::json& frame, DrawData& out) {
+bool referenceDrawData(const Project& p, const ClipPose& pose, const nlohmann::json& draws, DrawData& out) {
   out.clear();
   const Clip& clip = p.clips[pose.clip()];
-  for (const auto& d : frame["draws"]) {
+  for (const auto& d : draws) {
     Index play = kNoIndex;
     for (Index k = 0; k < clip.plays.count; ++k) {
       if (p.str(p.plays[clip.plays.first + k].name) == d["play"].get<std::string>()) play = k;
@@ -74,6 +79,27 @@ bool referenceDrawData(const Project& p, const ClipPose& pose, const nlohmann::j
   return true;
 }
 
+// hrt's draw list as rigid, unmasked quads (what conformance-loose describes).
+void rigidDrawData(const Project& p, const ClipPose& pose, DrawData& out) {
+  out.clear();
+  for (const DrawItem& d : pose.draws()) {
+    appendSpriteQuad(p, pose.sheetOfPlay(d.play), d.sprite, d.matrix, d.opacity, Color{}, MaskSpec{}, out);
+  }
+}
+
+// conformance-loose's draws by frame for a reference file whose draws are null; empty otherwise.
+std::map<double, nlohmann::json> looseDraws(const fs::path& referenceFile, const nlohmann::json& ref) {
+  std::map<double, nlohmann::json> out;
+  if (ref["frames"].empty() || !ref["frames"][0]["draws"].is_null()) return out;
+  const fs::path file = kShared / "conformance-loose" / referenceFile.parent_path().filename() /
+                        referenceFile.filename();
+  std::ifstream in(file);
+  if (!in) return out;
+  const nlohmann::json loose = nlohmann::json::parse(in);
+  for (const auto& f : loose["frames"]) out[f["frame"].get<double>()] = f["draws"];
+  return out;
+}
+
 struct Comparison {
   int maxDifference = 0;
   std::string where;
@@ -84,7 +110,7 @@ TEST(RenderReference, HrtPosesRenderLikeTheReferenceDrawLists) {
     GTEST_SKIP() << "../shared/conformance or ../shared/samples not found: reference renders skipped";
   }
   Comparison worst;
-  int rendered = 0;
+  int rendered = 0, renderedLoose = 0;
   for (const auto& exportDir : fs::directory_iterator(kShared / "conformance")) {
     if (!exportDir.is_directory()) continue;
     const std::string name = exportDir.path().filename().string();
@@ -100,6 +126,10 @@ TEST(RenderReference, HrtPosesRenderLikeTheReferenceDrawLists) {
       const Index clip = p.findClip(ref["clip"].get<std::string>());
       ASSERT_NE(clip, kNoIndex) << file.path();
       if (ref["resolution"].is_null() || p.clips[clip].kind == ClipKind::Props) continue;
+      const std::map<double, nlohmann::json> loose = looseDraws(file.path(), ref);
+      const bool isLoose = !ref["frames"].empty() && ref["frames"][0]["draws"].is_null();
+      ASSERT_TRUE(!isLoose || !loose.empty() || !fs::exists(kShared / "conformance-loose"))
+          << file.path() << ": no draws, and none in conformance-loose";
       ClipPose pose(p, clip);
       pose.setResolution(ref["resolution"].get<std::string>());
       for (Index k = 0; k < p.clips[clip].plays.count; ++k) {
@@ -116,11 +146,20 @@ TEST(RenderReference, HrtPosesRenderLikeTheReferenceDrawLists) {
       const double length = ref["length"].get<double>();
       for (double want : {1.0, std::floor(length / 2), std::floor(length)}) {
         for (const auto& frame : ref["frames"]) {
-          if (frame["frame"].get<double>() != want || frame["draws"].empty()) continue;
+          if (frame["frame"].get<double>() != want) continue;
+          const auto looseFrame = loose.find(want);
+          const nlohmann::json& draws = isLoose ? (looseFrame == loose.end() ? nlohmann::json() : looseFrame->second)
+                                                : frame["draws"];
+          if (!draws.is_array() || draws.empty()) continue;
           DrawData mine, theirs;
           pose.evaluate(want);
-          builder.build(pose, mine);
-          ASSERT_TRUE(referenceDrawData(p, pose, frame, theirs)) << file.path() << " frame " << want;
+          if (isLoose) {
+            rigidDrawData(p, pose, mine);
+            ++renderedLoose;
+          } else {
+            builder.build(pose, mine);
+          }
+          ASSERT_TRUE(referenceDrawData(p, pose, draws, theirs)) << file.path() << " frame " << want;
           Bounds view = boundsOf(theirs);
           const double margin = 0.05 * std::max(view.x1 - view.x0, view.y1 - view.y0);
           const Affine toPixel = viewTransform(view.x0 - margin, view.y0 - margin, view.x1 + margin,
@@ -141,8 +180,9 @@ TEST(RenderReference, HrtPosesRenderLikeTheReferenceDrawLists) {
       }
     }
   }
-  std::printf("[render] %d frames rendered from hrt and from the reference: largest channel difference %d/255%s%s\n",
-              rendered, worst.maxDifference, worst.where.empty() ? "" : " at ", worst.where.c_str());
+  std::printf("[render] %d frames (%d of loose-sprite exports) rendered from hrt and from the reference: largest "
+              "channel difference %d/255%s%s\n",
+              rendered, renderedLoose, worst.maxDifference, worst.where.empty() ? "" : " at ", worst.where.c_str());
   EXPECT_GT(rendered, 0);
 }
 
