@@ -117,6 +117,15 @@ HRT_API hrt_status hrt_project_skin_group(const hrt_project* project, uint32_t c
                                           const char** out_name);
 HRT_API hrt_status hrt_project_skin(const hrt_project* project, uint32_t clip, uint32_t skin, const char** out_name);
 
+/* The bytes of one file of the export the project was loaded from, whatever its container (folder,
+ * .tbg archive, or the export a .hrt file refers to): e.g. a sound's "audio/<name>", which
+ * hrt_sound_info.path cannot give for an archive. relative_path may not leave the export. *out_size
+ * is set even when the buffer is too small (HRT_ERROR_BUFFER_TOO_SMALL), so a first call with a
+ * null buffer asks the size. Each call reads the file anew: read sounds once, at load.
+ * HRT_ERROR_LOAD: the file is missing, outside the export or unreadable (hrt_last_error says which). */
+HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char* relative_path, uint8_t* buffer,
+                                         size_t capacity, size_t* out_size);
+
 /* ---- textures ------------------------------------------------------------------------------ */
 
 /* A sprite sheet at one resolution: the texture that hrt_batch.sheet names. */

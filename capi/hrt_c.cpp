@@ -401,6 +401,21 @@ hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_
   });
 }
 
+hrt_status hrt_project_read_file(const hrt_project* p, const char* relativePath, uint8_t* buffer, size_t capacity,
+                                 size_t* outSize) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(p && relativePath && outSize, "null argument");
+    hrt::Result<std::string> bytes = hrt::readExportFile(*p->project, relativePath);
+    if (!bytes) return fail(HRT_ERROR_LOAD, bytes.error());
+    *outSize = bytes->size();
+    if (!buffer || capacity < bytes->size()) {
+      return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than the file");
+    }
+    std::memcpy(buffer, bytes->data(), bytes->size());
+    return HRT_OK;
+  });
+}
+
 hrt_status hrt_project_clip_bounds(const hrt_project* p, uint32_t clip, const char* resolution, hrt_bounds* out) {
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(p && out, "null argument");

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
@@ -26,5 +27,14 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
 // Checks an export as thoroughly as possible and returns every problem found (errors and
 // warnings), including those loadProject tolerates, and decodes every image.
 Diagnostics validateExport(const std::string& path, const LoadOptions& options = {});
+
+// The bytes of one file of the export `project` was loaded from, whatever its container: a folder,
+// a .tbg archive, or the export a .hrt file refers to (Project::origin). `relativePath` is relative
+// to the export's root ("audio/hop.wav"; a sound's is project.str(project.sounds[i].path)) and may
+// not leave it: absolute paths and ".." are refused. Each call opens the export anew, so a game
+// reads its sounds once, at load. Errors name the file and say why (not found, no export to read
+// from: a .hrt with embedded textures and no export beside it, too large for `limits`).
+Result<std::string> readExportFile(const Project& project, std::string_view relativePath,
+                                   const LoadLimits& limits = {});
 
 }  // namespace hrt

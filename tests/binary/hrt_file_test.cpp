@@ -101,7 +101,7 @@ TEST(BinaryFile, NewerMajorVersionIsRefusedNamingBothVersions) {
   ASSERT_FALSE(p);
   EXPECT_EQ(p.error().where.offset, 8);
   const std::string m = p.error().message;
-  EXPECT_NE(m.find("version " + std::to_string(major) + ".0"), std::string::npos) << m;
+  EXPECT_NE(m.find("version " + std::to_string(major) + "." + std::to_string(binary::kMinorVersion)), std::string::npos) << m;
   EXPECT_NE(m.find("reads version " + std::to_string(binary::kMajorVersion)), std::string::npos) << m;
   EXPECT_NE(m.find("newer"), std::string::npos) << m;
 }

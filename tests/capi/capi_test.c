@@ -340,6 +340,24 @@ static void test_project(const char* path) {
     CHECK(sound.path != NULL && ends_with(sound.path, "audio/hop.wav") && file_exists(sound.path));
   }
 
+  /* The sound's bytes, from the folder, inside the archive, or beside the .hrt alike. */
+  {
+    size_t size = 0, again = 0;
+    uint8_t* wav;
+    CHECK_FAILS(hrt_project_read_file(project, "audio/hop.wav", NULL, 0, &size), HRT_ERROR_BUFFER_TOO_SMALL);
+    CHECK(size > 44);
+    wav = (uint8_t*)malloc(size);
+    CHECK_OK(hrt_project_read_file(project, "audio/hop.wav", wav, size, &again));
+    CHECK(again == size && memcmp(wav, "RIFF", 4) == 0 && memcmp(wav + 8, "WAVE", 4) == 0);
+    free(wav);
+    CHECK_FAILS(hrt_project_read_file(project, "audio/none.wav", NULL, 0, &size), HRT_ERROR_LOAD);
+    CHECK(strstr(hrt_last_error(), "audio/none.wav") != NULL);
+    CHECK_FAILS(hrt_project_read_file(project, "../demo/stage.xml", NULL, 0, &size), HRT_ERROR_LOAD);
+    CHECK_FAILS(hrt_project_read_file(project, "/etc/passwd", NULL, 0, &size), HRT_ERROR_LOAD);
+    CHECK_FAILS(hrt_project_read_file(project, NULL, NULL, 0, &size), HRT_ERROR_INVALID_ARGUMENT);
+    CHECK_FAILS(hrt_project_read_file(project, "audio/hop.wav", NULL, 0, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  }
+
   CHECK_OK(hrt_project_meta(project, clip_index(project, "Hop_Idle"), 1, &meta));
   CHECK(strcmp(meta.name, "hitbox") == 0 && strcmp(meta.value, "-120,-200,120,220") == 0);
   CHECK(strcmp(meta.node, "Hop_Body") == 0 && strcmp(meta.play, "") == 0);

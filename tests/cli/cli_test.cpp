@@ -128,7 +128,7 @@ TEST(Cli, ConvertedFileGivesByteIdenticalPoses) {
   CliRun convert = hrt("convert " + quoted(kDemo) + " -o " + quoted(hrtFile));
   ASSERT_EQ(convert.status, 0) << convert.out;
   CliRun info = hrt("info " + quoted(hrtFile));
-  EXPECT_NE(info.out.find("compiled hrt file, format 1.0"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("compiled hrt file, format 1.1"), std::string::npos) << info.out;
   for (const char* clip : {"Hop_Idle", "Hop_Walk", "Hop_Wave", "Hop_Props"}) {
     CliRun folder = hrt("pose " + quoted(kDemo) + " --clip " + clip);
     CliRun compiled = hrt("pose " + quoted(hrtFile) + " --clip " + clip);

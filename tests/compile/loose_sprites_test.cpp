@@ -132,8 +132,10 @@ TEST(LooseSprites, PacksEachResolutionFolder) {
   EXPECT_EQ(a.file, "sprites/sheet_A/HD/a.png.sprite");
   EXPECT_EQ(b.name, "b.png");
   EXPECT_EQ(std::tie(b.w, b.h, b.sourceX, b.sourceY), std::make_tuple(6, 5, 2, 1));
-  EXPECT_DOUBLE_EQ(b.offsetX, 1.5);
-  EXPECT_DOUBLE_EQ(b.offsetY, -2);
+  // −pivot plus the rect centre's shift from the 10x8 PNG's centre, y up (reference §8.1):
+  // x: −1.5 + (2 + 6/2 − 10/2) = −1.5; y: 2 + (8/2 − 1 − 5/2) = 2.5.
+  EXPECT_DOUBLE_EQ(b.offsetX, -1.5);
+  EXPECT_DOUBLE_EQ(b.offsetY, 2.5);
   EXPECT_DOUBLE_EQ(b.scaleX, 0.5);
   EXPECT_DOUBLE_EQ(b.scaleY, 0.25);
   // 8x7 and 6x5 padded rects: 16 is the first power of two whose packing is not taller.

@@ -30,7 +30,7 @@ TEST(ErrorCatalogue, CompiledFileOfANewerMajorVersion) {
   Result<LoadedProject> loaded = loadProject(path);
   ASSERT_FALSE(loaded);
   expectAtByte(loaded.error(), path, offsetof(binary::FileHeader, major),
-               "format version " + std::to_string(major) + ".0 is not readable by this hrt, which reads version " +
+               "format version " + std::to_string(major) + "." + std::to_string(binary::kMinorVersion) + " is not readable by this hrt, which reads version " +
                    std::to_string(binary::kMajorVersion) + ".x");
   EXPECT_TRUE(contains(loaded.error().message, "written by a newer hrt")) << loaded.error().message;
 }

@@ -137,11 +137,13 @@ TEST(XmlSpriteCrop, MapsCropToSprite) {
   EXPECT_EQ(r->name, "a.png");
   EXPECT_EQ(r->file, "sprites/s/r/a.png.sprite");
   EXPECT_EQ(r->line, 1u);
-  EXPECT_EQ(r->offsetX, 14.5);
-  EXPECT_EQ(r->offsetY, 205.25);
+  // The PNG's centre is drawn at −pivot (reference §8.1); the rect's shift from the PNG's centre is
+  // added by compile once the PNG's size is known.
+  EXPECT_EQ(r->offsetX, -14.5);
+  EXPECT_EQ(r->offsetY, -205.25);
   EXPECT_EQ(r->scaleX, 1.5);
   EXPECT_EQ(r->scaleY, 2);
-  EXPECT_EQ(r->angleDegrees, 30);
+  EXPECT_EQ(r->angleDegrees, 0);   // not read, as by Toon Boom's .tbg importer
   EXPECT_EQ(r->sourceX, 5);
   EXPECT_EQ(r->sourceY, 6);
   EXPECT_EQ(r->w, 52);
@@ -153,7 +155,7 @@ TEST(XmlSpriteCrop, MapsCropToSprite) {
 
 TEST(XmlSpriteCrop, NoRectMeansWholeImage) {
   Diagnostics d;
-  auto r = readCrop("<crop scaleY=\"0.97\" centreX=\"23.6\" centreY=\"201.1\" angleDegrees=\"0\""
+  auto r = readCrop("<crop scaleY=\"0.97\" centreX=\"9\" centreY=\"201.1\" angleDegrees=\"0\""
                     " pivotX=\"23.6\" pivotY=\"201.1\" scaleX=\"0.97\"/>",
                     d);
   ASSERT_TRUE(r.ok()) << r.error().toString();
@@ -162,7 +164,15 @@ TEST(XmlSpriteCrop, NoRectMeansWholeImage) {
   EXPECT_EQ(r->w, 0);
   EXPECT_EQ(r->h, 0);
   EXPECT_EQ(r->sourceX, 0);
-  EXPECT_EQ(r->offsetX, 23.6);
+  EXPECT_EQ(r->offsetX, -23.6);   // the pivot, not the centre
+}
+
+TEST(XmlSpriteCrop, CentreStandsInForAMissingPivot) {
+  Diagnostics d;
+  auto r = readCrop("<crop centreX=\"7\" centreY=\"-3\"/>", d);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->offsetX, -7);
+  EXPECT_EQ(r->offsetY, 3);
 }
 
 TEST(XmlSpriteCrop, DefaultsAndPartialRect) {

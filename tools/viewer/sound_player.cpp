@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "io/export_source.hpp"
+#include "hrt/load.hpp"
 
 namespace hrt::viewer {
 
@@ -39,12 +39,7 @@ const std::vector<uint8_t>* SoundPlayer::decoded(const Project& project, Index s
   auto found = cache_.find(path);
   if (found != cache_.end()) return found->second.empty() ? nullptr : &found->second;
   std::vector<uint8_t>& out = cache_[path];   // stays empty on failure: not retried every loop
-  auto source = io::openExport(project.origin, LoadLimits{});
-  if (!source) {
-    message_ = source.error().toString();
-    return nullptr;
-  }
-  Result<std::string> bytes = (*source)->read(path);
+  Result<std::string> bytes = readExportFile(project, path);
   if (!bytes) {
     message_ = bytes.error().toString();
     return nullptr;

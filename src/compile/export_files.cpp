@@ -1,0 +1,18 @@
+// readExportFile: one file of the export a project came from, through the same ExportSource as
+// loading (so folders and archives alike, and paths confined to the export).
+#include "hrt/load.hpp"
+#include "io/export_source.hpp"
+
+namespace hrt {
+
+Result<std::string> readExportFile(const Project& project, std::string_view relativePath, const LoadLimits& limits) {
+  const std::string path(relativePath);
+  if (project.origin.empty()) {
+    return makeError(path, 0, "the project has no export to read files from (a .hrt file with embedded textures)");
+  }
+  Result<std::unique_ptr<io::ExportSource>> source = io::openExport(project.origin, limits);
+  if (!source) return source.error();
+  return (*source)->read(path);
+}
+
+}  // namespace hrt
