@@ -94,9 +94,18 @@ Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const L
     if (!opened) return opened.error();
     source = std::move(opened.value());
   }
+  const Sheet& s = project.sheets[sheet];
+  if (s.packed && s.image.count == 0) {
+    // Assembled straight from the loose PNGs: encoding the sheet only to decode it again cost
+    // most of a one-frame `hrt render` of a loose-sprite export, and rounded through straight alpha.
+    if (!source) return makeError("sprites", 0, "the project has no export to read its loose sprites from");
+    Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(project, s), limits);
+    if (!image) return image.error();
+    return SheetPixels{image->width, image->height, std::move(image->rgba)};
+  }
   Result<std::string> png = sheetPng(project, sheet, source.get(), limits);
   if (!png) return png.error();
-  Result<io::Image> image = io::decodePng(*png, std::string(project.str(project.sheets[sheet].filename)), limits);
+  Result<io::Image> image = io::decodePng(*png, std::string(project.str(s.filename)), limits);
   if (!image) return image.error();
   return SheetPixels{image->width, image->height, std::move(image->rgba)};
 }

@@ -717,6 +717,11 @@ TEST_P(ConformanceClip, MatchesReference) {
     for (const json& f : field(*loose, "frames")) {
       looseDraws[field(f, "frame").get<double>()] = field(f, "draws");
     }
+    // Its draws were made at this resolution; where the reference names none, hrt's default must be it.
+    const json& looseResolution = field(*loose, "resolution");
+    if (looseResolution.is_string()) {
+      EXPECT_EQ(looseResolution, field(hrt, "resolution")) << label << ": resolution of conformance-loose";
+    }
   }
 
   Checker ck(label);

@@ -87,8 +87,10 @@ void rigidDrawData(const Project& p, const ClipPose& pose, DrawData& out) {
   }
 }
 
-// conformance-loose's draws by frame for a reference file whose draws are null; empty otherwise.
-std::map<double, nlohmann::json> looseDraws(const fs::path& referenceFile, const nlohmann::json& ref) {
+// conformance-loose's draws by frame for a reference file whose draws are null (empty otherwise),
+// and the resolution that file names.
+std::map<double, nlohmann::json> looseDraws(const fs::path& referenceFile, const nlohmann::json& ref,
+                                            nlohmann::json& resolution) {
   std::map<double, nlohmann::json> out;
   if (ref["frames"].empty() || !ref["frames"][0]["draws"].is_null()) return out;
   const fs::path file = kShared / "conformance-loose" / referenceFile.parent_path().filename() /
@@ -96,6 +98,7 @@ std::map<double, nlohmann::json> looseDraws(const fs::path& referenceFile, const
   std::ifstream in(file);
   if (!in) return out;
   const nlohmann::json loose = nlohmann::json::parse(in);
+  resolution = loose["resolution"];
   for (const auto& f : loose["frames"]) out[f["frame"].get<double>()] = f["draws"];
   return out;
 }
@@ -125,13 +128,14 @@ TEST(RenderReference, HrtPosesRenderLikeTheReferenceDrawLists) {
       const nlohmann::json ref = nlohmann::json::parse(in);
       const Index clip = p.findClip(ref["clip"].get<std::string>());
       ASSERT_NE(clip, kNoIndex) << file.path();
-      if (ref["resolution"].is_null() || p.clips[clip].kind == ClipKind::Props) continue;
-      const std::map<double, nlohmann::json> loose = looseDraws(file.path(), ref);
+      nlohmann::json resolution = ref["resolution"];
+      const std::map<double, nlohmann::json> loose = looseDraws(file.path(), ref, resolution);
+      if (resolution.is_null() || p.clips[clip].kind == ClipKind::Props) continue;
       const bool isLoose = !ref["frames"].empty() && ref["frames"][0]["draws"].is_null();
       ASSERT_TRUE(!isLoose || !loose.empty() || !fs::exists(kShared / "conformance-loose"))
           << file.path() << ": no draws, and none in conformance-loose";
       ClipPose pose(p, clip);
-      pose.setResolution(ref["resolution"].get<std::string>());
+      pose.setResolution(resolution.get<std::string>());
       for (Index k = 0; k < p.clips[clip].plays.count; ++k) {
         const Index sheet = pose.sheetOfPlay(k);
         if (sheet == kNoIndex || textures.count(sheet)) continue;
