@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hrt/convert.hpp"
+
 namespace hrt::tools {
 
 bool parseSize(const std::string& s, int32_t& w, int32_t& h) {
@@ -49,8 +51,68 @@ std::string applySkins(const Project& project, ClipPose& pose, const std::vector
   return {};
 }
 
+Status loadClipTextures(const ClipPose& pose, ClipTextures& out) {
+  const Project& project = pose.project();
+  const Clip& c = project.clips[pose.clip()];
+  for (Index p = 0; p < c.plays.count; ++p) {
+    const Index sheet = pose.sheetOfPlay(p);
+    if (sheet == kNoIndex || out.images.count(sheet)) continue;
+    Result<SheetPixels> pixels = loadSheetPixels(project, sheet);
+    if (!pixels) return pixels.error();
+    RasterImage& image = out.images[sheet];
+    image = RasterImage{pixels->width, pixels->height, std::move(pixels->rgba)};
+    out.rasterizer.setTexture(sheet, &image);
+  }
+  return {};
+}
+
+namespace {
+
+constexpr int32_t kOpaqueGrid = 256;   // cells on the longer side of the quads' box
+// Alpha (of 255) that counts as drawn: sheets carry faint noise in their padding (barbmale: up to
+// 6/255 far from any drawing), which nobody sees but which would still set the frame.
+constexpr uint8_t kOpaqueAlpha = 16;
+
+// The part of `box` where some whole frame of the clip draws a pixel with alpha ≥ kOpaqueAlpha, one grid cell
+// of slack on each side; `box` itself when nothing is opaque.
+Bounds opaquePart(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, const SoftwareRasterizer& rasterizer,
+                  const Bounds& box, double length) {
+  const double extent = std::max(box.x1 - box.x0, box.y1 - box.y0);
+  const double cell = extent / kOpaqueGrid;
+  const auto w = std::max<int32_t>(1, static_cast<int32_t>(std::ceil((box.x1 - box.x0) / cell)));
+  const auto h = std::max<int32_t>(1, static_cast<int32_t>(std::ceil((box.y1 - box.y0) / cell)));
+  const Bounds grid{box.x0, box.y0, box.x0 + w * cell, box.y0 + h * cell};
+  const Affine toPixel = viewTransform(grid.x0, grid.y0, grid.x1, grid.y1, w, h);
+  std::vector<uint8_t> covered(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+  RasterImage image{w, h, {}};
+  for (double frame = 1; frame <= std::max<double>(1, length); frame += 1) {
+    pose.evaluate(frame);
+    builder.build(pose, scratch);
+    image.rgba.assign(covered.size() * 4, 0);
+    rasterizer.draw(scratch, toPixel, image);
+    for (size_t i = 0; i < covered.size(); ++i) covered[i] |= image.rgba[i * 4 + 3] >= kOpaqueAlpha;
+  }
+  int32_t x0 = w, y0 = h, x1 = -1, y1 = -1;   // covered cells, pixel rows top to bottom
+  for (int32_t y = 0; y < h; ++y) {
+    for (int32_t x = 0; x < w; ++x) {
+      if (!covered[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]) continue;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  if (x1 < 0) return box;
+  const Bounds opaque{grid.x0 + (x0 - 1) * cell, grid.y1 - (y1 + 2) * cell, grid.x0 + (x1 + 2) * cell,
+                      grid.y1 - (y0 - 1) * cell};
+  return Bounds{std::max(opaque.x0, box.x0), std::max(opaque.y0, box.y0), std::min(opaque.x1, box.x1),
+                std::min(opaque.y1, box.y1)};
+}
+
+}  // namespace
+
 Framing frameClip(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, const Bounds* givenView,
-                  const int32_t* givenSize) {
+                  const int32_t* givenSize, const SoftwareRasterizer* opaque) {
   Framing f;
   const Clip& c = pose.project().clips[pose.clip()];
   if (givenView != nullptr) {
@@ -61,6 +123,7 @@ Framing frameClip(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, c
       builder.build(pose, scratch);
       f.view.add(boundsOf(scratch));
     }
+    if (!f.view.empty() && opaque != nullptr) f.view = opaquePart(pose, builder, scratch, *opaque, f.view, c.length);
     if (f.view.empty()) f.view = Bounds{-100, -100, 100, 100};
     const double margin = 0.05 * std::max(f.view.x1 - f.view.x0, f.view.y1 - f.view.y0);
     f.view = Bounds{f.view.x0 - margin, f.view.y0 - margin, f.view.x1 + margin, f.view.y1 + margin};

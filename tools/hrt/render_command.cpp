@@ -76,16 +76,9 @@ int runRender(const RenderArgs& args) {
   DrawDataBuilder builder(pose, drawSettings);
 
   // Textures of the sheets this clip draws from, decoded once.
-  std::map<Index, RasterImage> textures;
-  SoftwareRasterizer rasterizer;
-  for (Index p = 0; p < c.plays.count; ++p) {
-    const Index sheet = pose.sheetOfPlay(p);
-    if (sheet == kNoIndex || textures.count(sheet)) continue;
-    Result<SheetPixels> pixels = loadSheetPixels(project, sheet);
-    if (!pixels) return fail(pixels.error().toString());
-    textures[sheet] = RasterImage{pixels->width, pixels->height, std::move(pixels->rgba)};
-    rasterizer.setTexture(sheet, &textures[sheet]);
-  }
+  tools::ClipTextures textures;
+  if (Status decoded = tools::loadClipTextures(pose, textures); !decoded) return fail(decoded.error().toString());
+  const SoftwareRasterizer& rasterizer = textures.rasterizer;
 
   DrawData data;
   Bounds givenView;
@@ -97,7 +90,7 @@ int runRender(const RenderArgs& args) {
     return fail("--size expects WxH, e.g. 512x512");
   }
   const tools::Framing framing = tools::frameClip(pose, builder, data, args.view.empty() ? nullptr : &givenView,
-                                                  args.size.empty() ? nullptr : givenSize);
+                                                  args.size.empty() ? nullptr : givenSize, &rasterizer);
   const Bounds& view = framing.view;
   const int32_t width = framing.width, height = framing.height;
   const Affine worldToPixel = viewTransform(view.x0, view.y0, view.x1, view.y1, width, height);

@@ -45,8 +45,11 @@ int runScreenshot(const ViewerOptions& o) {
   if (!o.view.empty() && !tools::parseView(o.view, view)) return fail("--view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1");
   int32_t size[2] = {0, 0};
   if (!o.size.empty() && !tools::parseSize(o.size, size[0], size[1])) return fail("--size expects WxH, e.g. 512x512");
-  const tools::Framing framing =
-      tools::frameClip(pose, builder, data, o.view.empty() ? nullptr : &view, o.size.empty() ? nullptr : size);
+  // Framed as hrt render frames it: by the opaque pixels, measured with the software rasteriser.
+  tools::ClipTextures cpuTextures;
+  if (Status decoded = tools::loadClipTextures(pose, cpuTextures); !decoded) return fail(decoded.error().toString());
+  const tools::Framing framing = tools::frameClip(pose, builder, data, o.view.empty() ? nullptr : &view,
+                                                  o.size.empty() ? nullptr : size, &cpuTextures.rasterizer);
 
   Result<std::unique_ptr<GlWindow>> window = GlWindow::open("hrt-viewer", 64, 64, false);
   if (!window) return fail(window.error().toString());
