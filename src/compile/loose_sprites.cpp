@@ -18,6 +18,7 @@ namespace {
 constexpr int32_t kBorder = 1;  // transparent pixels each sprite owns on every side (header)
 constexpr std::string_view kPngSuffix = ".png";
 constexpr std::string_view kCropSuffix = ".png.sprite";
+constexpr size_t kPngHeadBytes = 64;   // signature and IHDR (33 bytes) with room to spare
 
 bool endsWith(const std::string& s, std::string_view suffix) {
   return s.size() > suffix.size() &&
@@ -49,7 +50,7 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
   xml::SpriteDoc sprite = std::move(*crop);
   if (!sprite.rectValid) return std::optional<xml::SpriteDoc>();  // the reader warned
 
-  Result<std::string> png = source.read(pngPath);
+  Result<std::string> png = source.readHead(pngPath, kPngHeadBytes);
   if (!png) return png.error();
   Result<io::ImageSize> size = io::readPngSize(*png, pngPath);
   if (!size) return size.error();

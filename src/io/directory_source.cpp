@@ -24,7 +24,14 @@ class DirectorySource final : public ExportSource {
   DirectorySource(std::string root, const LoadLimits& limits)
       : root_(std::move(root)), limits_(limits) {}
 
-  Result<std::string> read(const std::string& relativePath) override {
+  Result<std::string> read(const std::string& relativePath) override { return readUpTo(relativePath, SIZE_MAX); }
+
+  Result<std::string> readHead(const std::string& relativePath, size_t bytes) override {
+    return readUpTo(relativePath, bytes);
+  }
+
+  // The file, or its first `most` bytes.
+  Result<std::string> readUpTo(const std::string& relativePath, size_t most) {
     std::optional<std::string> rel = normalizeRelativePath(relativePath);
     if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
     if (rel->empty()) return makeError(relativePath, 0, "not a file name");
@@ -39,7 +46,7 @@ class DirectorySource final : public ExportSource {
       }
       return makeError(*rel, 0, "cannot open: " + errnoText(error));
     }
-    Result<std::string> result = readOpenFile(fd, *rel);
+    Result<std::string> result = readOpenFile(fd, *rel, most);
     ::close(fd);
     return result;
   }
@@ -62,7 +69,7 @@ class DirectorySource final : public ExportSource {
   const std::string& description() const override { return root_; }
 
  private:
-  Result<std::string> readOpenFile(int fd, const std::string& rel) {
+  Result<std::string> readOpenFile(int fd, const std::string& rel, size_t most) {
     struct stat st {};
     if (::fstat(fd, &st) != 0) return makeError(rel, 0, "cannot read: " + errnoText(errno));
     if (S_ISDIR(st.st_mode)) return makeError(rel, 0, "is a folder, not a file");
@@ -76,7 +83,7 @@ class DirectorySource final : public ExportSource {
     // Read straight into the string (one copy, from the kernel), one byte past the stated size so
     // that growth shows.
     std::string bytes;
-    const uint64_t cap = limits_.maxFileBytes + uint64_t{1};
+    const uint64_t cap = std::min<uint64_t>(limits_.maxFileBytes + uint64_t{1}, most);
     bytes.resize(static_cast<size_t>(std::min<uint64_t>(declared + 1, cap)));
     size_t size = 0;
     while (true) {

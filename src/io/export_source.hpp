@@ -17,6 +17,13 @@ class ExportSource {
   // Whole file contents. Errors name the file (relative path) and say why (missing, too large,
   // unreadable, corrupt archive entry). Counts the bytes against limits.maxTotalBytes.
   virtual Result<std::string> read(const std::string& relativePath) = 0;
+  // The first min(file size, `bytes`) bytes, with read()'s errors: what a PNG's size needs, without
+  // inflating the image (loading a .tbg reads every loose sprite's header, and only that).
+  virtual Result<std::string> readHead(const std::string& relativePath, size_t bytes) {
+    Result<std::string> whole = read(relativePath);
+    if (whole && whole->size() > bytes) whole->resize(bytes);
+    return whole;
+  }
   virtual bool exists(const std::string& relativePath) const = 0;
   // Files (not folders) directly inside a folder, names only, sorted. Empty when absent.
   virtual std::vector<std::string> listFiles(const std::string& relativeDir) const = 0;

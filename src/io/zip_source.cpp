@@ -57,7 +57,14 @@ class ZipSource final : public ExportSource {
     return open(source);
   }
 
-  Result<std::string> read(const std::string& relativePath) override {
+  Result<std::string> read(const std::string& relativePath) override { return readUpTo(relativePath, SIZE_MAX); }
+
+  Result<std::string> readHead(const std::string& relativePath, size_t bytes) override {
+    return readUpTo(relativePath, bytes);
+  }
+
+  // The entry, or its first `most` bytes (inflating no further).
+  Result<std::string> readUpTo(const std::string& relativePath, size_t most) {
     std::optional<std::string> rel = normalizeRelativePath(relativePath);
     if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
     auto it = files_.find(*rel);
@@ -75,10 +82,11 @@ class ZipSource final : public ExportSource {
     // The declared size is only a hint: read at most one byte past the cap, whatever the
     // archive claims (a hostile deflate stream can inflate far beyond it).
     std::string bytes;
-    bytes.reserve(static_cast<size_t>(declared));
+    bytes.reserve(static_cast<size_t>(std::min<uint64_t>(declared, most)));
     char buffer[64 * 1024];
-    while (bytes.size() <= limits_.maxFileBytes) {
-      const zip_int64_t n = zip_fread(file.get(), buffer, sizeof buffer);
+    while (bytes.size() <= limits_.maxFileBytes && bytes.size() < most) {
+      const zip_int64_t n =
+          zip_fread(file.get(), buffer, std::min<uint64_t>(sizeof buffer, uint64_t{most} - bytes.size()));
       if (n < 0) {
         return makeError(*rel, 0,
                          "cannot read archive entry in " + description_ + " (" +

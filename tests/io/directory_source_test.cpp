@@ -154,3 +154,33 @@ TEST(IoOpenExport, ExplainsWhatItCannotOpen) {
 
 }  // namespace
 }  // namespace hrt::io
+
+namespace hrt::io {
+namespace {
+
+// readHead gives a file's first bytes from a folder and from an archive alike, inflating no more.
+TEST(IoExportSource, ReadHeadGivesTheFirstBytesOfFoldersAndArchives) {
+  TempDir dir;
+  std::string big(200000, 'x');
+  big.replace(0, 5, "first");
+  writeFile(dir / "export/stage.xml", "<stages/>");
+  writeFile(dir / "export/big.bin", big);
+  hrt::testing::writeZip(dir / "export.tbg", {{"stage.xml", "<stages/>", false}, {"big.bin", big, true}});
+  for (const std::string& path : {dir / "export", dir / "export.tbg"}) {
+    SCOPED_TRACE(path);
+    auto source = openOrDie(path);
+    ASSERT_TRUE(source);
+    Result<std::string> head = source->readHead("big.bin", 5);
+    ASSERT_TRUE(head) << head.error().toString();
+    EXPECT_EQ(*head, "first");
+    Result<std::string> whole = source->readHead("stage.xml", 64);   // shorter than asked: all of it
+    ASSERT_TRUE(whole);
+    EXPECT_EQ(*whole, "<stages/>");
+    EXPECT_FALSE(source->readHead("missing.bin", 5));
+    EXPECT_FALSE(source->readHead("../export/big.bin", 5));
+    EXPECT_EQ(source->read("big.bin").value(), big);
+  }
+}
+
+}  // namespace
+}  // namespace hrt::io
