@@ -14,5 +14,6 @@ inline std::string demoDir() { return HRT_SOURCE_DIR "/examples/demo"; }
 void registerLoadBenchmarks();   // load_bench.cpp
 void registerEvalBenchmarks();   // eval_bench.cpp
 void registerRenderBenchmarks(); // render_bench.cpp
+void registerLooseSpriteBenchmarks();   // loose_sprites_bench.cpp
 
 }  // namespace hrt::bench

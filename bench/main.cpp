@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   hrt::bench::registerLoadBenchmarks();
   hrt::bench::registerEvalBenchmarks();
   hrt::bench::registerRenderBenchmarks();
+  hrt::bench::registerLooseSpriteBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -6,6 +6,8 @@
 #include <zip.h>
 
 #include <cerrno>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -291,6 +293,8 @@ class ZipSource final : public ExportSource {
   uint64_t totalRead_ = 0;
 };
 
+constexpr uintmax_t kInMemoryArchiveBytes = 64ull << 20;
+
 }  // namespace
 
 bool looksLikeZip(std::string_view firstBytes) {
@@ -300,6 +304,17 @@ bool looksLikeZip(std::string_view firstBytes) {
 
 Result<std::unique_ptr<ExportSource>> openZipFile(const std::string& path,
                                                   const LoadLimits& limits) {
+  // Archives of ordinary size are read in one go: libzip's file source seeks, reads and stats the
+  // file again for every entry it opens, which made a .tbg of 360 loose sprites cost 4× one of 90.
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size <= kInMemoryArchiveBytes && size <= limits.maxTotalBytes) {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(static_cast<size_t>(size), '\0');
+    if (in.read(bytes.data(), static_cast<std::streamsize>(size)) && looksLikeZip(bytes)) {
+      return openZipMemory(std::move(bytes), path, limits);
+    }
+  }
   auto zip = std::make_unique<ZipSource>(path, std::string(), limits);
   if (Status s = zip->openFile(path); !s) return s.error();
   return std::unique_ptr<ExportSource>(std::move(zip));
