@@ -63,6 +63,19 @@ typedef struct hrt_project hrt_project;
 /* Opens an export: a folder (stage.xml …), a .tbg archive or a compiled .hrt file. The new
  * project has one reference; hrt_project_release drops it. Instances hold their own. */
 HRT_API hrt_status hrt_project_open(const char* path, hrt_project** out_project);
+
+/* Options of hrt_project_open_with; zero-initialise, then set what you need. */
+typedef struct {
+  /* The largest texture side the engine takes (0: any). Sheets wider or taller are repacked into
+   * pages of at most that side: each page is a sheet of its own (hrt_project_sheet_count counts
+   * them, hrt_project_sheet_pixels gives their pixels) and hrt_batch.sheet names the page. A
+   * compiled .hrt keeps the pages it was converted with; one whose textures exceed this side
+   * fails with HRT_ERROR_LOAD. */
+  uint32_t max_texture_side;
+} hrt_open_options;
+/* hrt_project_open with options; a null `options` is the same as hrt_project_open. */
+HRT_API hrt_status hrt_project_open_with(const char* path, const hrt_open_options* options,
+                                         hrt_project** out_project);
 HRT_API hrt_status hrt_project_retain(hrt_project* project);
 HRT_API hrt_status hrt_project_release(hrt_project* project);
 

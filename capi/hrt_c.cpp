@@ -237,12 +237,16 @@ hrt_status hrt_version(uint32_t* out) {
 
 // ---- projects ---------------------------------------------------------------------------------
 
-hrt_status hrt_project_open(const char* path, hrt_project** out) {
+hrt_status hrt_project_open(const char* path, hrt_project** out) { return hrt_project_open_with(path, nullptr, out); }
+
+hrt_status hrt_project_open_with(const char* path, const hrt_open_options* options, hrt_project** out) {
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(out, "out_project is null");
     *out = nullptr;
     HRT_REQUIRE(path, "path is null");
-    hrt::Result<hrt::LoadedProject> loaded = hrt::loadProject(path);
+    hrt::LoadOptions loadOptions;
+    if (options) loadOptions.maxTextureSide = options->max_texture_side;
+    hrt::Result<hrt::LoadedProject> loaded = hrt::loadProject(path, loadOptions);
     if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
     auto p = std::make_unique<hrt_project>();
     p->project = std::move(loaded->project);

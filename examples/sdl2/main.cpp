@@ -47,14 +47,16 @@ int main(int argc, char** argv) {
                                  SDL_BLENDFACTOR_ONE, SDL_BLENDFACTOR_ONE_MINUS_SRC_ALPHA, SDL_BLENDOPERATION_ADD);
   std::map<hrt::Index, SDL_Texture*> textures;
   for (hrt::Index p = 0; p < project.clips[clip].plays.count; ++p) {
-    const hrt::Index sheet = pose.sheetOfPlay(p);
-    auto pixels = hrt::loadSheetPixels(project, sheet);
-    if (!pixels || textures.count(sheet)) continue;
-    SDL_Texture* t = SDL_CreateTexture(renderer, SDL_PIXELFORMAT_RGBA32, SDL_TEXTUREACCESS_STATIC, pixels->width,
-                                       pixels->height);
-    SDL_UpdateTexture(t, nullptr, pixels->rgba.data(), pixels->width * 4);
-    SDL_SetTextureBlendMode(t, premultiplied);
-    textures[sheet] = t;
+    if (pose.sheetOfPlay(p) == hrt::kNoIndex) continue;
+    for (const hrt::Index texture : project.texturesOf(pose.sheetOfPlay(p))) {   // the sheet and its pages
+      auto pixels = hrt::loadSheetPixels(project, texture);
+      if (!pixels || textures.count(texture)) continue;
+      SDL_Texture* t = SDL_CreateTexture(renderer, SDL_PIXELFORMAT_RGBA32, SDL_TEXTUREACCESS_STATIC,
+                                         pixels->width, pixels->height);
+      SDL_UpdateTexture(t, nullptr, pixels->rgba.data(), pixels->width * 4);
+      SDL_SetTextureBlendMode(t, premultiplied);
+      textures[texture] = t;
+    }
   }
 
   // Frame the whole clip once: its bounds over every frame, in a square window.

@@ -13,6 +13,11 @@ namespace hrt {
 
 struct LoadOptions {
   LoadLimits limits;
+  // The largest texture side the engine takes (0: any). Sheets wider or taller are repacked into
+  // pages of at most that side, and draw data names each batch's page (Project::textureOf). A
+  // compiled .hrt keeps the pages it was converted with; opening one whose textures exceed this
+  // side is an error that says to convert it with the side.
+  uint32_t maxTextureSide = 0;
 };
 
 struct LoadedProject {

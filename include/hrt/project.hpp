@@ -285,7 +285,8 @@ class Array {
   X(Sheet, sheets, 24)                        \
   X(Sprite, sprites, 25)                      \
   X(Index, spriteSlots, 26)                   \
-  X(uint8_t, imageBytes, 27)
+  X(uint8_t, imageBytes, 27)                  \
+  X(Index, spriteTextures, 29)
 
 // The compiled project. Its arrays are views into one immutable buffer (`storage`), laid out as
 // the compiled .hrt file is, whether the project was compiled from XML or opened from a file.
@@ -301,6 +302,14 @@ struct Project {
 
   std::string_view str(StringRef s) const { return strings.substr(s.offset, s.size); }
   Index findClip(std::string_view name) const;   // kNoIndex when absent
+  // The sheet whose image holds `sprite`'s pixels: `sheet` itself, or one of its pages when the
+  // sheet was split for a largest texture side (LoadOptions::maxTextureSide). Draw data names it
+  // as each batch's texture.
+  Index textureOf(Index sheet, Index sprite) const {
+    return sprite < spriteTextures.size() && spriteTextures[sprite] != kNoIndex ? spriteTextures[sprite] : sheet;
+  }
+  // Every texture the sprites of `sheet` are drawn from: the sheet, then its pages if it has any.
+  std::vector<Index> texturesOf(Index sheet) const;
   // The sheet of `group` with this resolution name, else the first (reference §8).
   Index chooseSheet(Index sheetGroup, std::string_view resolution) const;
 };

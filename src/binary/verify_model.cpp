@@ -239,6 +239,18 @@ class Verifier {
         return;
       }
     }
+    // Texture pages: none, or one entry per sprite naming a packed sheet (kNoIndex: its own).
+    if (!p_.spriteTextures.empty() && p_.spriteTextures.size() != p_.sprites.size()) {
+      fail<Index>(Section::spriteTextures, 0, "sprite texture table does not have one entry per sprite");
+      return;
+    }
+    for (size_t i = 0; i < p_.spriteTextures.size(); ++i) {
+      const Index t = p_.spriteTextures[i];
+      if (!index(t, p_.sheets.size(), true) || (t != kNoIndex && !p_.sheets[t].packed)) {
+        fail<Index>(Section::spriteTextures, i, "sprite texture names no packed sheet");
+        return;
+      }
+    }
   }
 
   const Project& p_;

@@ -11,17 +11,32 @@ namespace hrt {
 
 namespace {
 
+// The sprites whose pixels sheet `sheetIndex` holds: those its page table names (a sheet split
+// into pages, or a page), else those of its key table.
+std::vector<Index> spritesHeldBy(const Project& p, Index sheetIndex) {
+  std::vector<Index> out;
+  for (Index s = 0; s < p.spriteTextures.size(); ++s) {
+    if (p.spriteTextures[s] == sheetIndex) out.push_back(s);
+  }
+  if (!out.empty()) return out;
+  const Sheet& sheet = p.sheets[sheetIndex];
+  for (Index k = 0; k < sheet.spriteOfKey.count; ++k) {
+    const Index s = p.spriteSlots[sheet.spriteOfKey.first + k];
+    if (s != kNoIndex) out.push_back(s);
+  }
+  return out;
+}
+
 // The packed sheet's description, rebuilt from the model, for the assembler.
-xml::SpriteSheetDoc packedSheetDoc(const Project& p, const Sheet& sheet) {
+xml::SpriteSheetDoc packedSheetDoc(const Project& p, Index sheetIndex) {
+  const Sheet& sheet = p.sheets[sheetIndex];
   xml::SpriteSheetDoc doc;
   doc.name = "sheet";
   doc.resolution = std::string(p.str(sheet.resolution));
   doc.width = sheet.width;
   doc.height = sheet.height;
   doc.packed = true;
-  for (Index k = 0; k < sheet.spriteOfKey.count; ++k) {
-    const Index s = p.spriteSlots[sheet.spriteOfKey.first + k];
-    if (s == kNoIndex) continue;
+  for (const Index s : spritesHeldBy(p, sheetIndex)) {
     const Sprite& sp = p.sprites[s];
     xml::SpriteDoc d;
     d.name = std::string(p.str(sp.name));
@@ -48,7 +63,7 @@ Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSourc
     return makeError(std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
   }
   if (!sheet.packed) return source->read(std::string(p.str(sheet.filename)));
-  Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(p, sheet), limits);
+  Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(p, sheetIndex), limits);
   if (!image) return image.error();
   return io::encodePng(*image);
 }
@@ -99,7 +114,7 @@ Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const L
     // Assembled straight from the loose PNGs: encoding the sheet only to decode it again cost
     // most of a one-frame `hrt render` of a loose-sprite export, and rounded through straight alpha.
     if (!source) return makeError("sprites", 0, "the project has no export to read its loose sprites from");
-    Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(project, s), limits);
+    Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(project, sheet), limits);
     if (!image) return image.error();
     return SheetPixels{image->width, image->height, std::move(image->rgba)};
   }

@@ -7,6 +7,7 @@
 #include "compile/load_source.hpp"
 #include "compile/loose_sprites.hpp"
 #include "compile/project_compiler.hpp"
+#include "compile/texture_pages.hpp"
 #include "hrt/load.hpp"
 #include "io/export_source.hpp"
 #include "io/png.hpp"
@@ -115,6 +116,9 @@ Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& o
   if (!docs) return *pipeline.firstError;
   Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
   if (!data) return data.error();
+  if (Status paged = compile::splitSheetsIntoPages(data.value(), options.maxTextureSide); !paged) {
+    return paged.error();
+  }
   Project project = binary::packProject(data.value());
   // The compiled image must pass the same verification as a file from disk: what the compiler
   // accepts, every reader of .hrt files accepts too (cheap next to parsing).
@@ -127,10 +131,25 @@ Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& o
   return loaded;
 }
 
+// A compiled file keeps the pages it was converted with: textures beyond the side asked for are
+// an error, not a silent oversize texture.
+static Status checkTextureSides(const Project& project, const std::string& path, uint32_t maxSide) {
+  if (maxSide == 0) return {};
+  for (const Sheet& sheet : project.sheets) {
+    if (static_cast<uint32_t>(sheet.width) > maxSide || static_cast<uint32_t>(sheet.height) > maxSide) {
+      return makeError(path, 0, "a texture of this compiled file is " + std::to_string(sheet.width) + "x" +
+                                    std::to_string(sheet.height) + ", larger than the largest side " +
+                                    std::to_string(maxSide) + " asked for; convert the export with that side");
+    }
+  }
+  return {};
+}
+
 Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
   if (binary::isProjectFile(path)) {
     Result<Project> compiled = binary::readProjectFile(path, options.limits);
     if (!compiled) return compiled.error();
+    if (Status s = checkTextureSides(*compiled, path, options.maxTextureSide); !s) return s.error();
     return LoadedProject{std::make_shared<const Project>(std::move(compiled.value())), {}};
   }
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
@@ -145,6 +164,11 @@ Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options)
   if (!docs) return diagnostics;
   Result<ProjectData> project = compile::compileProject(*docs, options.limits, diagnostics);
   compile::checkExport(*docs, project ? &project.value() : nullptr, diagnostics);
+  if (project) {
+    if (Status paged = compile::splitSheetsIntoPages(project.value(), options.maxTextureSide); !paged) {
+      diagnostics.push_back({Severity::Error, paged.error().where, paged.error().message});
+    }
+  }
   if (project) {
     for (const Sound& s : project->sounds) {
       if (!source.exists(std::string(project->str(s.path)))) {

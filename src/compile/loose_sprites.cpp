@@ -232,6 +232,9 @@ Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sprit
   image.width = width;
   image.height = height;
   image.rgba.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, 0);
+  // Pages of a split sheet copy every sprite from one big PNG: decode each source once in a row.
+  std::string decodedPath;
+  io::Image decoded;
   for (const xml::SpriteDoc& sprite : sheet.sprites) {
     if (sprite.sourceImage.empty() || sprite.w <= 0 || sprite.h <= 0) continue;
     const std::string& file = sprite.file.empty() ? sprite.sourceImage : sprite.file;
@@ -242,10 +245,15 @@ Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sprit
                            " lies outside its " + std::to_string(width) + "x" +
                            std::to_string(height) + " sheet");
     }
-    Result<std::string> bytes = source.read(sprite.sourceImage);
-    if (!bytes) return bytes.error();
-    Result<io::Image> png = io::decodePng(*bytes, sprite.sourceImage, limits);
-    if (!png) return png.error();
+    if (sprite.sourceImage != decodedPath) {
+      Result<std::string> bytes = source.read(sprite.sourceImage);
+      if (!bytes) return bytes.error();
+      Result<io::Image> png = io::decodePng(*bytes, sprite.sourceImage, limits);
+      if (!png) return png.error();
+      decoded = std::move(*png);
+      decodedPath = sprite.sourceImage;
+    }
+    const io::Image* png = &decoded;
     if (sprite.sourceX < 0 || sprite.sourceY < 0 ||
         int64_t{sprite.sourceX} + sprite.w > png->width ||
         int64_t{sprite.sourceY} + sprite.h > png->height) {

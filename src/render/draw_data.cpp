@@ -118,8 +118,9 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
                 Cursor& cur) {
   DrawData& out = cur.out;
   const Sprite& s = project.sprites[sprite];
+  const Index texture = project.textureOf(sheet, sprite);   // the sheet, or its page holding the sprite
   double sheetW, sheetH;
-  sheetSize(project.sheets[sheet], sheetW, sheetH);
+  sheetSize(project.sheets[texture], sheetW, sheetH);
   const UvRect uv = uvRect(s, sheetW, sheetH);
 
   // Mask (§11): a cutter without a matte drawing cuts nothing; an inverse cutter without one hides
@@ -133,14 +134,16 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
   float matteRect[4] = {0, 0, 0, 0};
   Index matteSheet = kNoIndex;
   Affine toMatte{0, 0, 0, 0, 0, 0};
-  double uc = 0, vc = 0;
+  double uc = 0, vc = 0, matteW = 1, matteH = 1;
   if (mode != MaskMode::None) {
-    const UvRect m = uvRect(project.sprites[mask.matteSprite], sheetW, sheetH);
+    // The matte is in the drawing's sheet (§11), though a split sheet may hold it on another page.
+    matteSheet = project.textureOf(sheet, mask.matteSprite);
+    sheetSize(project.sheets[matteSheet], matteW, matteH);
+    const UvRect m = uvRect(project.sprites[mask.matteSprite], matteW, matteH);
     matteRect[0] = static_cast<float>(m.u0);
     matteRect[1] = static_cast<float>(m.v0);
     matteRect[2] = static_cast<float>(m.u1);
     matteRect[3] = static_cast<float>(m.v1);
-    matteSheet = sheet;
     toMatte = model::inverse(mask.matteMatrix);
     uc = (m.u0 + m.u1) * 0.5;
     vc = (m.v0 + m.v1) * 0.5;
@@ -164,8 +167,8 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
       if (mode != MaskMode::None) {
         double mx, my;
         model::apply(toMatte, rest[i].x, rest[i].y, mx, my);
-        vx->mu = static_cast<float>(uc + mx / sheetW);
-        vx->mv = static_cast<float>(vc - my / sheetH);
+        vx->mu = static_cast<float>(uc + mx / matteW);
+        vx->mv = static_cast<float>(vc - my / matteH);
       }
       vx->r = color.r;
       vx->g = color.g;
@@ -189,7 +192,7 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
       idx[5] = flip ? br : tr;
     }
   }
-  addIndices(out, sheet, mode, matteSheet, matteRect, first, static_cast<uint32_t>(indexCount));
+  addIndices(out, texture, mode, matteSheet, matteRect, first, static_cast<uint32_t>(indexCount));
 }
 
 bool validSprite(const Project& project, Index sheet, Index sprite) {
@@ -345,6 +348,7 @@ void skinRuns(const SkinRun* runs, size_t runCount, const Affine* n, const doubl
 struct DrawDataBuilder::SkinPlan {
   const VertexWeight* weights = nullptr;   // the DeformWeights range it was made from (the key)
   Index sprite = kNoIndex, sheet = kNoIndex;
+  Index texture = kNoIndex;                // the sheet or page holding the sprite (Project::textureOf)
   uint32_t cols = 0, rows = 0;
   Index nextOfNode = kNoIndex;             // the node's next plan (another sprite)
   std::vector<double> gx, gy;              // sprite-space grid: x per column, y per row (gridVertices)
@@ -392,6 +396,7 @@ Index DrawDataBuilder::planFor(const ClipPose& pose, const DrawItem& d, std::spa
   plan.weights = weights.data();
   plan.sprite = d.sprite;
   plan.sheet = d.sheet;
+  plan.texture = pr.textureOf(d.sheet, d.sprite);
   plan.cols = cols;
   plan.rows = rows;
   // The same arithmetic as gridVertices, so that D · (gx, gy) is its rest position bit for bit.
@@ -404,7 +409,7 @@ Index DrawDataBuilder::planFor(const ClipPose& pose, const DrawItem& d, std::spa
 
   // UVs as appendGrid computes them.
   double sheetW, sheetH;
-  sheetSize(pr.sheets[d.sheet], sheetW, sheetH);
+  sheetSize(pr.sheets[plan.texture], sheetW, sheetH);
   const UvRect uv = uvRect(s, sheetW, sheetH);
   const double du = (uv.u1 - uv.u0) / (cols - 1), dv = (uv.v1 - uv.v0) / (rows - 1);
   plan.u.resize(cols);
@@ -511,7 +516,7 @@ void DrawDataBuilder::appendPlanned(SkinPlan& plan, const DrawItem& d, DrawData&
   uint32_t* idx = cur.indices(perRow * (rows - 1));
   offsetRows(row.data(), perRow, rows - 1, base, cols, idx);
   const float noRect[4] = {0, 0, 0, 0};
-  addIndices(out, d.sheet, MaskMode::None, kNoIndex, noRect, first, static_cast<uint32_t>(perRow * (rows - 1)));
+  addIndices(out, plan.texture, MaskMode::None, kNoIndex, noRect, first, static_cast<uint32_t>(perRow * (rows - 1)));
 }
 
 void DrawData::clear() {

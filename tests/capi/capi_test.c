@@ -679,6 +679,47 @@ static uint32_t check_draw_data(const hrt_draw_data* d, uint32_t sheets, int* ma
   return d->vertex_count;
 }
 
+/* Textures split into pages for an engine that takes at most 400 pixels a side. */
+static void test_pages(void) {
+  hrt_project* project = NULL;
+  hrt_instance* instance = NULL;
+  hrt_open_options options;
+  hrt_draw_data draw;
+  uint32_t sheets = 0, i, sheets_plain = 0;
+  int masks[3] = {0, 0, 0};
+  const hrt_event* events = NULL;
+  size_t count = 0;
+
+  memset(&options, 0, sizeof options);
+  options.max_texture_side = 400;
+  REQUIRE(hrt_project_open_with(demo_folder, &options, &project) == HRT_OK);
+  CHECK_OK(hrt_project_sheet_count(project, &sheets));
+  for (i = 0; i < sheets; ++i) {
+    hrt_sheet_info info;
+    int32_t w = 0, h = 0;
+    CHECK_OK(hrt_project_sheet_info(project, i, &info));
+    CHECK(info.width <= 400 && info.height <= 400);
+    CHECK_FAILS(hrt_project_sheet_pixels(project, i, NULL, 0, &w, &h), HRT_ERROR_BUFFER_TOO_SMALL);
+    CHECK(w == info.width && h == info.height);
+  }
+  REQUIRE(hrt_instance_create(project, &instance) == HRT_OK);
+  CHECK_OK(hrt_instance_play(instance, "Hop_Idle", NULL));
+  CHECK_OK(hrt_instance_update(instance, 0, &events, &count));
+  CHECK_OK(hrt_instance_draw_data(instance, &draw));
+  CHECK(check_draw_data(&draw, sheets, masks) > 0); /* every batch names one of the pages */
+  CHECK(masks[HRT_MASK_CUTTER] && masks[HRT_MASK_INVERSE_CUTTER]);
+  CHECK_OK(hrt_instance_destroy(instance));
+  CHECK_OK(hrt_project_release(project));
+
+  REQUIRE(hrt_project_open_with(demo_folder, NULL, &project) == HRT_OK); /* null options: as opened */
+  CHECK_OK(hrt_project_sheet_count(project, &sheets_plain));
+  CHECK(sheets_plain == 2 && sheets > sheets_plain);
+  CHECK_OK(hrt_project_release(project));
+  options.max_texture_side = 300; /* the balloon is 340 pixels tall */
+  CHECK_FAILS(hrt_project_open_with(demo_folder, &options, &project), HRT_ERROR_LOAD);
+  CHECK(project == NULL);
+}
+
 static void test_draw(void) {
   hrt_project* project = open_demo(demo_folder);
   hrt_instance* instance = NULL;
@@ -980,6 +1021,8 @@ int main(int argc, char** argv) {
     test_playback();
   } else if (strcmp(which, "draw") == 0) {
     test_draw();
+  } else if (strcmp(which, "pages") == 0) {
+    test_pages();
   } else if (strcmp(which, "props") == 0) {
     test_props();
   } else if (strcmp(which, "queries") == 0) {

@@ -55,13 +55,15 @@ Status loadClipTextures(const ClipPose& pose, ClipTextures& out) {
   const Project& project = pose.project();
   const Clip& c = project.clips[pose.clip()];
   for (Index p = 0; p < c.plays.count; ++p) {
-    const Index sheet = pose.sheetOfPlay(p);
-    if (sheet == kNoIndex || out.images.count(sheet)) continue;
-    Result<SheetPixels> pixels = loadSheetPixels(project, sheet);
-    if (!pixels) return pixels.error();
-    RasterImage& image = out.images[sheet];
-    image = RasterImage{pixels->width, pixels->height, std::move(pixels->rgba)};
-    out.rasterizer.setTexture(sheet, &image);
+    if (pose.sheetOfPlay(p) == kNoIndex) continue;
+    for (const Index texture : project.texturesOf(pose.sheetOfPlay(p))) {   // the sheet and its pages
+      if (out.images.count(texture)) continue;
+      Result<SheetPixels> pixels = loadSheetPixels(project, texture);
+      if (!pixels) return pixels.error();
+      RasterImage& image = out.images[texture];
+      image = RasterImage{pixels->width, pixels->height, std::move(pixels->rgba)};
+      out.rasterizer.setTexture(texture, &image);
+    }
   }
   return {};
 }

@@ -34,6 +34,7 @@ int runPose(const PoseArgs& args);
 struct ConvertArgs {
   std::string input, output;
   bool embedTextures = false;
+  uint32_t maxTextureSide = 0;   // 0: sheets as they are
 };
 int runConvert(const ConvertArgs& args);
 
@@ -43,6 +44,7 @@ struct RenderArgs {
   std::vector<std::string> skins;
   int step = 20;
   double fps = 0;
+  uint32_t maxTextureSide = 0;
 };
 int runRender(const RenderArgs& args);
 

@@ -8,7 +8,9 @@
 namespace hrt::cli {
 
 int runConvert(const ConvertArgs& args) {
-  auto loaded = loadOrReport(args.input);
+  LoadOptions loadOptions;
+  loadOptions.maxTextureSide = args.maxTextureSide;
+  auto loaded = loadOrReport(args.input, loadOptions);
   if (!loaded) return kExitFailure;
   ConvertOptions options;
   options.embedTextures = args.embedTextures;

@@ -93,8 +93,10 @@ int runInfo(const InfoArgs& args) {
       const Sheet& sh = p.sheets[i];
       uint32_t sprites = 0;
       for (Index k = 0; k < sh.spriteOfKey.count; ++k) sprites += p.spriteSlots[sh.spriteOfKey.first + k] != kNoIndex;
-      std::printf(" %s %dx%d (%u sprites%s)%s", s(p, sh.resolution).c_str(), sh.width, sh.height, sprites,
-                  sh.packed ? ", packed" : "", i + 1 < g.sheets.end() ? "," : "");
+      const size_t pages = p.texturesOf(i).size();
+      const std::string paged = pages > 1 ? ", " + std::to_string(pages) + " texture pages" : "";
+      std::printf(" %s %dx%d (%u sprites%s%s)%s", s(p, sh.resolution).c_str(), sh.width, sh.height, sprites,
+                  sh.packed ? ", packed" : "", paged.c_str(), i + 1 < g.sheets.end() ? "," : "");
     }
     std::printf("\n");
   }

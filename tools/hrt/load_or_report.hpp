@@ -8,8 +8,8 @@
 
 namespace hrt::cli {
 
-inline std::optional<LoadedProject> loadOrReport(const std::string& input) {
-  Result<LoadedProject> loaded = loadProject(input);
+inline std::optional<LoadedProject> loadOrReport(const std::string& input, const LoadOptions& options = {}) {
+  Result<LoadedProject> loaded = loadProject(input, options);
   if (!loaded) {
     std::fprintf(stderr, "hrt: error: %s\n", loaded.error().toString().c_str());
     return std::nullopt;

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   convertCmd->add_option("EXPORT", convert.input, "export folder, .tbg or .hrt")->required();
   convertCmd->add_option("-o,--output", convert.output, "output .hrt file")->required();
   convertCmd->add_flag("--embed-textures", convert.embedTextures, "store the sheet PNGs in the file");
+  convertCmd->add_option("--max-texture-side", convert.maxTextureSide,
+                         "repack sheets larger than N pixels a side into pages of at most N")
+      ->check(CLI::Range(16u, 65536u));
 
   RenderArgs render;
   auto* renderCmd = app.add_subcommand("render", "Draw frames of a clip to PNG, GIF or a contact sheet");
@@ -48,6 +51,9 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--fps", render.fps, "GIF frame rate (default: the clip's, else 24)");
   renderCmd->add_option("--contact-sheet", render.contactSheet, "COLSxROWS grid of frames in one PNG");
   renderCmd->add_option("-o,--output", render.output, "out.png, frames_%03d.png or out.gif")->required();
+  renderCmd->add_option("--max-texture-side", render.maxTextureSide,
+                        "draw from pages of at most N pixels a side, as an engine with that limit would")
+      ->check(CLI::Range(16u, 65536u));
 
   PlayArgs play;
   auto* playCmd = app.add_subcommand("play", "Play a clip as a game would and print its events with their times");

@@ -37,7 +37,9 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 int runRender(const RenderArgs& args) {
-  auto loaded = loadOrReport(args.input);
+  LoadOptions options;
+  options.maxTextureSide = args.maxTextureSide;
+  auto loaded = loadOrReport(args.input, options);
   if (!loaded) return kExitFailure;
   const Project& project = *loaded->project;
   const Index clip = project.findClip(args.clip);

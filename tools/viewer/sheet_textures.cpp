@@ -9,11 +9,13 @@ Status uploadClipTextures(const ClipPose& pose, GlRenderer& renderer) {
   const Project& project = pose.project();
   const Clip& c = project.clips[pose.clip()];
   for (Index p = 0; p < c.plays.count; ++p) {
-    const Index sheet = pose.sheetOfPlay(p);
-    if (sheet == kNoIndex || renderer.hasTexture(sheet)) continue;
-    Result<SheetPixels> pixels = loadSheetPixels(project, sheet);
-    if (!pixels) return pixels.error();
-    renderer.setTexture(sheet, pixels->width, pixels->height, pixels->rgba.data());
+    if (pose.sheetOfPlay(p) == kNoIndex) continue;
+    for (const Index texture : project.texturesOf(pose.sheetOfPlay(p))) {   // the sheet and its pages
+      if (renderer.hasTexture(texture)) continue;
+      Result<SheetPixels> pixels = loadSheetPixels(project, texture);
+      if (!pixels) return pixels.error();
+      renderer.setTexture(texture, pixels->width, pixels->height, pixels->rgba.data());
+    }
   }
   return {};
 }
