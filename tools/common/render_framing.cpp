@@ -113,19 +113,25 @@ Bounds opaquePart(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, c
 
 }  // namespace
 
+Bounds drawnBounds(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, const SoftwareRasterizer* opaque) {
+  const Clip& c = pose.project().clips[pose.clip()];
+  Bounds box;
+  for (double frame = 1; frame <= std::max<double>(1, c.length); frame += 1) {
+    pose.evaluate(frame);
+    builder.build(pose, scratch);
+    box.add(boundsOf(scratch));
+  }
+  if (!box.empty() && opaque != nullptr) box = opaquePart(pose, builder, scratch, *opaque, box, c.length);
+  return box;
+}
+
 Framing frameClip(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, const Bounds* givenView,
                   const int32_t* givenSize, const SoftwareRasterizer* opaque) {
   Framing f;
-  const Clip& c = pose.project().clips[pose.clip()];
   if (givenView != nullptr) {
     f.view = *givenView;
   } else {
-    for (double frame = 1; frame <= std::max<double>(1, c.length); frame += 1) {
-      pose.evaluate(frame);
-      builder.build(pose, scratch);
-      f.view.add(boundsOf(scratch));
-    }
-    if (!f.view.empty() && opaque != nullptr) f.view = opaquePart(pose, builder, scratch, *opaque, f.view, c.length);
+    f.view = drawnBounds(pose, builder, scratch, opaque);
     if (f.view.empty()) f.view = Bounds{-100, -100, 100, 100};
     const double margin = 0.05 * std::max(f.view.x1 - f.view.x0, f.view.y1 - f.view.y0);
     f.view = Bounds{f.view.x0 - margin, f.view.y0 - margin, f.view.x1 + margin, f.view.y1 + margin};

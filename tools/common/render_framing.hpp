@@ -44,6 +44,9 @@ struct Framing {
   Bounds view;
   int32_t width = 0, height = 0;
 };
+// The box frameClip frames without its margin: of the quads of every whole frame, or with `opaque`
+// of the pixels drawn (see above). Empty when nothing is drawn.
+Bounds drawnBounds(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, const SoftwareRasterizer* opaque);
 Framing frameClip(ClipPose& pose, DrawDataBuilder& builder, DrawData& scratch, const Bounds* view,
                   const int32_t* size, const SoftwareRasterizer* opaque = nullptr);
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render_framing.hpp"
+
 namespace hrt::viewer {
 
 Stage::Stage(std::shared_ptr<const Project> project) : project_(std::move(project)), instance_(*project_) {
@@ -165,7 +167,14 @@ std::vector<const ClipPose*> Stage::propPoses() const {
 }
 
 Bounds Stage::clipBounds() const {
-  return clip_ == kNoIndex ? Bounds{} : hrt::clipBounds(*project_, clip_, resolution_, settings_);
+  if (clip_ == kNoIndex) return Bounds{};
+  // The pixels drawn, as hrt render frames them, not the sprites' transparent padding.
+  ClipPose pose = instance_.pose();
+  tools::ClipTextures textures;
+  if (!tools::loadClipTextures(pose, textures)) return hrt::clipBounds(*project_, clip_, resolution_, settings_);
+  DrawDataBuilder builder(pose, settings_);
+  DrawData scratch;
+  return tools::drawnBounds(pose, builder, scratch, &textures.rasterizer);
 }
 
 }  // namespace hrt::viewer

@@ -70,7 +70,7 @@ class Stage {
   // ---- drawing ------------------------------------------------------------------------------
   const ClipPose& pose() const { return instance_.pose(); }
   const DrawData& drawData() { return instance_.drawData(); }   // props spliced in
-  Bounds clipBounds() const;   // of every frame of the clip, for framing the view
+  Bounds clipBounds() const;   // of the pixels every frame of the clip draws, for framing the view
 
  private:
   PlayOptions options() const;
