@@ -144,7 +144,8 @@ typedef struct {
   int32_t empty;         /* 1 when nothing is drawn (then x0 > x1) */
 } hrt_bounds;
 
-/* The union of the bounds of every whole frame of a stage clip at a resolution (null: the first). */
+/* The union of the bounds of every whole frame of a stage clip at a resolution (null or "": the
+ * first). HRT_ERROR_NOT_FOUND for a resolution no sheet has. */
 HRT_API hrt_status hrt_project_clip_bounds(const hrt_project* project, uint32_t clip, const char* resolution,
                                            hrt_bounds* out_bounds);
 
@@ -237,7 +238,10 @@ HRT_API hrt_status hrt_instance_crossfading(const hrt_instance* instance, int32_
 
 /* ---- looks ---------------------------------------------------------------------------------- */
 
-/* Sprite-sheet resolution by name (that one where present, else each sheet's first). */
+/* Sprite-sheet resolution by name (that one where a sheet has it, else that sheet's first; ""
+ * is the first of every sheet). HRT_ERROR_NOT_FOUND when no sheet of the project has the name;
+ * the resolution in use then stays. (Earlier builds fell back to the first silently; the
+ * signature is unchanged.) */
 HRT_API hrt_status hrt_instance_set_resolution(hrt_instance* instance, const char* resolution);
 /* Shows skin `skin` of skin group `group`; an empty skin name shows every skin again. */
 HRT_API hrt_status hrt_instance_set_skin(hrt_instance* instance, const char* group, const char* skin);

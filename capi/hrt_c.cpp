@@ -20,6 +20,7 @@
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
 #include "hrt/render.hpp"
+#include "model/resolution_error.hpp"
 
 // The draw data is handed out in place: the C structs must be the C++ ones, byte for byte.
 static_assert(sizeof(hrt_vertex) == sizeof(hrt::RenderVertex) && offsetof(hrt_vertex, x) == offsetof(hrt::RenderVertex, x) &&
@@ -407,6 +408,9 @@ hrt_status hrt_project_clip_bounds(const hrt_project* p, uint32_t clip, const ch
     const hrt::Clip* c = clipAt(p, clip);
     if (!c) return fail(HRT_ERROR_NOT_FOUND, "clip index out of range");
     HRT_REQUIRE(c->kind == hrt::ClipKind::Stage, "clip bounds are for stage clips");
+    if (resolution && !p->project->hasResolution(resolution)) {
+      return fail(HRT_ERROR_NOT_FOUND, hrt::unknownResolution(*p->project, resolution));
+    }
     toBounds(hrt::clipBounds(*p->project, clip, resolution ? resolution : ""), out);
     return HRT_OK;
   });
@@ -587,7 +591,8 @@ hrt_status hrt_instance_crossfading(const hrt_instance* in, int32_t* out) {
 hrt_status hrt_instance_set_resolution(hrt_instance* in, const char* resolution) {
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(in && resolution, "null argument");
-    in->clip.setResolution(resolution);
+    const hrt::Status s = in->clip.setResolution(resolution);
+    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
     return HRT_OK;
   });
 }

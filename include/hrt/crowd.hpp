@@ -19,8 +19,9 @@ class Crowd {
   Crowd(const ClipPose& prototype, const DrawSettings& settings, size_t count, unsigned maxThreads);
 
   size_t size() const { return poses_.size(); }
-  // Evaluates instance i at frames[i] and builds its draw data, split over `pool`'s threads
-  // (pool.size() ≤ maxThreads). Allocates nothing once every instance's draw data has grown.
+  // Evaluates instance i at frames[i] and builds its draw data, split over `pool`'s threads.
+  // A pool larger than maxThreads works on maxThreads of its threads. Allocates nothing once
+  // every instance's draw data has grown.
   void update(ThreadPool& pool, std::span<const double> frames);
 
   const ClipPose& pose(size_t i) const { return poses_[i]; }

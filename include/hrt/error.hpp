@@ -11,17 +11,26 @@ namespace hrt {
 
 // Where a problem is: a file (relative to the export root, or a path given by the caller) and
 // either a 1-based line (text files) or a byte offset (binary files). 0 / -1 mean "unknown".
+// `container` is the export (folder or .tbg, as given to loadProject) that `file` lies in, set
+// by loadProject and validateExport, so that a game loading many exports can tell them apart.
 struct Location {
+  Location() = default;
+  Location(std::string fileName, uint32_t lineNumber, int64_t byteOffset = -1, std::string containerPath = {})
+      : file(std::move(fileName)), line(lineNumber), offset(byteOffset), container(std::move(containerPath)) {}
+
   std::string file;
   uint32_t line = 0;
   int64_t offset = -1;
+  std::string container;
 };
 
 struct Error {
   Location where;
   std::string message;
 
-  // "file:line: message", "file@offset: message" or "file: message".
+  // "file:line: message", "file at byte N: message", "file: message", or just "message" when
+  // the problem is in no file (a bad argument to a runtime call); with a container,
+  // "container/file:line: message".
   std::string toString() const;
 };
 
@@ -31,7 +40,7 @@ struct Diagnostic {
   Severity severity = Severity::Warning;
   Location where;
   std::string message;
-  std::string toString() const;  // "file:line: warning: message"
+  std::string toString() const;  // "file:line: warning: message" (prefix as Error::toString)
 };
 
 // Collects the warnings (and, for validation, errors) a load produced without stopping it.

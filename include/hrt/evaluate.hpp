@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hrt/error.hpp"
 #include "hrt/project.hpp"
 
 namespace hrt {
@@ -86,8 +87,10 @@ class ClipPose {
   // Sets up buffers for one clip of `project`, which must outlive this object.
   ClipPose(const Project& project, Index clip);
 
-  // Resolution of every play's sheet (reference §8: that name if present, else the first one).
-  void setResolution(std::string_view resolution);
+  // Resolution of every play's sheet (reference §8: that name where a sheet has it, else that
+  // sheet's first one; "" is the first of every sheet). A name no sheet of the project has is an
+  // error, and the resolution in use stays.
+  Status setResolution(std::string_view resolution);
   // Skin shown by one skin group (by group index within the clip) or kAllSkins.
   void setSkin(Index clipGroup, int32_t skinId);
 
@@ -121,7 +124,8 @@ class ClipPose {
   Locator locatorOf(Index poseIndex) const;
   // Pose index of the first node named so (build order, plays in order), or kNoIndex.
   Index findNode(std::string_view nodeName, bool includeMattes = true) const;
-  // Channel value of a pose node at the current frame (for inspectors and locators).
+  // Channel value of a pose node at the current frame (for inspectors and locators); a channel
+  // the node does not animate has its default (channelDefault: scales and opacity 1).
   double channelValue(Index poseIndex, Channel channel) const;
   // Pose index -> play.
   Index playOfPose(Index poseIndex) const;

@@ -19,6 +19,7 @@ struct LoadLimits {
   uint32_t maxTreeDepth = 1000;                // nesting of a skeleton's node tree
   uint32_t maxPointsPerCurve = 1000000;        // points of one timed value
   uint32_t maxCurves = 1000000;                // timed values in one animation.xml
+  uint32_t maxExposuresPerDrawing = 1000000;   // <drw> of one <drawing> (loading is O(n log n) in them)
   uint32_t maxStringLength = 4096;             // element names, attribute names and values
   uint32_t maxImageSide = 16384;               // sheet and sprite sides in pixels (stated, PNG header, packed)
   double maxFrame = 1.0e6;                     // frame numbers, repeat counts, times, exposure ends

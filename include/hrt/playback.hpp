@@ -47,17 +47,21 @@ class ClipInstance {
   void clearQueue();
   // Blends from what plays now to `clip` over `seconds`: both clips keep their own time while
   // the fade lasts (see ClipPose::evaluateBlended for the rule). Needs clips of the same skeletons.
+  // `seconds` ≤ 0 (or nothing playing yet) is a cut, as play; NaN and ±∞ are errors.
   Status crossfade(std::string_view clip, double seconds, const PlayOptions& options = {});
-  // Jumps to `frame` within the current pass's range; fires no events.
+  // Jumps to `frame` within the current pass's range; fires no events. NaN and ±∞ are ignored.
   void seek(double frame);
+  // Multiplies time: clamped to 0 … 1e6; NaN keeps the speed.
   void setSpeed(double speed);
   void setPaused(bool paused);
   bool paused() const { return paused_; }
-  // Frame rate of clips whose options and export name none (default 24).
+  // Frame rate of clips whose options and export name none (default 24). Not positive or not
+  // finite: ignored.
   void setDefaultFrameRate(double framesPerSecond);
 
-  // Advances time by `seconds`, evaluates the frame and returns the events of this step in the
-  // order they happened. The span stays valid until the next call of any non-const member.
+  // Advances time by `seconds` (NaN, ±∞ and negative count as 0), evaluates the frame and returns
+  // the events of this step in the order they happened. The span stays valid until the next call
+  // of any non-const member.
   std::span<const PlaybackEvent> update(double seconds);
 
   Index clip() const;          // the clip shown (the crossfade target while fading), or kNoIndex
@@ -68,12 +72,15 @@ class ClipInstance {
   const ClipPose& pose() const;   // the current frame; requires clip() != kNoIndex
 
   // User markers: a Marker event with `id` whenever the playhead reaches `frame` of `clip`.
+  // A frame that is not finite or a clip index out of range adds nothing.
   void addMarker(Index clip, double frame, uint32_t id);
   void clearMarkers();
 
   // ---- looks --------------------------------------------------------------------------------
-  // Sprite-sheet resolution of every clip (reference §8: that name if present, else the first).
-  void setResolution(std::string_view resolution);
+  // Sprite-sheet resolution of every clip (reference §8: that name where a sheet has it, else
+  // that sheet's first; "" is the first of every sheet, the default). Error: a name no sheet of
+  // the project has; the resolution in use then stays.
+  Status setResolution(std::string_view resolution);
   // Shows skin `skin` in skin group `group` (names from stage.xml), in every clip that has that
   // group, props included. An empty skin name shows every skin again (the reference's way).
   Status setSkin(std::string_view group, std::string_view skin);

@@ -75,6 +75,11 @@ enum class Channel : uint8_t {
 };
 inline constexpr int kChannelCount = static_cast<int>(Channel::Count);
 
+// The value of a channel a node does not animate: 1 for scales and opacity, else 0.
+inline constexpr double channelDefault(Channel c) {
+  return c == Channel::ScaleX || c == Channel::ScaleY || c == Channel::ScaleXY || c == Channel::Opacity ? 1.0 : 0.0;
+}
+
 // One channel of one node: a constant or a curve (curve == kNoIndex means constant).
 struct ChannelRef {
   Index curve = kNoIndex;
@@ -303,6 +308,9 @@ struct Project {
   Index findClip(std::string_view name) const;   // kNoIndex when absent
   // The sheet of `group` with this resolution name, else the first (reference §8).
   Index chooseSheet(Index sheetGroup, std::string_view resolution) const;
+  // True when some sheet has this resolution name; the empty name (the first of each sheet)
+  // always counts as known.
+  bool hasResolution(std::string_view resolution) const;
 };
 
 // The layouts are part of the compiled file format: any change needs a new major version.

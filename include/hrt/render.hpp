@@ -2,6 +2,7 @@
 // premultiplied colours and cutter-matte parameters — and a deterministic software rasteriser.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -41,6 +42,10 @@ struct SkinnedDraw {
   uint32_t firstInfluence;   // in DrawData::influences, one per vertex
 };
 
+// Matrix slots a VertexInfluence can name: a draw deformed by more than 21,845 bones (1 + 3 per
+// bone) gets no SkinnedDraw, only its CPU-skinned vertices.
+inline constexpr size_t kMaxSkinSlots = 65536;
+
 struct VertexInfluence {     // two (matrix slot, weight) pairs into the draw's matrix range
   uint16_t slot[2];
   float weight[2];
@@ -66,8 +71,10 @@ struct DrawData {
   void clear();                      // keeps capacity
 };
 
+inline constexpr int32_t kMinMeshStep = 1, kMaxMeshStep = 1000;
+
 struct DrawSettings {
-  int32_t step = 20;         // discretization step of deformed drawings (reference default 20)
+  int32_t step = 20;         // discretization step of deformed drawings (reference default 20), clamped to 1 … 1000
   Color tint;                // multiplies every vertex colour
   bool gpuSkinning = false;  // also fill skinned / boneMatrices / influences
 };

@@ -28,7 +28,7 @@ struct PlayOptions {
   bool reverse = false;       // the first pass runs backwards
   double firstFrame = 0;      // 1-based; 0: 1
   double lastFrame = 0;       // 0: the clip's last frame (Clip::length)
-  double speed = 1;           // multiplies time (negative counts as 0; use `reverse` to go back)
+  double speed = 1;           // multiplies time: clamped to 0 … 1e6 (use `reverse` to go back); NaN: 1
   double frameRate = 0;       // 0: the clip's play@framerate, else the instance's default (24)
   bool wholeFrames = false;   // show whole frames only (floor), as Toon Boom's Unity plugin does
 };
@@ -72,8 +72,8 @@ class Timeline {
   // over once the clip ended (what a queued clip gets), else 0.
   double advance(double seconds, double updateEnd, std::span<const Cue> cues, Index clip,
                  std::vector<PlaybackEvent>& out);
-  void seek(double frame);
-  void setSpeed(double speed);
+  void seek(double frame);          // NaN and ±∞ are ignored
+  void setSpeed(double speed);      // clamped to 0 … 1e6; NaN keeps the speed
 
   double frame() const;          // the frame shown
   double frameRate() const { return fps_; }
@@ -93,6 +93,7 @@ class Timeline {
   bool backward_ = false;        // direction of the current pass
   bool started_ = false;         // ClipStarted reported
   bool ended_ = true;
+  bool empty_ = false;           // the clip has no frames (no exposures) and no range was given
 };
 
 }  // namespace hrt

@@ -1,6 +1,7 @@
 #include "binary/verify_model.hpp"
 
 #include "binary/format.hpp"
+#include "io/relative_path.hpp"
 
 #include <cmath>
 #include <optional>
@@ -73,6 +74,7 @@ class Verifier {
       for (Index k = c.sounds.first; k < c.sounds.end(); ++k) {
         const Sound& s = p_.sounds[k];
         if (!str(s.name) || !str(s.path) || !frame(s.time)) fail<Sound>(Section::sounds, k, "sound has an invalid name or time");
+        else if (!io::normalizeRelativePath(p_.str(s.path))) fail<Sound>(Section::sounds, k, "sound's path leads outside the export");
       }
     }
     for (size_t i = 0; i < p_.anchors.size(); ++i) {
@@ -187,8 +189,9 @@ class Verifier {
           return;
         }
         const Range r = p_.nodeDrawings[b.drawingOfNode + k];
-        if (!range(r, p_.exposures.size())) {
-          fail<Range>(Section::nodeDrawings, b.drawingOfNode + k, "node's exposures lie outside the exposure table");
+        if (!range(r, p_.exposures.size()) || r.count > limits_.maxExposuresPerDrawing) {
+          fail<Range>(Section::nodeDrawings, b.drawingOfNode + k,
+                      "node's exposures lie outside the exposure table or are more than the limit");
           return;
         }
         for (Index e = r.first; e < r.end() && b.sheetGroup != kNoIndex; ++e) {

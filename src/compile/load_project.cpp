@@ -21,6 +21,7 @@ struct Pipeline {
   Diagnostics& diagnostics;
   bool thorough;   // validation: decode images, check sounds, keep going after errors
   std::optional<Error> firstError;
+  bool documentsRead = true;   // false once a required XML file could not be read
 
   void fail(const Error& e) {
     diagnostics.push_back({Severity::Error, e.where, e.message});
@@ -32,11 +33,13 @@ struct Pipeline {
     Result<std::string> text = source.read(file);
     if (!text) {
       fail(text.error());
+      documentsRead = false;
       return false;
     }
     Result<Doc> doc = reader(*text, file, limits, diagnostics);
     if (!doc) {
       fail(doc.error());
+      documentsRead = false;
       return false;
     }
     out = std::move(doc.value());
@@ -105,15 +108,35 @@ struct Pipeline {
   }
 };
 
+// Names the export a problem's file lies in (files are export-relative; a message about the
+// export itself already names it).
+void placeInExport(Location& where, const std::string& exportPath) {
+  if (where.file.empty() || exportPath.empty() || where.file == exportPath || !where.container.empty()) return;
+  if (where.file.rfind(exportPath, 0) == 0) return;
+  where.container = exportPath;
+}
+
+Error inExport(Error error, const std::string& exportPath) {
+  placeInExport(error.where, exportPath);
+  return error;
+}
+
+void placeInExport(Diagnostics& diagnostics, const std::string& exportPath) {
+  for (Diagnostic& d : diagnostics) placeInExport(d.where, exportPath);
+}
+
 }  // namespace
 
 Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& options) {
   LoadedProject loaded;
-  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt};
+  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
-  if (!docs) return *pipeline.firstError;
+  const std::string exportPath = source.description();
+  placeInExport(loaded.diagnostics, exportPath);
+  if (!docs) return inExport(*pipeline.firstError, exportPath);
   Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
-  if (!data) return data.error();
+  placeInExport(loaded.diagnostics, exportPath);
+  if (!data) return inExport(data.error(), exportPath);
   Project project = binary::packProject(data.value());
   // The compiled image must pass the same verification as a file from disk: what the compiler
   // accepts, every reader of .hrt files accepts too (cheap next to parsing).
@@ -139,9 +162,13 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
 
 Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options) {
   Diagnostics diagnostics;
-  Pipeline pipeline{source, options.limits, diagnostics, true, std::nullopt};
+  Pipeline pipeline{source, options.limits, diagnostics, true, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
-  if (!docs) return diagnostics;
+  // Compiling without one of the files would only repeat its error as names it cannot resolve.
+  if (!docs || !pipeline.documentsRead) {
+    placeInExport(diagnostics, source.description());
+    return diagnostics;
+  }
   Result<ProjectData> project = compile::compileProject(*docs, options.limits, diagnostics);
   if (project) {
     for (const Sound& s : project->sounds) {
@@ -152,6 +179,7 @@ Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options)
       }
     }
   }
+  placeInExport(diagnostics, source.description());
   return diagnostics;
 }
 

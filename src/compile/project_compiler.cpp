@@ -1,7 +1,10 @@
 #include "compile/project_compiler.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -12,6 +15,7 @@
 #include "compile/skeleton_builder.hpp"
 #include "compile/string_table.hpp"
 #include "compile/to_float.hpp"
+#include "io/relative_path.hpp"
 #include "model/affine.hpp"
 
 namespace hrt::compile {
@@ -124,32 +128,42 @@ class Compiler {
   }
 
   // Exposure frames at which this node first draws each sprite: bone weights are computed there
-  // (reference §10; per node, as playing the clip from frame 1 would meet them).
+  // (reference §10; per node, as playing the clip from frame 1 would meet them). Exposure i is
+  // first shown at the first whole frame of [frame, frame + repeat) that no earlier exposure
+  // covers (or at its own frame when there is none); a sprite's weight frame is the earliest over
+  // its exposures. The whole frames covered so far are kept as disjoint intervals, merged when
+  // they touch, so each exposure costs O(log n) and a drawing O(n log n).
   static void assignWeightFrames(Exposure* e, uint32_t count) {
-    constexpr int kMaxScan = 10000;
+    std::map<double, double> covered;   // first whole frame → one past the last
     for (uint32_t i = 0; i < count; ++i) {
+      double begin = std::ceil(static_cast<double>(e[i].frame));
+      double end = std::ceil(static_cast<double>(e[i].frame) + e[i].repeat);   // whole f < frame + repeat
       float first = -1;
-      const double end = static_cast<double>(e[i].frame) + e[i].repeat;
-      int scanned = 0;
-      for (double f = std::ceil(e[i].frame); f < end && scanned < kMaxScan; f += 1, ++scanned) {
-        bool covered = false;
-        for (uint32_t j = 0; j < i && !covered; ++j) {
-          covered = f >= e[j].frame && f < static_cast<double>(e[j].frame) + e[j].repeat;
+      if (begin < end) {
+        double f = begin;
+        auto it = covered.upper_bound(f);
+        if (it != covered.begin() && std::prev(it)->second > f) f = std::prev(it)->second;   // inside an interval
+        if (f < end) first = static_cast<float>(f);
+        // Add [begin, end), merging every interval it overlaps or touches.
+        auto from = covered.upper_bound(begin);
+        if (from != covered.begin() && std::prev(from)->second >= begin) --from;
+        auto to = from;
+        while (to != covered.end() && to->first <= end) {
+          begin = std::min(begin, to->first);
+          end = std::max(end, to->second);
+          ++to;
         }
-        if (!covered) {
-          first = static_cast<float>(f);
-          break;
-        }
+        covered.erase(from, to);
+        covered.emplace(begin, end);
       }
       e[i].weightFrame = first < 0 ? e[i].frame : first;
     }
+    std::unordered_map<Index, float> earliest;
     for (uint32_t i = 0; i < count; ++i) {
-      for (uint32_t j = 0; j < count; ++j) {
-        if (e[j].spriteKey == e[i].spriteKey && e[j].weightFrame < e[i].weightFrame) {
-          e[i].weightFrame = e[j].weightFrame;
-        }
-      }
+      auto [it, added] = earliest.try_emplace(e[i].spriteKey, e[i].weightFrame);
+      if (!added) it->second = std::min(it->second, e[i].weightFrame);
     }
+    for (uint32_t i = 0; i < count; ++i) e[i].weightFrame = earliest[e[i].spriteKey];
   }
 
   void compileDrawingAnimations() {
@@ -349,9 +363,15 @@ class Compiler {
 
       clip.sounds.first = static_cast<Index>(project_.sounds.size());
       for (const auto& s : doc.sounds) {
-        project_.sounds.push_back({strings_.add(s.name), strings_.add("audio/" + s.name), toFloat(s.time)});
+        // Like every path an export names, a sound's file stays inside the export.
+        const std::optional<std::string> path = io::normalizeRelativePath("audio/" + s.name);
+        if (!path || path->rfind("audio/", 0) != 0) {
+          error(docs_.stage.file, s.line, "sound '" + s.name + "' names a file outside the export's audio folder");
+          continue;
+        }
+        project_.sounds.push_back({strings_.add(s.name), strings_.add(*path), toFloat(s.time)});
       }
-      clip.sounds.count = static_cast<uint32_t>(doc.sounds.size());
+      clip.sounds.count = static_cast<uint32_t>(project_.sounds.size()) - clip.sounds.first;
       clip.anchors.first = static_cast<Index>(project_.anchors.size());
       for (const auto& a : doc.anchors) project_.anchors.push_back({strings_.add(a.node), strings_.add(a.play)});
       clip.anchors.count = static_cast<uint32_t>(doc.anchors.size());

@@ -1,6 +1,7 @@
 #include "compile/skeleton_builder.hpp"
 
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -38,6 +39,8 @@ bool isEffect(NodeKind k) {
 }
 bool isMatte(NodeKind k) { return k == NodeKind::Matte || k == NodeKind::DeformRoot; }
 
+constexpr std::string_view kHarmonyTopGroup = "Top";
+
 class Builder {
  public:
   Builder(const xml::SkeletonDoc& doc, const std::string& file, const LoadLimits& limits,
@@ -63,7 +66,10 @@ class Builder {
     for (const auto& link : doc_.links) {
       int in = find(link.in);
       if (in < 0) {
-        if (link.in != doc_.name) {
+        // Harmony links a skeleton's roots to the skeleton itself, by its name or as "Top" (the
+        // scene's top group, whatever the skeleton is called): neither is declared, and the
+        // reference makes it a root peg. Only another undeclared name may be a lost node.
+        if (link.in != doc_.name && link.in != kHarmonyTopGroup) {
           warn(link.line, "link names undeclared node '" + link.in + "': it becomes a peg");
         }
         in = add(link.in, link.in, NodeKind::Peg, false, link.line);

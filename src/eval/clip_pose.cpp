@@ -7,6 +7,7 @@
 #include "eval/curve_segments.hpp"
 #include "eval/node_channels.hpp"
 #include "model/affine.hpp"
+#include "model/resolution_error.hpp"
 #include "hrt/evaluate.hpp"
 
 namespace hrt {
@@ -47,13 +48,15 @@ size_t ClipPose::instanceBytes() const {
          bytes(drawOrder_) + bytes(bones_);
 }
 
-void ClipPose::setResolution(std::string_view resolution) {
+Status ClipPose::setResolution(std::string_view resolution) {
   const Project& pr = *project_;
+  if (!pr.hasResolution(resolution)) return unknownResolution(pr, resolution);
   const Clip& c = pr.clips[clip_];
   for (Index p = 0; p < c.plays.count; ++p) {
     const Binding& b = pr.bindings[pr.plays[c.plays.first + p].binding];
     sheetOfPlay_[p] = b.sheetGroup == kNoIndex ? kNoIndex : pr.chooseSheet(b.sheetGroup, resolution);
   }
+  return {};
 }
 
 void ClipPose::setSkin(Index clipGroup, int32_t skinId) {
@@ -386,8 +389,8 @@ Locator ClipPose::locator(std::string_view nodeName) const { return locatorOf(fi
 
 double ClipPose::channelValue(Index poseIndex, Channel channel) const {
   const eval::PlanNodeInfo& info = plan_->info[poseIndex];
-  if (info.channelSet == kNoIndex) return 0;
-  return eval::channelValue(*project_, project_->channelSets[info.channelSet], channel, frame_, 0);
+  if (info.channelSet == kNoIndex) return channelDefault(channel);
+  return eval::channelValue(*project_, project_->channelSets[info.channelSet], channel, frame_, channelDefault(channel));
 }
 
 }  // namespace hrt

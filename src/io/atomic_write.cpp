@@ -49,35 +49,65 @@ bool writeAll(int fd, std::string_view bytes, int& error) {
 
 }  // namespace
 
-Status writeFileAtomically(const std::string& path, std::string_view bytes) {
-  if (path.empty()) return makeError(path, 0, "cannot write: empty file name");
-  std::string tempPath;
-  int error = 0;
-  const int fd = createTemporary(path, tempPath, error);
-  if (fd < 0) return writeError(path, "cannot create temporary file " + tempPath, error);
+AtomicFileWriter::~AtomicFileWriter() { discard(); }
 
+void AtomicFileWriter::discard() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!tempPath_.empty()) ::unlink(tempPath_.c_str());
+  fd_ = -1;
+  tempPath_.clear();
+}
+
+Status AtomicFileWriter::open(const std::string& path) {
+  discard();
+  path_ = path;
+  if (path.empty()) return makeError(path, 0, "cannot write: empty file name");
+  int error = 0;
+  fd_ = createTemporary(path, tempPath_, error);
+  if (fd_ < 0) {
+    const std::string temp = tempPath_;
+    tempPath_.clear();
+    return writeError(path, "cannot create temporary file " + temp, error);
+  }
+  return {};
+}
+
+Status AtomicFileWriter::append(std::string_view bytes) {
+  if (fd_ < 0) return makeError(path_, 0, "cannot write: the file is not open");
+  int error = 0;
+  if (!writeAll(fd_, bytes, error)) {
+    discard();
+    return writeError(path_, "cannot write", error);
+  }
+  return {};
+}
+
+Status AtomicFileWriter::commit() {
+  if (fd_ < 0) return makeError(path_, 0, "cannot write: the file is not open");
+  int error = 0;
   const char* failed = nullptr;
-  if (!writeAll(fd, bytes, error)) {
-    failed = "cannot write";
-  } else if (::fsync(fd) != 0) {
+  if (::fsync(fd_) != 0) {
     error = errno;
     failed = "cannot flush to disk";
   }
+  const int fd = fd_;
+  fd_ = -1;
   if (::close(fd) != 0 && failed == nullptr) {
     error = errno;
     failed = "cannot write";  // NFS and friends report write errors at close
   }
-  if (failed == nullptr && ::rename(tempPath.c_str(), path.c_str()) != 0) {
+  if (failed == nullptr && ::rename(tempPath_.c_str(), path_.c_str()) != 0) {
     error = errno;
     failed = "cannot replace the file";
   }
   if (failed != nullptr) {
-    ::unlink(tempPath.c_str());
-    return writeError(path, failed, error);
+    discard();
+    return writeError(path_, failed, error);
   }
+  tempPath_.clear();
 
   // Make the rename itself durable; a failure here cannot be undone, so it is not reported.
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
   const int dirFd =
       ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dirFd >= 0) {
@@ -85,6 +115,13 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes) {
     ::close(dirFd);
   }
   return {};
+}
+
+Status writeFileAtomically(const std::string& path, std::string_view bytes) {
+  AtomicFileWriter writer;
+  if (Status s = writer.open(path); !s) return s;
+  if (Status s = writer.append(bytes); !s) return s;
+  return writer.commit();
 }
 
 }  // namespace hrt::io

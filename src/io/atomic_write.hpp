@@ -14,4 +14,26 @@ namespace hrt::io {
 // A new file gets the usual permissions (0666 minus the umask).
 Status writeFileAtomically(const std::string& path, std::string_view bytes);
 
+// The same, for output written piece by piece (an animation as its frames are encoded), so that
+// it need not be held in memory whole: open() makes the temporary file, append() adds to it,
+// commit() flushes and renames it over `path`. Destroyed without a successful commit (an error,
+// an exception), it removes the temporary file and leaves `path` as it was.
+class AtomicFileWriter {
+ public:
+  AtomicFileWriter() = default;
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  Status open(const std::string& path);
+  Status append(std::string_view bytes);
+  Status commit();
+
+ private:
+  void discard();
+
+  std::string path_, tempPath_;
+  int fd_ = -1;
+};
+
 }  // namespace hrt::io

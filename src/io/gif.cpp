@@ -13,11 +13,7 @@ namespace {
 
 constexpr uint32_t kTransparentKey = 0x01000000u;   // outside the 24-bit RGB range
 
-// One distinct colour and how many pixels use it.
-struct ColourCount {
-  uint32_t rgb;
-  uint64_t count;
-};
+using ColourCount = GifColourCount;
 
 // The colours of a frame: one key per pixel (0xRRGGBB or kTransparentKey).
 std::vector<uint32_t> frameKeys(const Image& image, bool& anyTransparent) {
@@ -178,7 +174,7 @@ Palette buildPalette(const std::vector<ColourCount>& hist, size_t capacity) {
 
 // Palette indices of a frame's pixels.
 std::vector<uint8_t> mapPixels(const std::vector<uint32_t>& keys, const std::vector<ColourCount>& hist,
-                               const Palette& pal, uint8_t transparentIndex) {
+                               const std::vector<uint8_t>& indexOfColour, uint8_t transparentIndex) {
   std::vector<uint8_t> out(keys.size());
   uint32_t lastKey = kTransparentKey;
   uint8_t last = transparentIndex;
@@ -191,7 +187,7 @@ std::vector<uint8_t> mapPixels(const std::vector<uint32_t>& keys, const std::vec
       } else {
         const auto it = std::lower_bound(hist.begin(), hist.end(), k,
                                          [](const ColourCount& c, uint32_t v) { return c.rgb < v; });
-        last = pal.indexOfColour[static_cast<size_t>(it - hist.begin())];
+        last = indexOfColour[static_cast<size_t>(it - hist.begin())];
       }
     }
     out[i] = last;
@@ -326,103 +322,136 @@ class LzwEncoder {
 
 }  // namespace
 
-Result<std::string> encodeGif(std::span<const Image> frames, int delayCentiseconds, bool loop) {
-  if (frames.empty()) return makeError("gif", 0, "no frames to encode");
-  const int32_t width = frames[0].width, height = frames[0].height;
+namespace {
+
+Status checkFrame(const Image& frame, int32_t width, int32_t height, size_t index) {
+  if (frame.width != width || frame.height != height) {
+    return makeError("gif", 0, "frame " + std::to_string(index) + " is not " + std::to_string(width) + "x" +
+                                   std::to_string(height) + " like the first");
+  }
+  if (frame.rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {
+    return makeError("gif", 0, "frame " + std::to_string(index) + " has the wrong number of pixel bytes");
+  }
+  return {};
+}
+
+}  // namespace
+
+void GifColours::add(const Image& frame) {
+  bool transparent = false;
+  const std::vector<uint32_t> keys = frameKeys(frame, transparent);
+  anyTransparent_ = anyTransparent_ || transparent;
+  if (all_.size() <= 256) all_ = mergeHistograms(all_, histogram(keys));   // only needed while it may fit
+}
+
+bool GifColours::fitOnePalette() const { return all_.size() + (anyTransparent_ ? 1 : 0) <= 256; }
+
+Result<GifEncoder> GifEncoder::begin(int32_t width, int32_t height, const GifColours& colours, int delayCentiseconds,
+                                     bool loop, std::string& out) {
   if (width <= 0 || height <= 0 || width > 65535 || height > 65535) {
     return makeError("gif", 0, "frame size " + std::to_string(width) + "x" + std::to_string(height) +
                                    " is outside 1…65535");
   }
-  for (size_t f = 0; f < frames.size(); ++f) {
-    if (frames[f].width != width || frames[f].height != height) {
-      return makeError("gif", 0, "frame " + std::to_string(f) + " is not " + std::to_string(width) + "x" +
-                                     std::to_string(height) + " like the first");
-    }
-    if (frames[f].rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {
-      return makeError("gif", 0, "frame " + std::to_string(f) + " has the wrong number of pixel bytes");
-    }
-  }
-  const auto delay = static_cast<uint32_t>(std::clamp(delayCentiseconds, 0, 65535));
+  GifEncoder e;
+  e.width_ = width;
+  e.height_ = height;
+  e.delay_ = static_cast<uint32_t>(std::clamp(delayCentiseconds, 0, 65535));
+  e.global_ = colours.fitOnePalette();
+  e.anyTransparent_ = colours.anyTransparent_;
+  if (e.global_) e.allColours_ = colours.all_;
 
-  // Colours of every frame.
-  std::vector<std::vector<uint32_t>> keys(frames.size());
-  std::vector<std::vector<ColourCount>> hists(frames.size());
-  std::vector<bool> transparent(frames.size());
-  bool anyTransparent = false;
-  std::vector<ColourCount> all;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    bool t = false;
-    keys[f] = frameKeys(frames[f], t);
-    transparent[f] = t;
-    anyTransparent = anyTransparent || t;
-    hists[f] = histogram(keys[f]);
-    if (all.size() <= 256) all = mergeHistograms(all, hists[f]);   // only needed while it may fit
-  }
-  const bool global = all.size() + (anyTransparent ? 1 : 0) <= 256;
-
-  std::string out = "GIF89a";
+  out += "GIF89a";
   put16(out, static_cast<uint32_t>(width));
   put16(out, static_cast<uint32_t>(height));
-  Palette globalPalette;
-  int globalBits = 0;
-  if (global) {
-    globalPalette = buildPalette(all, 256);
-    globalBits = tableBits(std::max<size_t>(2, globalPalette.colours.size() + (anyTransparent ? 1 : 0)));
-    out.push_back(static_cast<char>(0x80 | 0x70 | (globalBits - 1)));   // global table, 8-bit colour
+  if (e.global_) {
+    Palette palette = buildPalette(e.allColours_, 256);
+    e.globalColours_ = std::move(palette.colours);
+    e.globalIndexOfColour_ = std::move(palette.indexOfColour);
+    e.globalBits_ = tableBits(std::max<size_t>(2, e.globalColours_.size() + (e.anyTransparent_ ? 1 : 0)));
+    out.push_back(static_cast<char>(0x80 | 0x70 | (e.globalBits_ - 1)));   // global table, 8-bit colour
   } else {
     out.push_back(static_cast<char>(0x70));
   }
   out.push_back('\0');   // background colour index
   out.push_back('\0');   // pixel aspect ratio: unspecified
-  if (global) putColourTable(out, globalPalette.colours, globalBits);
+  if (e.global_) putColourTable(out, e.globalColours_, e.globalBits_);
 
   if (loop) {   // NETSCAPE2.0 application extension: repeat forever
     out += "\x21\xFF\x0B" "NETSCAPE2.0" "\x03\x01";
     put16(out, 0);
     out.push_back('\0');
   }
+  return e;
+}
 
-  // With transparency, each frame replaces the previous one instead of being drawn over it.
-  const uint8_t disposal = anyTransparent ? 2 : 1;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    Palette local;
-    const Palette* pal = &globalPalette;
-    const std::vector<ColourCount>* hist = &all;
-    int bits = globalBits;
-    if (!global) {
-      local = buildPalette(hists[f], transparent[f] ? 255 : 256);
-      pal = &local;
-      hist = &hists[f];
-      bits = tableBits(std::max<size_t>(2, local.colours.size() + (transparent[f] ? 1 : 0)));
-    }
-    const auto transparentIndex = static_cast<uint8_t>(pal->colours.size() < 256 ? pal->colours.size() : 255);
-    const bool flagTransparent = transparent[f];
-
-    // Graphic control extension: disposal, delay, transparency.
-    out += "\x21\xF9\x04";
-    out.push_back(static_cast<char>(disposal << 2 | (flagTransparent ? 1 : 0)));
-    put16(out, delay);
-    out.push_back(static_cast<char>(flagTransparent ? transparentIndex : 0));
-    out.push_back('\0');
-
-    // Image descriptor (whole canvas), local colour table when needed.
-    out.push_back('\x2C');
-    put16(out, 0);
-    put16(out, 0);
-    put16(out, static_cast<uint32_t>(width));
-    put16(out, static_cast<uint32_t>(height));
-    if (global) {
-      out.push_back('\0');
-    } else {
-      out.push_back(static_cast<char>(0x80 | (bits - 1)));
-      putColourTable(out, local.colours, bits);
-    }
-
-    const std::vector<uint8_t> indices = mapPixels(keys[f], *hist, *pal, transparentIndex);
-    LzwEncoder lzw(std::max(2, bits));
-    out += lzw.encode(indices);
+Status GifEncoder::addFrame(const Image& frame, std::string& out) {
+  if (Status s = checkFrame(frame, width_, height_, frames_); !s) return s;
+  ++frames_;
+  bool transparent = false;
+  const std::vector<uint32_t> keys = frameKeys(frame, transparent);
+  if (transparent && !anyTransparent_) {
+    return makeError("gif", 0, "frame " + std::to_string(frames_ - 1) + " has transparent pixels the colours gathered for the GIF did not");
   }
-  out.push_back('\x3B');   // trailer
+  Palette local;
+  std::vector<ColourCount> localHist;
+  const std::vector<uint32_t>* colours = &globalColours_;
+  const std::vector<uint8_t>* indexOfColour = &globalIndexOfColour_;
+  const std::vector<ColourCount>* hist = &allColours_;
+  int bits = globalBits_;
+  if (!global_) {
+    localHist = histogram(keys);
+    local = buildPalette(localHist, transparent ? 255 : 256);
+    colours = &local.colours;
+    indexOfColour = &local.indexOfColour;
+    hist = &localHist;
+    bits = tableBits(std::max<size_t>(2, local.colours.size() + (transparent ? 1 : 0)));
+  }
+  const auto transparentIndex = static_cast<uint8_t>(colours->size() < 256 ? colours->size() : 255);
+
+  // Graphic control extension: disposal, delay, transparency. With transparency anywhere, each
+  // frame replaces the previous one instead of being drawn over it.
+  const uint8_t disposal = anyTransparent_ ? 2 : 1;
+  out += "\x21\xF9\x04";
+  out.push_back(static_cast<char>(disposal << 2 | (transparent ? 1 : 0)));
+  put16(out, delay_);
+  out.push_back(static_cast<char>(transparent ? transparentIndex : 0));
+  out.push_back('\0');
+
+  // Image descriptor (whole canvas), local colour table when needed.
+  out.push_back('\x2C');
+  put16(out, 0);
+  put16(out, 0);
+  put16(out, static_cast<uint32_t>(width_));
+  put16(out, static_cast<uint32_t>(height_));
+  if (global_) {
+    out.push_back('\0');
+  } else {
+    out.push_back(static_cast<char>(0x80 | (bits - 1)));
+    putColourTable(out, local.colours, bits);
+  }
+
+  const std::vector<uint8_t> indices = mapPixels(keys, *hist, *indexOfColour, transparentIndex);
+  LzwEncoder lzw(std::max(2, bits));
+  out += lzw.encode(indices);
+  return {};
+}
+
+void GifEncoder::finish(std::string& out) { out.push_back('\x3B'); }   // trailer
+
+Result<std::string> encodeGif(std::span<const Image> frames, int delayCentiseconds, bool loop) {
+  if (frames.empty()) return makeError("gif", 0, "no frames to encode");
+  for (size_t f = 0; f < frames.size(); ++f) {
+    if (Status s = checkFrame(frames[f], frames[0].width, frames[0].height, f); !s) return s.error();
+  }
+  GifColours colours;
+  for (const Image& frame : frames) colours.add(frame);
+  std::string out;
+  Result<GifEncoder> encoder = GifEncoder::begin(frames[0].width, frames[0].height, colours, delayCentiseconds, loop, out);
+  if (!encoder) return encoder.error();
+  for (const Image& frame : frames) {
+    if (Status s = encoder->addFrame(frame, out); !s) return s.error();
+  }
+  encoder->finish(out);
   return out;
 }
 

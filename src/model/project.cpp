@@ -1,5 +1,11 @@
 #include "hrt/project.hpp"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "model/resolution_error.hpp"
+
 namespace hrt {
 
 Index Project::findClip(std::string_view name) const {
@@ -16,6 +22,27 @@ Index Project::chooseSheet(Index sheetGroup, std::string_view resolution) const 
     if (str(sheets[i].resolution) == resolution) return i;
   }
   return g.sheets.first;
+}
+
+Error unknownResolution(const Project& project, std::string_view resolution) {
+  std::vector<std::string_view> names;
+  for (const Sheet& s : project.sheets) {
+    const std::string_view name = project.str(s.resolution);
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  std::string known;
+  for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
+  return makeError("", 0, "no resolution named '" + std::string(resolution) + "' (" +
+                              (known.empty() ? std::string("the export has no sprite sheets") : "the export has " + known) +
+                              ")");
+}
+
+bool Project::hasResolution(std::string_view resolution) const {
+  if (resolution.empty()) return true;
+  for (const Sheet& s : sheets) {
+    if (str(s.resolution) == resolution) return true;
+  }
+  return false;
 }
 
 }  // namespace hrt

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hrt/playback.hpp"
+#include "model/resolution_error.hpp"
 #include "playback/instance_parts.hpp"
 
 namespace hrt {
@@ -56,7 +57,7 @@ void ClipInstance::rebuildCues(Slot& slot) const {
 }
 
 double ClipInstance::framesPerSecond(const Clip& clip, const PlayOptions& options) const {
-  if (options.frameRate > 0) return options.frameRate;
+  if (options.frameRate != 0) return options.frameRate;   // NaN and negative rates: Timeline::start says so
   if (clip.framerate > 0) return clip.framerate;
   return defaultFrameRate_;
 }
@@ -115,7 +116,12 @@ void ClipInstance::clearQueue() { queue_.clear(); }
 Status ClipInstance::crossfade(std::string_view clip, double seconds, const PlayOptions& options) {
   auto c = findStageClip(*project_, clip);
   if (!c) return c.error();
-  if (!current_.slot || !(seconds > 0)) return play(c.value(), options);
+  // 0 × ∞ and NaN / NaN would make every matrix NaN: only a finite fade is one.
+  if (!std::isfinite(seconds)) {
+    return makeError("", 0, "crossfade to '" + std::string(clip) + "': " + std::to_string(seconds) +
+                                " is not a finite number of seconds");
+  }
+  if (!current_.slot || seconds <= 0) return play(c.value(), options);
   Playing next;
   if (Status s = start(next, c.value(), options); !s) return s;
   if (!next.slot->pose.canBlendWith(current_.slot->pose)) {
@@ -127,7 +133,7 @@ Status ClipInstance::crossfade(std::string_view clip, double seconds, const Play
   fade_.from = current_;
   fade_.active = true;
   fade_.elapsed = 0;
-  fade_.duration = std::isfinite(seconds) ? seconds : 0;
+  fade_.duration = seconds;
   current_ = next;
   evaluate();
   return {};
@@ -219,6 +225,7 @@ bool ClipInstance::playing() const { return current_.slot && !current_.timeline.
 const ClipPose& ClipInstance::pose() const { return current_.slot->pose; }
 
 void ClipInstance::addMarker(Index clip, double frame, uint32_t id) {
+  if (!std::isfinite(frame) || clip >= project_->clips.size()) return;   // could never be reached
   markers_.push_back({clip, frame, id});
   for (auto& s : slots_) {
     if (s->clip == clip) rebuildCues(*s);
@@ -230,13 +237,15 @@ void ClipInstance::clearMarkers() {
   for (auto& s : slots_) rebuildCues(*s);
 }
 
-void ClipInstance::setResolution(std::string_view resolution) {
+Status ClipInstance::setResolution(std::string_view resolution) {
+  if (!project_->hasResolution(resolution)) return unknownResolution(*project_, resolution);
   resolution_ = resolution;
   for (auto& s : slots_) configure(*s);
   for (auto& p : props_) {
     if (p) configure(p->slot);
   }
   evaluate();
+  return {};
 }
 
 Status ClipInstance::setSkin(std::string_view group, std::string_view skin) {

@@ -23,7 +23,14 @@ std::string soundFilePath(const Project& project, Index sound) {
   if (sound >= project.sounds.size() || project.origin.empty()) return {};
   std::error_code ec;
   if (!std::filesystem::is_directory(project.origin, ec)) return {};
-  return (std::filesystem::path(project.origin) / std::string(project.str(project.sounds[sound].path))).string();
+  // Loading and verifying keep sound paths inside the export; checked again because a path
+  // that escapes would hand a game any file on the machine.
+  const std::filesystem::path relative(std::string(project.str(project.sounds[sound].path)));
+  if (relative.empty() || relative.has_root_path()) return {};
+  for (const auto& part : relative) {
+    if (part == "..") return {};
+  }
+  return (std::filesystem::path(project.origin) / relative).string();
 }
 
 }  // namespace hrt

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace hrt {
@@ -17,6 +18,15 @@ constexpr double kEndEpsilon = 1.0 / 4096.0;
 // without reporting their events: it would otherwise flood the event list.
 constexpr double kMaxPassesPerStep = 256;
 
+// Speeds are clamped to 0 … this (a million times real time skips whole passes anyway).
+constexpr double kMaxSpeed = 1.0e6;
+
+// NaN keeps `current`; ±∞ and everything else are clamped to 0 … kMaxSpeed.
+double clampSpeed(double speed, double current) {
+  if (std::isnan(speed)) return current;
+  return std::clamp(speed, 0.0, kMaxSpeed);
+}
+
 }  // namespace
 
 Status Timeline::start(const PlayOptions& options, double clipLength, double framesPerSecond) {
@@ -28,10 +38,12 @@ Status Timeline::start(const PlayOptions& options, double clipLength, double fra
                          " is empty or starts before frame 1");
   }
   if (!std::isfinite(framesPerSecond) || framesPerSecond <= 0) {
-    return makeError("", 0, "frame rate " + std::to_string(framesPerSecond) + " is not positive");
+    return makeError("", 0, "frame rate " + std::to_string(framesPerSecond) + " is not a positive finite number");
   }
   options_ = options;
-  options_.speed = std::isfinite(options.speed) ? std::max(options.speed, 0.0) : 1.0;
+  options_.speed = clampSpeed(options.speed, 1.0);
+  // A clip with no exposures has no frames: it shows frame 1 and never loops (docs/playback.md).
+  empty_ = !(clipLength > 0) && options.lastFrame == 0;
   first_ = first;
   last_ = last;
   count_ = last - first + 1;
@@ -44,7 +56,7 @@ Status Timeline::start(const PlayOptions& options, double clipLength, double fra
   return {};
 }
 
-void Timeline::setSpeed(double speed) { options_.speed = std::isfinite(speed) ? std::max(speed, 0.0) : 1.0; }
+void Timeline::setSpeed(double speed) { options_.speed = clampSpeed(speed, options_.speed); }
 
 void Timeline::seek(double frame) {
   if (!std::isfinite(frame)) return;
@@ -119,10 +131,19 @@ double Timeline::advance(double seconds, double updateEnd, std::span<const Cue> 
     boundary(EventType::ClipStarted);
   }
   if (ended_ || options_.mode == PlayMode::Static || options_.speed == 0) return 0;
+  const bool finite = options_.mode == PlayMode::Once || options_.passes != 0;
+  if (empty_) {   // nothing to play: a finite clip ends at once, an endless one just holds
+    if (!finite) return 0;
+    ended_ = true;
+    boundary(EventType::ClipEnded);
+    return seconds;
+  }
 
   const double rate = fps_ * options_.speed;
-  double frames = seconds * rate;
-  const bool finite = options_.mode == PlayMode::Once || options_.passes != 0;
+  // A huge step at a huge rate overflows: it is then as many frames as a double holds, all but
+  // the last passes skipped below.
+  double frames = std::min(seconds * rate, std::numeric_limits<double>::max());
+  if (!(frames >= 0)) frames = 0;   // 0 × ∞
   const uint32_t passes = options_.mode == PlayMode::Once ? 1 : options_.passes;
   while (frames > 0) {
     if (frames > kMaxPassesPerStep * count_ && q_ == 0) {

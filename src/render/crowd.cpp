@@ -21,7 +21,12 @@ void Crowd::update(ThreadPool& pool, std::span<const double> frames) {
     }
   };
   if (pool.size() > builders_.size()) {
-    work(0, n, 0);   // a pool larger than promised: no builder per thread, so one thread does it all
+    // A pool larger than promised: as many slices as there are builders, spread over the pool's
+    // threads (each slice, and so each builder, on one thread), rather than one thread for all.
+    const size_t slices = builders_.size();
+    pool.parallelFor(slices, [&](size_t first, size_t last, unsigned) {
+      for (size_t k = first; k < last; ++k) work(k * n / slices, (k + 1) * n / slices, static_cast<unsigned>(k));
+    });
     return;
   }
   pool.parallelFor(n, work);

@@ -540,7 +540,7 @@ void appendSpriteMesh(const Project& project, Index sheet, Index sprite, MeshGri
 }
 
 DrawDataBuilder::DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings)
-    : settings_(settings), weights_(configured, settings.step), planOfNode_(configured.nodes().size(), kNoIndex) {}
+    : settings_(settings), weights_(configured, std::clamp(settings.step, kMinMeshStep, kMaxMeshStep)), planOfNode_(configured.nodes().size(), kNoIndex) {}
 
 void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
   // Vertices and indices are not cleared: the previous frame's are written over (Cursor).
@@ -626,6 +626,9 @@ void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t
     // What a GPU needs to skin the same vertices: slot 0 identity, bone k of the draw's list at
     // 1 + 3k + region (pre, mid, post), two influences and the rest position per vertex.
     const auto list = pose.boneIndices().subspan(d.bones.first, d.bones.count);
+    // VertexInfluence slots are 16-bit: a draw whose 1 + 3 × bones matrices do not fit has no
+    // SkinnedDraw (its vertices above are skinned already), rather than slots that wrap around.
+    if (1 + 3 * list.size() > kMaxSkinSlots) continue;
     if (scratchSlots_.size() < boneCount) scratchSlots_.resize(boneCount);
     SkinnedDraw sd{};
     sd.draw = static_cast<Index>(di);

@@ -74,7 +74,7 @@ const char* maskName(MaskMode m) { return m == MaskMode::Cutter ? "cutter" : "in
 Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseReportOptions& options) {
   const Clip& clip = pr.clips[clipIndex];
   ClipPose pose(pr, clipIndex);
-  pose.setResolution(options.resolution);
+  if (Status s = pose.setResolution(options.resolution); !s) return makeError("--resolution", 0, s.error().message);
   for (const auto& [groupName, skinName] : options.skins) {
     Index group = kNoIndex;
     for (Index g = 0; g < clip.groups.count; ++g) {

@@ -25,6 +25,10 @@ DrawingDoc readDrawing(Context& cx, pugi::xml_node node) {
       cx.warnUnknownElement(child);
       continue;
     }
+    if (drawing.drws.size() >= cx.limits().maxExposuresPerDrawing) {
+      cx.fail(child, "drawing for node '" + drawing.node + "' has more than " +
+                         std::to_string(cx.limits().maxExposuresPerDrawing) + " exposures");
+    }
     // offsetX/offsetY appear in some exports; the SDK ignores them and so do we.
     cx.checkAttributes(child, {"name", "frame", "repeat", "skinId", "offsetX", "offsetY"});
     DrwDoc drw;

@@ -14,6 +14,19 @@ using detail::Context;
 
 bool is(pugi::xml_node node, const char* name) { return std::strcmp(node.name(), name) == 0; }
 
+// True for an integer written in digits (with a sign) that does not fit 32 bits.
+bool overflowsInt(std::string_view token) {
+  while (!token.empty() && (token.front() == ' ' || token.front() == '\t')) token.remove_prefix(1);
+  while (!token.empty() && (token.back() == ' ' || token.back() == '\t')) token.remove_suffix(1);
+  if (!token.empty() && (token.front() == '+' || token.front() == '-')) token.remove_prefix(1);
+  if (token.empty()) return false;
+  for (char c : token) {
+    if (c < '0' || c > '9') return false;
+  }
+  int32_t ignored = 0;
+  return !detail::parseInt(token, ignored);
+}
+
 // "x,y,w,h": exactly four integers, or the SDK drops the sprite (rectValid stays false).
 void readRect(Context& cx, pugi::xml_node node, SpriteDoc& sprite) {
   const pugi::xml_attribute rect = node.attribute("rect");
@@ -26,15 +39,23 @@ void readRect(Context& cx, pugi::xml_node node, SpriteDoc& sprite) {
   std::size_t begin = 0;
   std::size_t count = 0;
   bool good = true;
+  std::string_view overflowing;
   while (good) {
     const std::size_t comma = text.find(',', begin);
-    if (count == v.size() || !detail::parseInt(text.substr(begin, comma - begin), v[count])) {
+    const std::string_view token = text.substr(begin, comma == std::string_view::npos ? comma : comma - begin);
+    if (count == v.size() || !detail::parseInt(token, v[count])) {
+      if (count < v.size() && overflowsInt(token)) overflowing = token;
       good = false;
       break;
     }
     ++count;
     if (comma == std::string_view::npos) break;
     begin = comma + 1;
+  }
+  if (!overflowing.empty()) {
+    cx.warn(node, "sprite '" + sprite.name + "' has rect " + Context::quote(text) + ", whose value " +
+                      Context::quote(overflowing) + " overflows a 32-bit integer; it will be dropped");
+    return;
   }
   if (!good || count != v.size()) {
     cx.warn(node, "sprite '" + sprite.name + "' has rect " + Context::quote(text) +

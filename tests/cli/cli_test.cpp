@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_run.hpp"
 #include "io/io_test_helpers.hpp"
 
 namespace hrt {
@@ -17,27 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string out;
-};
+using testing::CliRun;
+using testing::quoted;
+CliRun hrt(const std::string& args, bool withStderr = false) { return testing::runCli(args, withStderr); }
 
-// Runs the CLI with arguments (shell-quoted by the caller), capturing stdout; stderr is merged
-// when `withStderr`.
-CliRun hrt(const std::string& args, bool withStderr = false) {
-  std::string cmd = std::string(HRT_CLI_PATH) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(cmd.c_str(), "r");
-  CliRun r{-1, {}};
-  if (!pipe) return r;
-  std::array<char, 65536> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
 const std::string kDemo = std::string(HRT_SOURCE_DIR) + "/examples/demo";
 
 // Zips a folder into a .tbg (stored entries, as Harmony writes them).
@@ -108,6 +92,20 @@ TEST(Cli, ValidateExitsOneOnErrors) {
   CliRun r = hrt("validate " + quoted(dir.str()));
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("skeleton.xml:"), std::string::npos) << r.out;
+}
+
+// README: validate exits 1 for an export it cannot read at all (it has errors) and 2 only for usage.
+TEST(Cli, ValidateExitCodesAreTheReadmes) {
+  testing::TempDir dir;
+  testing::writeFile(dir / "empty.tbg", "");
+  testing::writeFile(dir / "notanexport/readme.txt", "hello");
+  for (const std::string& path : {std::string("/nonexistent/export"), dir / "empty.tbg", dir / "notanexport"}) {
+    CliRun r = hrt("validate " + quoted(path), true);
+    EXPECT_EQ(r.status, 1) << path << "\n" << r.out;
+    EXPECT_NE(r.out.find("error"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(hrt("validate", true).status, 2);
+  EXPECT_EQ(hrt("validate " + quoted(kDemo) + " --bogus", true).status, 2);
 }
 
 TEST(Cli, TbgArchiveGivesTheSamePoseAsItsFolder) {

@@ -24,7 +24,7 @@ struct Workspace {
     fs::create_directories(dir.path() / "bin");
     fs::copy_file(HRT_CLI_PATH, cli);
     fs::permissions(cli, fs::perms(0755));
-    fs::copy(fs::path(HRT_SOURCE_DIR) / "examples" / "demo", demo, fs::copy_options::recursive);
+    copyReadableByAll(fs::path(HRT_SOURCE_DIR) / "examples" / "demo", demo);
     fs::create_directories(out);
   }
   ~Workspace() {

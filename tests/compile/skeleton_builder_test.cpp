@@ -89,6 +89,22 @@ TEST(CompileSkeleton, UnknownTagsAndUndeclaredIdsWarnAndBecomePegs) {
   EXPECT_NE(all.find("undeclared node '7'"), std::string::npos) << all;
 }
 
+// Harmony links roots to "Top" (the scene's top group) whatever the skeleton is called, as nearly
+// every real export does: that is the root, not a lost node, and says nothing. Other undeclared
+// link sources still warn.
+TEST(CompileSkeleton, LinksFromTopAreTheRootAndSayNothing) {
+  TempDir dir;
+  auto loaded = withSkeleton(R"(<skeletons><skeleton name="S"><nodes>
+    <peg id="0" name="a"/><peg id="1" name="b"/><peg id="2" name="c"/>
+    </nodes><links><link in="Top" out="0"/><link in="Top" out="1"/><link in="Lost" out="2"/></links></skeleton></skeletons>)")
+                    .load(dir);
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  std::string all;
+  for (const auto& d : loaded->diagnostics) all += d.toString() + "\n";
+  EXPECT_EQ(all.find("'Top'"), std::string::npos) << all;
+  EXPECT_NE(all.find("link names undeclared node 'Lost': it becomes a peg"), std::string::npos) << all;
+}
+
 TEST(CompileSkeleton, DanglingPlayNamesAreErrors) {
   TempDir dir;
   MiniExport e = withSkeleton(R"(<skeletons><skeleton name="S"><nodes><peg id="0" name="a"/></nodes><links/></skeleton></skeletons>)");

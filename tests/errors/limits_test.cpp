@@ -67,6 +67,13 @@ TEST(Limits, Curves) {
                    "more than 10 timed values in this file");
 }
 
+TEST(Limits, ExposuresPerDrawing) {
+  // Hop_Antenna's drawing in Idle_Hop is the first with a second <drw>.
+  expectLimitError(with([](LoadLimits& l) { l.maxExposuresPerDrawing = 1; }), "drawingAnimation.xml",
+                   R"(<drw frame="7" repeat="6" name="3-Hop_Antenna-2.png"/>)",
+                   "drawing for node 'Hop_Antenna' has more than 1 exposures");
+}
+
 TEST(Limits, StringLength) {
   // Attribute names are at most 16 bytes in the demo; the longest values are node names.
   expectLimitError(with([](LoadLimits& l) { l.maxStringLength = 20; }), "skeleton.xml",
@@ -108,7 +115,7 @@ TEST(Limits, FileSize) {
   Result<LoadedProject> loaded = e.load(o);
   ASSERT_FALSE(loaded);
   EXPECT_EQ(loaded.error().toString(),
-            "animation.xml: file is " + std::to_string(size) + " bytes, more than the limit of 100000");
+            e.root() + "/animation.xml: file is " + std::to_string(size) + " bytes, more than the limit of 100000");
 }
 
 TEST(Limits, TotalBytesOfAnExport) {
@@ -117,7 +124,7 @@ TEST(Limits, TotalBytesOfAnExport) {
   o.limits.maxTotalBytes = e.read("stage.xml").size() + e.read("skeleton.xml").size() + e.read("animation.xml").size() + 10;
   Result<LoadedProject> loaded = e.load(o);
   ASSERT_FALSE(loaded);
-  EXPECT_EQ(loaded.error().toString(), "drawingAnimation.xml: reading it would pass the limit of " +
+  EXPECT_EQ(loaded.error().toString(), e.root() + "/drawingAnimation.xml: reading it would pass the limit of " +
                                            std::to_string(o.limits.maxTotalBytes) + " bytes read from one export");
 }
 

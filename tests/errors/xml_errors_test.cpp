@@ -189,5 +189,47 @@ TEST(ErrorCatalogue, MalformedRectIsAWarningWithItsLine) {
   expectAt(*w, "spriteSheets.xml", line, "rect '240,1x84,64,52'");
 }
 
+// A missing file is one error, not also every name the other files take from it.
+TEST(ErrorCatalogue, AMissingSkeletonIsOneErrorInValidation) {
+  DamagedExport e;
+  e.remove("skeleton.xml");
+  std::vector<std::string> errors;
+  for (const Diagnostic& d : validateExport(e.root())) {
+    if (d.severity == Severity::Error) errors.push_back(d.toString());
+  }
+  ASSERT_EQ(errors.size(), 1u) << ::testing::PrintToString(errors);
+  EXPECT_NE(errors[0].find("skeleton.xml: file not found"), std::string::npos) << errors[0];
+}
+
+// A number too large for the rect is called that, not "not four integers".
+TEST(ErrorCatalogue, AnOverflowingRectSaysItOverflows) {
+  DamagedExport e;
+  const uint32_t line = e.replace("spriteSheets.xml", R"(rect="240,184,64,52")", R"(rect="240,184,99999999999,52")");
+  Result<LoadedProject> loaded = e.load();
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  EXPECT_EQ(findWarning(loaded->diagnostics, "not four comma-separated integers"), nullptr);
+  const Diagnostic* w = findWarning(loaded->diagnostics, "overflows a 32-bit integer");
+  ASSERT_NE(w, nullptr);
+  expectAt(*w, "spriteSheets.xml", line, "rect '240,184,99999999999,52', whose value '99999999999' overflows");
+}
+
+// A file of a folder or archive is named with the export it is in, so that a game loading many
+// can tell whose stage.xml:3 it is.
+TEST(ErrorCatalogue, ErrorsNameTheExportTheirFileIsIn) {
+  DamagedExport e;
+  const uint32_t line = e.replace("spriteSheets.xml", R"(rect="240,184,64,52")", R"(rect="240,1x84,64,52")");
+  Result<LoadedProject> loaded = e.load();
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  const Diagnostic* w = findWarning(loaded->diagnostics, "not four comma-separated integers");
+  ASSERT_NE(w, nullptr);
+  EXPECT_EQ(w->where.container, e.root());
+  EXPECT_EQ(w->toString().rfind(e.root() + "/spriteSheets.xml:" + std::to_string(line) + ": warning: ", 0), 0u)
+      << w->toString();
+  e.replace("stage.xml", R"(<stage name="Hop_Idle">)", R"(<stage name="Hop_Idle" bogus=">)");
+  Result<LoadedProject> broken = e.load();
+  ASSERT_FALSE(broken);
+  EXPECT_EQ(broken.error().toString().rfind(e.root() + "/stage.xml:", 0), 0u) << broken.error().toString();
+}
+
 }  // namespace
 }  // namespace hrt::testing

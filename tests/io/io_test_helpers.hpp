@@ -39,6 +39,17 @@ class TempDir {
   fs::path path_;
 };
 
+// Copies a folder to `to` with every folder 0755 and every file 0644, so that another user (an
+// unprivileged child of a test run as root) can read it wherever the clone is and whatever the
+// umask it was made with.
+inline void copyReadableByAll(const fs::path& from, const fs::path& to) {
+  fs::copy(from, to, fs::copy_options::recursive);
+  fs::permissions(to, fs::perms(0755));
+  for (const auto& e : fs::recursive_directory_iterator(to)) {
+    fs::permissions(e.path(), e.is_directory() ? fs::perms(0755) : fs::perms(0644));
+  }
+}
+
 inline void writeFile(const fs::path& path, const std::string& bytes) {
   fs::create_directories(path.parent_path());
   std::ofstream out(path, std::ios::binary);

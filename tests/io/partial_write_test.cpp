@@ -77,7 +77,12 @@ TEST(PartialWrites, AtomicWriteOntoAFullDisk) {
 }
 
 TEST(PartialWrites, CompiledProjectIntoAReadOnlyFolderAndOntoAFullDisk) {
-  Result<LoadedProject> loaded = loadProject(std::string(HRT_SOURCE_DIR) + "/examples/demo");
+  // Embedding textures reads the export's PNGs in the child, which may run as nobody: it reads a
+  // copy everyone can read, not the clone, which may lie in a folder only its owner can enter.
+  TempDir source;
+  fs::permissions(source.path(), fs::perms(0755));
+  copyReadableByAll(fs::path(HRT_SOURCE_DIR) / "examples" / "demo", source.path() / "demo");
+  Result<LoadedProject> loaded = loadProject((source.path() / "demo").string());
   ASSERT_TRUE(loaded) << loaded.error().toString();
   for (const Restriction r : {Restriction::ReadOnlyDir, Restriction::FullDisk}) {
     SCOPED_TRACE(r == Restriction::FullDisk ? "full disk" : "read-only folder");

@@ -21,6 +21,8 @@ namespace hrt::testing {
 enum class Restriction {
   FullDisk,     // RLIMIT_FSIZE of `fileSizeLimit` bytes with SIGXFSZ ignored: writes fail with EFBIG
   ReadOnlyDir,  // the caller made the folder 0555; as root the child becomes nobody (uid 65534)
+  AddressSpace, // RLIMIT_AS of `limit` bytes: allocations past it fail (not under ASan, whose
+                // shadow memory needs terabytes of address space)
 };
 
 struct ChildOutcome {
@@ -31,6 +33,7 @@ struct ChildOutcome {
 
 // Forks; the child applies `restriction`, then runs `body` (its return value is the exit code,
 // its stdout/stderr are captured). Exit code 125 is reserved for "could not restrict".
+// `fileSizeLimit` is the limit in bytes of FullDisk and AddressSpace.
 inline ChildOutcome runRestricted(Restriction restriction, const std::function<int()>& body,
                                   rlim_t fileSizeLimit = 1000) {
   int fds[2];
@@ -42,7 +45,15 @@ inline ChildOutcome runRestricted(Restriction restriction, const std::function<i
     ::dup2(fds[1], STDERR_FILENO);
     ::close(fds[0]);
     ::close(fds[1]);
-    if (restriction == Restriction::FullDisk) {
+    if (restriction == Restriction::AddressSpace) {
+      struct rlimit limit {};
+      ::getrlimit(RLIMIT_AS, &limit);
+      limit.rlim_cur = fileSizeLimit;
+      if (::setrlimit(RLIMIT_AS, &limit) != 0) {
+        ::dprintf(STDERR_FILENO, "setrlimit failed\n");
+        ::_exit(125);
+      }
+    } else if (restriction == Restriction::FullDisk) {
       std::signal(SIGXFSZ, SIG_IGN);   // kept across exec, like the limit itself
       struct rlimit limit {};
       ::getrlimit(RLIMIT_FSIZE, &limit);

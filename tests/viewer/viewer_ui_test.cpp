@@ -101,3 +101,30 @@ TEST(ViewerUi, ReloadsWhenTheExportChangesOnDisk) {
 
 }  // namespace
 }  // namespace hrt
+
+namespace hrt {
+namespace {
+
+// --gpu-skinning, --step and --skin reach the interactive viewer, not only screenshot mode
+// (issue 13, #9), and a bad --skin or --resolution is reported, not dropped.
+TEST(ViewerUi, DrawOptionsAndLooksApplyInteractively) {
+  SKIP_WITHOUT_DISPLAY();
+#ifdef HRT_VIEWER_PATH
+  const std::optional<std::string> prefix = test::displayPrefix();
+  const test::ViewerRun r = test::runCommand(*prefix + HRT_VIEWER_PATH + " " + test::quoted(kDemo) +
+                                             " --clip Hop_Walk --gpu-skinning --step 7 --script " + test::quoted("wait 2"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(stateValue(r.output, "gpu"), "1") << r.output;
+  EXPECT_EQ(stateValue(r.output, "step"), "7") << r.output;
+  const test::ViewerRun bad = test::runCommand(*prefix + HRT_VIEWER_PATH + " " + test::quoted(kDemo) +
+                                               " --clip Hop_Walk --skin Nope=Never --resolution nope --script " +
+                                               test::quoted("wait 2"));
+  ASSERT_EQ(bad.status, 0) << bad.output;
+  EXPECT_NE(bad.output.find("--skin 'Nope=Never': clip 'Hop_Walk' has no skin group 'Nope'"), std::string::npos)
+      << bad.output;
+  EXPECT_NE(bad.output.find("--resolution: no resolution named 'nope'"), std::string::npos) << bad.output;
+#endif
+}
+
+}  // namespace
+}  // namespace hrt

@@ -1,5 +1,6 @@
-// The hrt CLI's subcommands. Exit codes: 0 success, 1 the export has errors (validate),
-// 2 bad usage or an export that cannot be loaded.
+// The hrt CLI's subcommands. Exit codes: 0 success, 1 the export has errors (validate, which
+// counts an export it cannot read at all among them), 2 bad usage or, for the other commands, an
+// export that cannot be loaded.
 #pragma once
 
 #include <cstdint>

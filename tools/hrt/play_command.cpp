@@ -1,5 +1,6 @@
 // hrt play: runs a ClipInstance for some seconds at a game's update rate and prints its events,
 // for checking sound timing, loops and queues without a game.
+#include <cmath>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,10 @@ const char* eventName(EventType t) {
   }
   return "?";
 }
+
+// A frame to three decimals, cut rather than rounded: the end of a pass is lastFrame + 1 − 1/4096
+// (docs/playback.md), which rounding would print as the frame after the last.
+double shownFrame(double frame) { return std::floor(frame * 1000 + 1e-6) / 1000; }
 
 Result<PlayOptions> playOptions(const PlayArgs& args) {
   PlayOptions o;
@@ -92,7 +97,7 @@ int runPlay(const PlayArgs& args) {
         events.push_back({{"time", t}, {"frame", e.frame}, {"event", eventName(e.type)}, {"clip", clip},
                           {"detail", detail}});
       } else {
-        std::printf("%9.4f  %-8.3f %-8s %-24s %s\n", t, e.frame, eventName(e.type), clip.c_str(), detail.c_str());
+        std::printf("%9.4f  %-8.3f %-8s %-24s %s\n", t, shownFrame(e.frame), eventName(e.type), clip.c_str(), detail.c_str());
       }
     }
   }
@@ -103,7 +108,7 @@ int runPlay(const PlayArgs& args) {
                             .c_str());
   } else {
     std::printf("after %.3f s: %s at frame %.3f%s\n", double(steps) * dt,
-                std::string(project.str(project.clips[inst.clip()].name)).c_str(), inst.frame(),
+                std::string(project.str(project.clips[inst.clip()].name)).c_str(), shownFrame(inst.frame()),
                 inst.playing() ? "" : " (ended)");
   }
   return kExitOk;

@@ -33,7 +33,7 @@ int runScreenshot(const ViewerOptions& o) {
   if (!tools::parseBackground(o.background, background)) return fail("--background expects #rrggbb or transparent");
 
   ClipPose pose(project, clip);
-  pose.setResolution(o.resolution);
+  if (Status s = pose.setResolution(o.resolution); !s) return fail("--resolution: " + s.error().message);
   const std::string badSkin = tools::applySkins(project, pose, o.skins);
   if (!badSkin.empty()) return fail("--skin '" + badSkin + "': no such GROUP=SKIN in the clip");
   DrawSettings settings;

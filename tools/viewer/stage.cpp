@@ -61,9 +61,10 @@ void Stage::syncSkins() {
   }
 }
 
-void Stage::setResolution(const std::string& resolution) {
+Status Stage::setResolution(const std::string& resolution) {
+  if (Status s = instance_.setResolution(resolution); !s) return s;
   resolution_ = resolution;
-  instance_.setResolution(resolution);
+  return {};
 }
 
 void Stage::setSkin(Index group, int32_t skinId) {
@@ -78,6 +79,22 @@ void Stage::setSkin(Index group, int32_t skinId) {
   std::erase_if(skinByGroup_, [&](const auto& e) { return e.first == groupName; });
   if (!skinName.empty()) skinByGroup_.emplace_back(groupName, skinId);
   skins_[group] = skinName.empty() ? kAllSkins : skinId;
+}
+
+Status Stage::setSkin(std::string_view group, std::string_view skin) {
+  if (clip_ == kNoIndex) return makeError("", 0, "no clip is shown");
+  const Clip& c = project_->clips[clip_];
+  for (Index g = 0; g < c.groups.count; ++g) {
+    if (project_->str(project_->groups[c.groups.first + g].name) != group) continue;
+    for (Index s = c.skins.first; s < c.skins.end(); ++s) {
+      if (project_->str(project_->skins[s].name) == skin) {
+        setSkin(g, project_->skins[s].id);
+        return {};
+      }
+    }
+    return makeError("", 0, "skin group '" + std::string(group) + "' has no skin '" + std::string(skin) + "'");
+  }
+  return makeError("", 0, "clip '" + std::string(project_->str(c.name)) + "' has no skin group '" + std::string(group) + "'");
 }
 
 int32_t Stage::skin(Index group) const { return group < skins_.size() ? skins_[group] : kAllSkins; }

@@ -27,11 +27,15 @@ class Stage {
   std::string setClip(Index clip, double fadeSeconds = 0);
   Index clip() const { return clip_; }
   bool crossfading() const { return instance_.crossfading(); }
-  void setResolution(const std::string& resolution);
+  Status setResolution(const std::string& resolution);   // an unknown name keeps the current one
   const std::string& resolution() const { return resolution_; }
   // Skin of a skin group of the current clip (clip-relative group index), or kAllSkins. The
   // choice is kept by group name, so it holds in every clip that has the group (as in playback/).
   void setSkin(Index group, int32_t skinId);
+  // By the names stage.xml gives (hrt-viewer --skin GROUP=SKIN); an error for names the current
+  // clip does not have.
+  Status setSkin(std::string_view group, std::string_view skin);
+  const DrawSettings& drawSettings() const { return settings_; }
   int32_t skin(Index group) const;
   void setDrawSettings(const DrawSettings& settings);
 

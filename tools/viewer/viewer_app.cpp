@@ -99,6 +99,7 @@ void load(Viewer& v, const std::string& path, bool keepPlace) {
   st.selectedNode = kNoIndex;
   DrawSettings settings;
   settings.gpuSkinning = st.gpuSkinning;
+  settings.step = st.meshStep;
   st.stage->setDrawSettings(settings);
   if (!clipName.empty()) {
     const Index c = st.project->findClip(clipName);
@@ -282,7 +283,10 @@ int runCommand(Viewer& v, const ScriptCommand& c, bool& wantScreenshot, std::str
   else if (c.name == "speed") s->setSpeed(number);
   else if (c.name == "fps") s->setFrameRate(number);
   else if (c.name == "crossfade") st.crossfadeSeconds = std::max(0.0, number);
-  else if (c.name == "resolution") s->setResolution(c.argument), st.requestTextures = true;
+  else if (c.name == "resolution") {
+    if (Status r = s->setResolution(c.argument); !r) std::printf("hrt-viewer: script: %s\n", r.error().message.c_str());
+    st.requestTextures = true;
+  }
   else if (c.name == "prop") {
     const size_t space = c.argument.find(' ');
     const Index props = st.project->findClip(c.argument.substr(0, space));
@@ -300,11 +304,23 @@ void printState(const Viewer& v, int frames) {
   const ViewerState& st = v.st;
   const bool shown = st.stage && st.stage->clip() != kNoIndex;
   const std::string clip = shown ? std::string(st.project->str(st.project->clips[st.stage->clip()].name)) : "";
-  std::printf("hrt-viewer: state: clip=%s frame=%.3f playing=%d fading=%d props=%zu sounds=%d reloads=%d frames=%d error=%s\n",
+  // The skins shown, as group:skin-id pairs of the current clip ("-" for every skin).
+  std::string skins;
+  if (shown) {
+    const Clip& c = st.project->clips[st.stage->clip()];
+    for (Index g = 0; g < c.groups.count; ++g) {
+      const int32_t skin = st.stage->skin(g);
+      skins += (skins.empty() ? "" : ",") + std::string(st.project->str(st.project->groups[c.groups.first + g].name)) +
+               ":" + (skin == kAllSkins ? std::string("-") : std::to_string(skin));
+    }
+  }
+  std::printf("hrt-viewer: state: clip=%s frame=%.3f playing=%d fading=%d props=%zu sounds=%d reloads=%d frames=%d "
+              "gpu=%d step=%d skins=%s error=%s\n",
               clip.c_str(), shown ? st.stage->frame() : 0.0, shown && st.stage->playing() ? 1 : 0,
               shown && st.stage->crossfading() ? 1 : 0,
               shown ? st.stage->propCount() : 0, st.sound.played(), v.reloads, frames,
-              st.error.empty() ? "none" : st.error.c_str());
+              st.stage && st.stage->drawSettings().gpuSkinning ? 1 : 0, st.stage ? st.stage->drawSettings().step : 0,
+              skins.empty() ? "none" : skins.c_str(), st.error.empty() ? "none" : st.error.c_str());
 }
 
 }  // namespace
@@ -332,6 +348,9 @@ int runViewer(const ViewerOptions& o) {
   ImGui_ImplSDL2_InitForOpenGL(v.window->window(), v.window->context());
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
+  // Before the export loads: its draw settings are made from these.
+  v.st.gpuSkinning = o.gpuSkinning;
+  v.st.meshStep = o.step;
   if (!o.input.empty()) {
     load(v, o.input, false);
     if (v.st.stage && !o.clip.empty()) {
@@ -339,7 +358,19 @@ int runViewer(const ViewerOptions& o) {
       if (c != kNoIndex && v.st.project->clips[c].kind == ClipKind::Stage) v.st.stage->setClip(c);
     }
     if (v.st.stage) {
-      v.st.stage->setResolution(o.resolution);
+      // Bad options are shown in the window and printed, not dropped.
+      auto optionError = [&](const std::string& message) {
+        v.st.error = message;
+        std::fprintf(stderr, "hrt-viewer: %s\n", message.c_str());
+      };
+      if (Status s = v.st.stage->setResolution(o.resolution); !s) optionError("--resolution: " + s.error().message);
+      for (const std::string& choice : o.skins) {
+        const size_t eq = choice.find('=');
+        const Status s = eq == std::string::npos ? Status(makeError("", 0, "expects GROUP=SKIN"))
+                                                 : v.st.stage->setSkin(std::string_view(choice).substr(0, eq),
+                                                                       std::string_view(choice).substr(eq + 1));
+        if (!s) optionError("--skin '" + choice + "': " + s.error().message);
+      }
       v.st.stage->seek(o.frame);
       uploadTextures(v);
     }
@@ -350,8 +381,6 @@ int runViewer(const ViewerOptions& o) {
   if (tools::parseBackground(o.background, bg) && o.background != "#000000") {
     for (int k = 0; k < 3; ++k) v.st.background[k] = bg[k] / 255.0f;
   }
-  v.st.gpuSkinning = o.gpuSkinning;
-
   const std::vector<ScriptCommand> script = parseScript(o.script);
   size_t nextCommand = 0;
   int waitFrames = 0;
@@ -395,6 +424,7 @@ int runViewer(const ViewerOptions& o) {
       if (v.st.requestDrawSettings) {
         DrawSettings settings;
         settings.gpuSkinning = v.st.gpuSkinning;
+        settings.step = v.st.meshStep;
         stage->setDrawSettings(settings);
         v.st.requestDrawSettings = false;
       }

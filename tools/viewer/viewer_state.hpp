@@ -30,6 +30,7 @@ struct ViewerState {
   OverlayFlags overlays;
   Index selectedNode = kNoIndex;
   bool gpuSkinning = false;
+  int32_t meshStep = 20;                     // DrawSettings::step (--step)
 
   // ---- props ----
   int propsChoice = 0, anchorChoice = 0;
