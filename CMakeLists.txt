@@ -246,6 +246,7 @@ if(HRT_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(hrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   add_subdirectory(tests/capi)
+  add_subdirectory(tests/oom)
   add_subdirectory(tests/install)
 endif()
 

@@ -1,5 +1,6 @@
 // loadProject / validateExport: io → xml → compile.
 #include <memory>
+#include <new>
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
@@ -149,7 +150,9 @@ Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& o
   return loaded;
 }
 
-Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
+namespace {
+
+Result<LoadedProject> loadFromPath(const std::string& path, const LoadOptions& options) {
   if (binary::isProjectFile(path)) {
     Result<Project> compiled = binary::readProjectFile(path, options.limits);
     if (!compiled) return compiled.error();
@@ -158,6 +161,18 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) return source.error();
   return loadProject(**source, options);   // folders and archives describe themselves by `path`
+}
+
+}  // namespace
+
+// Running out of memory is an error like any other: everything built so far is owned by values
+// that unwind, so the caller gets an Error, not an exception.
+Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
+  try {
+    return loadFromPath(path, options);
+  } catch (const std::bad_alloc&) {
+    return makeError(path, 0, "out of memory while loading");
+  }
 }
 
 Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options) {
@@ -183,7 +198,9 @@ Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options)
   return diagnostics;
 }
 
-Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+namespace {
+
+Diagnostics validateFromPath(const std::string& path, const LoadOptions& options) {
   if (binary::isProjectFile(path)) {
     Result<Project> compiled = binary::readProjectFile(path, options.limits);
     if (!compiled) return {{Severity::Error, compiled.error().where, compiled.error().message}};
@@ -192,6 +209,16 @@ Diagnostics validateExport(const std::string& path, const LoadOptions& options) 
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) return {{Severity::Error, source.error().where, source.error().message}};
   return validateExport(**source, options);
+}
+
+}  // namespace
+
+Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+  try {
+    return validateFromPath(path, options);
+  } catch (const std::bad_alloc&) {
+    return {{Severity::Error, {path, 0}, "out of memory while validating"}};
+  }
 }
 
 }  // namespace hrt

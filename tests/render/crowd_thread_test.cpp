@@ -65,6 +65,23 @@ TEST(CrowdThread, SeveralThreadsUpdateExactlyAsOneThread) {
   }
 }
 
+// A pool larger than the crowd was made for works on maxThreads of its threads (it ran everything
+// on the calling thread before), with the same results.
+TEST(CrowdThread, APoolLargerThanPromisedStillSplitsTheWork) {
+  auto loaded = loadProject(demoExport());
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  const ClipPose prototype(*loaded->project, loaded->project->findClip("Hop_Walk"));
+  constexpr size_t kInstances = 23;
+  std::vector<double> frames(kInstances);
+  for (size_t i = 0; i < kInstances; ++i) frames[i] = 1 + 0.7 * static_cast<double>(i);
+  Crowd one(prototype, DrawSettings{}, kInstances, 1);
+  Crowd two(prototype, DrawSettings{}, kInstances, 2);
+  ThreadPool serial(1), large(4);
+  one.update(serial, frames);
+  two.update(large, frames);
+  expectSameCrowd(one, two);
+}
+
 TEST(CrowdThread, PoolRunsEveryItemOnceInFixedChunks) {
   ThreadPool pool(4);
   std::vector<int> hits(1001, 0);
