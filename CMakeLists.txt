@@ -192,7 +192,7 @@ if(HRT_FUZZ)
   target_compile_options(hrt_fuzz_core PRIVATE ${HRT_WARNINGS} PUBLIC ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g)
   target_link_options(hrt_fuzz_core PUBLIC -fsanitize=address,undefined)
 
-  add_library(hrt_fuzz_support STATIC fuzz/fuzz_support.cpp)
+  add_library(hrt_fuzz_support STATIC fuzz/fuzz_support.cpp fuzz/xml_mutator.cpp)
   target_include_directories(hrt_fuzz_support PUBLIC fuzz)
   target_link_libraries(hrt_fuzz_support PUBLIC hrt_fuzz_core)
   target_compile_options(hrt_fuzz_support PRIVATE ${HRT_WARNINGS})

@@ -9,11 +9,32 @@
 // and assembles every packed loose-sprite sheet); then every project that loads must verify as a
 // compiled image (checkImageRoundTrip), and every clip is evaluated (exerciseProject): evaluation
 // must not fail on anything that loads.
+//
+// LLVMFuzzerCustomMutator makes most mutations structural (xml_mutator.hpp): whole exports are
+// large, and byte flips mostly stop at the XML parser, so the loader and compiler behind it
+// were reached by few inputs.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <string>
 
 #include "compile/load_source.hpp"
 #include "fuzz_support.hpp"
+#include "xml_mutator.hpp"
+
+extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t maxSize);
+
+extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t maxSize, unsigned int seed) {
+  // One in four mutations stays a byte mutation, so the parser's own paths are still explored.
+  if (seed % 4 != 0) {
+    std::string text(reinterpret_cast<const char*>(data), size);
+    if (hrt::fuzz::mutateXmlStructure(text, seed / 4) && text.size() <= maxSize) {
+      std::memcpy(data, text.data(), text.size());
+      return text.size();
+    }
+  }
+  return LLVMFuzzerMutate(data, size, maxSize);
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace hrt;
