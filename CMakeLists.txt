@@ -213,8 +213,8 @@ if(HRT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  # tests/capi/ has programs of its own (tests/capi/CMakeLists.txt).
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/capi/")
+  # tests/capi/ and tests/oom/ have programs of their own (their CMakeLists.txt).
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/(capi|oom)/")
   if(HRT_SANITIZE_THREAD)
     # The ThreadSanitizer tree only runs the multi-threaded tests (test.sh: ctest -R Thread), which
     # by convention have "Thread" in their suite or test name: build just the files declaring one.

@@ -45,23 +45,21 @@ inline ChildOutcome runRestricted(Restriction restriction, const std::function<i
     ::dup2(fds[1], STDERR_FILENO);
     ::close(fds[0]);
     ::close(fds[1]);
-    if (restriction == Restriction::AddressSpace) {
+    // Lowers the soft limit of `resource` (kept across exec), or gives up on the restriction.
+    auto lowerLimit = [](auto resource, rlim_t value) {
       struct rlimit limit {};
-      ::getrlimit(RLIMIT_AS, &limit);
-      limit.rlim_cur = fileSizeLimit;
-      if (::setrlimit(RLIMIT_AS, &limit) != 0) {
+      ::getrlimit(resource, &limit);
+      limit.rlim_cur = value;
+      if (::setrlimit(resource, &limit) != 0) {
         ::dprintf(STDERR_FILENO, "setrlimit failed\n");
         ::_exit(125);
       }
+    };
+    if (restriction == Restriction::AddressSpace) {
+      lowerLimit(RLIMIT_AS, fileSizeLimit);
     } else if (restriction == Restriction::FullDisk) {
       std::signal(SIGXFSZ, SIG_IGN);   // kept across exec, like the limit itself
-      struct rlimit limit {};
-      ::getrlimit(RLIMIT_FSIZE, &limit);
-      limit.rlim_cur = fileSizeLimit;
-      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) {
-        ::dprintf(STDERR_FILENO, "setrlimit failed\n");
-        ::_exit(125);
-      }
+      lowerLimit(RLIMIT_FSIZE, fileSizeLimit);
     } else if (::geteuid() == 0) {
       const gid_t nogroup = 65534;
       if (::setgroups(0, nullptr) != 0 || ::setgid(nogroup) != 0 || ::setuid(65534) != 0) {

@@ -39,7 +39,9 @@ void expectFinite(ClipInstance& in, const std::string& what) {
   for (const NodePose& n : in.pose().nodes()) ASSERT_TRUE(finite(n.world));
   for (const RenderVertex& v : in.drawData().vertices) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
   const Bounds b = in.bounds();
-  if (b.x0 <= b.x1) ASSERT_TRUE(std::isfinite(b.x0) && std::isfinite(b.y1));
+  if (b.x0 <= b.x1) {
+    ASSERT_TRUE(std::isfinite(b.x0) && std::isfinite(b.y1));
+  }
 }
 
 class HostileValues : public ::testing::Test {
@@ -98,7 +100,9 @@ TEST_F(HostileValues, TimeSpeedSeekAndFrameRatesClampOrFail) {
     PlayOptions o;
     o.frameRate = v;
     const Status rate = in.play("Hop_Walk", o);
-    if (!(v > 0 && std::isfinite(v)) && v != 0) EXPECT_FALSE(rate) << "frame rate " << what;
+    if (!(v > 0 && std::isfinite(v)) && v != 0) {
+      EXPECT_FALSE(rate) << "frame rate " << what;
+    }
     in.update(1.0 / 60);
     expectFinite(in, "frame rate " + what);
     for (const bool first : {true, false}) {
@@ -124,12 +128,16 @@ TEST_F(HostileValues, NamesThatDoNotExistAreErrors) {
     EXPECT_FALSE(in.crossfade(name, 1)) << name.substr(0, 20);
     EXPECT_FALSE(in.setSkin(name, name)) << name.substr(0, 20);
     EXPECT_FALSE(in.attachProp(name, name, name)) << name.substr(0, 20);
-    if (!name.empty()) EXPECT_FALSE(in.setResolution(name)) << name.substr(0, 20);
+    if (!name.empty()) {
+      EXPECT_FALSE(in.setResolution(name)) << name.substr(0, 20);
+    }
   }
   ASSERT_TRUE(in.play("Hop_Idle"));
   for (const std::string& name : kNames) {
     EXPECT_FALSE(in.play(name));
-    if (!name.empty()) EXPECT_FALSE(in.setResolution(name));
+    if (!name.empty()) {
+      EXPECT_FALSE(in.setResolution(name));
+    }
     EXPECT_FALSE(in.locator(name).valid);
     EXPECT_EQ(in.metaValue(name, name), "");
     EXPECT_FALSE(in.playProp(static_cast<PropId>(name.size()), {}));
@@ -201,11 +209,15 @@ TEST_F(HostileValues, TheCApi) {
   };
   for (const std::string& name : kNames) {
     expectFailure(hrt_instance_play(in, name.c_str(), nullptr), "play");
-    if (!name.empty()) expectFailure(hrt_instance_set_resolution(in, name.c_str()), "set_resolution");
+    if (!name.empty()) {
+      expectFailure(hrt_instance_set_resolution(in, name.c_str()), "set_resolution");
+    }
     uint32_t clip = 0;
     expectFailure(hrt_project_find_clip(p, name.c_str(), &clip), "find_clip");
     hrt_bounds bounds;
-    if (!name.empty()) expectFailure(hrt_project_clip_bounds(p, 0, name.c_str(), &bounds), "clip_bounds");
+    if (!name.empty()) {
+      expectFailure(hrt_project_clip_bounds(p, 0, name.c_str(), &bounds), "clip_bounds");
+    }
   }
   expectFailure(hrt_instance_play(in, nullptr, nullptr), "null clip");
   expectFailure(hrt_instance_seek(in, 1), "seek before play");
@@ -214,24 +226,38 @@ TEST_F(HostileValues, TheCApi) {
   for (const double v : kHostile) {
     const bool fine = std::isfinite(v);
     hrt_status s = hrt_instance_seek(in, v);
-    if (!fine) expectFailure(s, "seek");
+    if (!fine) {
+      expectFailure(s, "seek");
+    }
     s = hrt_instance_set_speed(in, v);
-    if (!fine) expectFailure(s, "speed");
+    if (!fine) {
+      expectFailure(s, "speed");
+    }
     s = hrt_instance_set_default_frame_rate(in, v);
-    if (!(fine && v > 0)) expectFailure(s, "default frame rate");
+    if (!(fine && v > 0)) {
+      expectFailure(s, "default frame rate");
+    }
     s = hrt_instance_add_marker(in, "Hop_Walk", v, 7);
-    if (!fine) expectFailure(s, "marker");
+    if (!fine) {
+      expectFailure(s, "marker");
+    }
     s = hrt_instance_crossfade(in, "Hop_Idle", v, nullptr);
-    if (!(fine && v >= 0)) expectFailure(s, "crossfade");
+    if (!(fine && v >= 0)) {
+      expectFailure(s, "crossfade");
+    }
     hrt_play_options o;
     ASSERT_EQ(hrt_play_options_default(&o), HRT_OK);
     o.frame_rate = v;
     s = hrt_instance_queue(in, "Hop_Idle", &o);
-    if (!(fine && v >= 0)) expectFailure(s, "frame rate option");
+    if (!(fine && v >= 0)) {
+      expectFailure(s, "frame rate option");
+    }
     const hrt_event* events = nullptr;
     size_t count = 0;
     s = hrt_instance_update(in, v, &events, &count);
-    if (!(fine && v >= 0)) expectFailure(s, "update");
+    if (!(fine && v >= 0)) {
+      expectFailure(s, "update");
+    }
     ASSERT_EQ(hrt_instance_update(in, 1.0 / 60, &events, &count), HRT_OK);
     double frame = 0;
     ASSERT_EQ(hrt_instance_frame(in, &frame), HRT_OK);
