@@ -47,7 +47,8 @@ void expectRendersWithinTheLimit(std::vector<std::string> args, const std::strin
 }
 
 TEST(RenderStreaming, AGifOfFiveThousandFrames) {
-  expectRendersWithinTheLimit({}, "idle.gif", "5000 frames at 24 fps, 160x160");
+  // 24 fps is 4.17 cs a frame: the GIF says 4 cs (25 fps), and the command says so.
+  expectRendersWithinTheLimit({}, "idle.gif", "5000 frames of 4 cs each (25 fps; asked for 24");
 }
 
 TEST(RenderStreaming, AContactSheetOfFiveThousandFrames) {

@@ -198,7 +198,7 @@ TEST(ErrorCatalogue, AMissingSkeletonIsOneErrorInValidation) {
     if (d.severity == Severity::Error) errors.push_back(d.toString());
   }
   ASSERT_EQ(errors.size(), 1u) << ::testing::PrintToString(errors);
-  EXPECT_NE(errors[0].find("skeleton.xml: file not found"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("skeleton.xml: error: file not found"), std::string::npos) << errors[0];
 }
 
 // A number too large for the rect is called that, not "not four integers".
@@ -207,7 +207,9 @@ TEST(ErrorCatalogue, AnOverflowingRectSaysItOverflows) {
   const uint32_t line = e.replace("spriteSheets.xml", R"(rect="240,184,64,52")", R"(rect="240,184,99999999999,52")");
   Result<LoadedProject> loaded = e.load();
   ASSERT_TRUE(loaded) << loaded.error().toString();
-  EXPECT_EQ(findWarning(loaded->diagnostics, "not four comma-separated integers"), nullptr);
+  for (const Diagnostic& d : loaded->diagnostics) {
+    EXPECT_EQ(d.message.find("not four comma-separated integers"), std::string::npos) << d.toString();
+  }
   const Diagnostic* w = findWarning(loaded->diagnostics, "overflows a 32-bit integer");
   ASSERT_NE(w, nullptr);
   expectAt(*w, "spriteSheets.xml", line, "rect '240,184,99999999999,52', whose value '99999999999' overflows");

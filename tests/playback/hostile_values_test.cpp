@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -207,7 +208,9 @@ TEST_F(HostileValues, TheCApi) {
     EXPECT_NE(s, HRT_OK) << what;
     EXPECT_STRNE(hrt_last_error(), "") << what;
   };
+  expectFailure(hrt_instance_seek(in, 1), "seek before play");
   for (const std::string& name : kNames) {
+    if (std::strlen(name.c_str()) != name.size()) continue;   // a C string ends at the NUL: "Hop_Idle" exists
     expectFailure(hrt_instance_play(in, name.c_str(), nullptr), "play");
     if (!name.empty()) {
       expectFailure(hrt_instance_set_resolution(in, name.c_str()), "set_resolution");
@@ -220,7 +223,6 @@ TEST_F(HostileValues, TheCApi) {
     }
   }
   expectFailure(hrt_instance_play(in, nullptr, nullptr), "null clip");
-  expectFailure(hrt_instance_seek(in, 1), "seek before play");
   ASSERT_EQ(hrt_instance_play(in, "Hop_Walk", nullptr), HRT_OK);
   ASSERT_EQ(hrt_instance_set_resolution(in, ""), HRT_OK);
   for (const double v : kHostile) {
