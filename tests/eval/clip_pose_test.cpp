@@ -133,7 +133,9 @@ TEST(EvalClipPose, TimedValuesBeforeAttrlinksAreNotBoundAndSameNamedNodesShareCh
   EXPECT_EQ(pose.nodes()[3].world.tx, 4);   // the second "twin" animates like the first
 }
 
-TEST(EvalClipPose, ResolutionFallsBackToTheFirstSheet) {
+// No name is the reference's default, the first sheet; a name no sheet has is an error that keeps
+// the resolution in use (issue 12 #6: bad options are errors, not fallbacks).
+TEST(EvalClipPose, ResolutionFallsBackToTheFirstSheetOnlyWhenNoneIsNamed) {
   TempDir dir;
   MiniExport e = twoDrawings();
   e.spriteSheets = R"(<spritesheets>
@@ -144,11 +146,16 @@ TEST(EvalClipPose, ResolutionFallsBackToTheFirstSheet) {
   ASSERT_TRUE(loaded) << loaded.error().toString();
   const Project& p = *loaded->project;
   ClipPose pose(p, 0);
-  pose.setResolution("sd");
+  ASSERT_TRUE(pose.setResolution("sd"));
   pose.evaluate(1);
   ASSERT_EQ(pose.draws().size(), 1u);   // a's sprites are in no resolution
   EXPECT_EQ(pose.draws()[0].matrix.a, 2);
-  pose.setResolution("retina");
+  const Status unknown = pose.setResolution("retina");
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(unknown.error().message, "no resolution named 'retina' (the export has hd, sd)");
+  pose.evaluate(1);
+  EXPECT_EQ(pose.draws()[0].matrix.a, 2) << "the resolution in use stays";
+  ASSERT_TRUE(pose.setResolution(""));
   pose.evaluate(1);
   EXPECT_EQ(pose.draws()[0].matrix.a, 1);
 }
