@@ -9,12 +9,21 @@ namespace hrt::compile {
 
 namespace {
 
+// A child as it was appended: a link that moves a node elsewhere leaves its old entry behind,
+// recognised as stale because the node's move count has gone on (removing it would cost the
+// length of the sibling list, O(n²) over a skeleton's links).
+struct ChildRef {
+  int node;
+  uint32_t move;
+};
+
 struct TempNode {
   std::string identity, name;
   NodeKind kind = NodeKind::Peg;
   bool declared = true;
   int parent = -1;
-  std::vector<int> children;
+  uint32_t moves = 0;              // how often a link has moved it
+  std::vector<ChildRef> children;  // in append order; stale entries included
   uint32_t line = 0;
 };
 
@@ -92,9 +101,8 @@ class Builder {
                                link.in + "' in skeleton '" + doc_.name + "'");
         }
       }
-      auto& siblings = temp_[temp_[out].parent].children;
-      std::erase(siblings, out);
-      temp_[in].children.push_back(out);
+      ++temp_[out].moves;   // its entry under the old parent is stale from now on
+      temp_[in].children.push_back({out, temp_[out].moves});
       temp_[out].parent = in;
     }
 
@@ -105,8 +113,9 @@ class Builder {
     Skeleton skeleton;
     skeleton.name = strings_.add(doc_.name);
     skeleton.nodes.first = static_cast<Index>(project_.nodes.size());
-    for (int child : temp_[0].children) {
-      Status s = emit(child, kNoIndex, kNoIndex, 0);
+    for (const ChildRef& child : temp_[0].children) {
+      if (!current(child)) continue;
+      Status s = emit(child.node, kNoIndex, kNoIndex, 0);
       if (!s) return s;
     }
     skeleton.nodes.count = static_cast<uint32_t>(project_.nodes.size() - skeleton.nodes.first);
@@ -131,10 +140,12 @@ class Builder {
     n.parent = 0;
     n.line = line;
     temp_.push_back(std::move(n));
-    temp_[0].children.push_back(index);
+    temp_[0].children.push_back({index, 0});
     byIdentity_.emplace(identity, index);
     return index;
   }
+
+  bool current(const ChildRef& child) const { return temp_[child.node].moves == child.move; }
 
   int find(const std::string& identity) const {
     auto it = byIdentity_.find(identity);
@@ -162,7 +173,9 @@ class Builder {
 
     int matteChild = -1;
     std::vector<int> normal;
-    for (int c : tn.children) {
+    for (const ChildRef& ref : tn.children) {
+      if (!current(ref)) continue;
+      const int c = ref.node;
       if (isMatte(temp_[c].kind) && isEffect(tn.kind)) {
         if (matteChild >= 0) {
           warn(temp_[c].line, "effect '" + tn.name + "' already has a matte; '" + temp_[c].name +
