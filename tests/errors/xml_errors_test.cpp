@@ -187,6 +187,10 @@ TEST(ErrorCatalogue, MalformedRectIsAWarningWithItsLine) {
   const Diagnostic* w = findWarning(loaded->diagnostics, "not four comma-separated integers");
   ASSERT_NE(w, nullptr);
   expectAt(*w, "spriteSheets.xml", line, "rect '240,1x84,64,52'");
+  // Named with the export it is in.
+  EXPECT_EQ(w->where.container, e.root());
+  EXPECT_EQ(w->toString().rfind(e.root() + "/spriteSheets.xml:" + std::to_string(line) + ": warning: ", 0), 0u)
+      << w->toString();
 }
 
 // A missing file is one error, not also every name the other files take from it.
@@ -216,20 +220,13 @@ TEST(ErrorCatalogue, AnOverflowingRectSaysItOverflows) {
 }
 
 // A file of a folder or archive is named with the export it is in, so that a game loading many
-// can tell whose stage.xml:3 it is.
+// can tell whose stage.xml:3 it is (warnings: MalformedRectIsAWarningWithItsLine).
 TEST(ErrorCatalogue, ErrorsNameTheExportTheirFileIsIn) {
   DamagedExport e;
-  const uint32_t line = e.replace("spriteSheets.xml", R"(rect="240,184,64,52")", R"(rect="240,1x84,64,52")");
-  Result<LoadedProject> loaded = e.load();
-  ASSERT_TRUE(loaded) << loaded.error().toString();
-  const Diagnostic* w = findWarning(loaded->diagnostics, "not four comma-separated integers");
-  ASSERT_NE(w, nullptr);
-  EXPECT_EQ(w->where.container, e.root());
-  EXPECT_EQ(w->toString().rfind(e.root() + "/spriteSheets.xml:" + std::to_string(line) + ": warning: ", 0), 0u)
-      << w->toString();
   e.replace("stage.xml", R"(<stage name="Hop_Idle">)", R"(<stage name="Hop_Idle" bogus=">)");
   Result<LoadedProject> broken = e.load();
   ASSERT_FALSE(broken);
+  EXPECT_EQ(broken.error().where.container, e.root());
   EXPECT_EQ(broken.error().toString().rfind(e.root() + "/stage.xml:", 0), 0u) << broken.error().toString();
 }
 
