@@ -192,7 +192,7 @@ if(HRT_FUZZ)
   target_compile_options(hrt_fuzz_core PRIVATE ${HRT_WARNINGS} PUBLIC ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g)
   target_link_options(hrt_fuzz_core PUBLIC -fsanitize=address,undefined)
 
-  add_library(hrt_fuzz_support STATIC fuzz/fuzz_support.cpp)
+  add_library(hrt_fuzz_support STATIC fuzz/fuzz_support.cpp fuzz/xml_mutator.cpp)
   target_include_directories(hrt_fuzz_support PUBLIC fuzz)
   target_link_libraries(hrt_fuzz_support PUBLIC hrt_fuzz_core)
   target_compile_options(hrt_fuzz_support PRIVATE ${HRT_WARNINGS})
@@ -213,8 +213,8 @@ if(HRT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  # tests/capi/ has programs of its own (tests/capi/CMakeLists.txt).
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/capi/")
+  # tests/capi/ and tests/oom/ have programs of their own (their CMakeLists.txt).
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/(capi|oom)/")
   if(HRT_SANITIZE_THREAD)
     # The ThreadSanitizer tree only runs the multi-threaded tests (test.sh: ctest -R Thread), which
     # by convention have "Thread" in their suite or test name: build just the files declaring one.
@@ -246,6 +246,7 @@ if(HRT_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(hrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   add_subdirectory(tests/capi)
+  add_subdirectory(tests/oom)
   add_subdirectory(tests/install)
 endif()
 

@@ -1,5 +1,6 @@
 // loadProject / validateExport: io → xml → compile.
 #include <memory>
+#include <new>
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
@@ -23,6 +24,7 @@ struct Pipeline {
   Diagnostics& diagnostics;
   bool thorough;   // validation: decode images, check sounds, keep going after errors
   std::optional<Error> firstError;
+  bool documentsRead = true;   // false once a required XML file could not be read
 
   void fail(const Error& e) {
     diagnostics.push_back({Severity::Error, e.where, e.message});
@@ -34,11 +36,13 @@ struct Pipeline {
     Result<std::string> text = source.read(file);
     if (!text) {
       fail(text.error());
+      documentsRead = false;
       return false;
     }
     Result<Doc> doc = reader(*text, file, limits, diagnostics);
     if (!doc) {
       fail(doc.error());
+      documentsRead = false;
       return false;
     }
     out = std::move(doc.value());
@@ -107,17 +111,37 @@ struct Pipeline {
   }
 };
 
+// Names the export a problem's file lies in (files are export-relative; a message about the
+// export itself already names it).
+void placeInExport(Location& where, const std::string& exportPath) {
+  if (where.file.empty() || exportPath.empty() || where.file == exportPath || !where.container.empty()) return;
+  if (where.file.rfind(exportPath, 0) == 0) return;
+  where.container = exportPath;
+}
+
+Error inExport(Error error, const std::string& exportPath) {
+  placeInExport(error.where, exportPath);
+  return error;
+}
+
+void placeInExport(Diagnostics& diagnostics, const std::string& exportPath) {
+  for (Diagnostic& d : diagnostics) placeInExport(d.where, exportPath);
+}
+
 }  // namespace
 
 Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& options) {
   LoadedProject loaded;
-  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt};
+  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
-  if (!docs) return *pipeline.firstError;
+  const std::string exportPath = source.description();
+  placeInExport(loaded.diagnostics, exportPath);
+  if (!docs) return inExport(*pipeline.firstError, exportPath);
   Result<ProjectData> data = compile::compileProject(*docs, options.limits, loaded.diagnostics);
-  if (!data) return data.error();
+  placeInExport(loaded.diagnostics, exportPath);
+  if (!data) return inExport(data.error(), exportPath);
   if (Status paged = compile::splitSheetsIntoPages(data.value(), options.maxTextureSide); !paged) {
-    return paged.error();
+    return inExport(paged.error(), exportPath);
   }
   Project project = binary::packProject(data.value());
   // The compiled image must pass the same verification as a file from disk: what the compiler
@@ -131,9 +155,11 @@ Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& o
   return loaded;
 }
 
+namespace {
+
 // A compiled file keeps the pages it was converted with: textures beyond the side asked for are
 // an error, not a silent oversize texture.
-static Status checkTextureSides(const Project& project, const std::string& path, uint32_t maxSide) {
+Status checkTextureSides(const Project& project, const std::string& path, uint32_t maxSide) {
   if (maxSide == 0) return {};
   for (const Sheet& sheet : project.sheets) {
     if (static_cast<uint32_t>(sheet.width) > maxSide || static_cast<uint32_t>(sheet.height) > maxSide) {
@@ -145,7 +171,7 @@ static Status checkTextureSides(const Project& project, const std::string& path,
   return {};
 }
 
-Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
+Result<LoadedProject> loadFromPath(const std::string& path, const LoadOptions& options) {
   if (binary::isProjectFile(path)) {
     Result<Project> compiled = binary::readProjectFile(path, options.limits);
     if (!compiled) return compiled.error();
@@ -157,11 +183,27 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
   return loadProject(**source, options);   // folders and archives describe themselves by `path`
 }
 
+}  // namespace
+
+// Running out of memory is an error like any other: everything built so far is owned by values
+// that unwind, so the caller gets an Error, not an exception.
+Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options) {
+  try {
+    return loadFromPath(path, options);
+  } catch (const std::bad_alloc&) {
+    return makeError(path, 0, "out of memory while loading");
+  }
+}
+
 Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options) {
   Diagnostics diagnostics;
-  Pipeline pipeline{source, options.limits, diagnostics, true, std::nullopt};
+  Pipeline pipeline{source, options.limits, diagnostics, true, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
-  if (!docs) return diagnostics;
+  // Compiling without one of the files would only repeat its error as names it cannot resolve.
+  if (!docs || !pipeline.documentsRead) {
+    placeInExport(diagnostics, source.description());
+    return diagnostics;
+  }
   Result<ProjectData> project = compile::compileProject(*docs, options.limits, diagnostics);
   compile::checkExport(*docs, project ? &project.value() : nullptr, diagnostics);
   if (project) {
@@ -178,10 +220,13 @@ Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options)
       }
     }
   }
+  placeInExport(diagnostics, source.description());
   return diagnostics;
 }
 
-Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+namespace {
+
+Diagnostics validateFromPath(const std::string& path, const LoadOptions& options) {
   if (binary::isProjectFile(path)) {
     Result<Project> compiled = binary::readProjectFile(path, options.limits);
     if (!compiled) return {{Severity::Error, compiled.error().where, compiled.error().message}};
@@ -190,6 +235,16 @@ Diagnostics validateExport(const std::string& path, const LoadOptions& options) 
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) return {{Severity::Error, source.error().where, source.error().message}};
   return validateExport(**source, options);
+}
+
+}  // namespace
+
+Diagnostics validateExport(const std::string& path, const LoadOptions& options) {
+  try {
+    return validateFromPath(path, options);
+  } catch (const std::bad_alloc&) {
+    return {{Severity::Error, {path, 0}, "out of memory while validating"}};
+  }
 }
 
 }  // namespace hrt

@@ -1,6 +1,7 @@
 #include "compile/skeleton_builder.hpp"
 
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -8,12 +9,21 @@ namespace hrt::compile {
 
 namespace {
 
+// A child as it was appended: a link that moves a node elsewhere leaves its old entry behind,
+// recognised as stale because the node's move count has gone on (removing it would cost the
+// length of the sibling list, O(n²) over a skeleton's links).
+struct ChildRef {
+  int node;
+  uint32_t move;
+};
+
 struct TempNode {
   std::string identity, name;
   NodeKind kind = NodeKind::Peg;
   bool declared = true;
   int parent = -1;
-  std::vector<int> children;
+  uint32_t moves = 0;              // how often a link has moved it
+  std::vector<ChildRef> children;  // in append order; stale entries included
   uint32_t line = 0;
 };
 
@@ -37,6 +47,8 @@ bool isEffect(NodeKind k) {
   return k == NodeKind::Cutter || k == NodeKind::InverseCutter || k == NodeKind::Deform;
 }
 bool isMatte(NodeKind k) { return k == NodeKind::Matte || k == NodeKind::DeformRoot; }
+
+constexpr std::string_view kHarmonyTopGroup = "Top";
 
 class Builder {
  public:
@@ -63,7 +75,10 @@ class Builder {
     for (const auto& link : doc_.links) {
       int in = find(link.in);
       if (in < 0) {
-        if (link.in != doc_.name) {
+        // Harmony links a skeleton's roots to the skeleton itself, by its name or as "Top" (the
+        // scene's top group, whatever the skeleton is called): neither is declared, and the
+        // reference makes it a root peg. Only another undeclared name may be a lost node.
+        if (link.in != doc_.name && link.in != kHarmonyTopGroup) {
           warn(link.line, "link names undeclared node '" + link.in + "': it becomes a peg");
         }
         in = add(link.in, link.in, NodeKind::Peg, false, link.line);
@@ -86,9 +101,8 @@ class Builder {
                                link.in + "' in skeleton '" + doc_.name + "'");
         }
       }
-      auto& siblings = temp_[temp_[out].parent].children;
-      std::erase(siblings, out);
-      temp_[in].children.push_back(out);
+      ++temp_[out].moves;   // its entry under the old parent is stale from now on
+      temp_[in].children.push_back({out, temp_[out].moves});
       temp_[out].parent = in;
     }
 
@@ -99,8 +113,9 @@ class Builder {
     Skeleton skeleton;
     skeleton.name = strings_.add(doc_.name);
     skeleton.nodes.first = static_cast<Index>(project_.nodes.size());
-    for (int child : temp_[0].children) {
-      Status s = emit(child, kNoIndex, kNoIndex, 0);
+    for (const ChildRef& child : temp_[0].children) {
+      if (!current(child)) continue;
+      Status s = emit(child.node, kNoIndex, kNoIndex, 0);
       if (!s) return s;
     }
     skeleton.nodes.count = static_cast<uint32_t>(project_.nodes.size() - skeleton.nodes.first);
@@ -125,10 +140,12 @@ class Builder {
     n.parent = 0;
     n.line = line;
     temp_.push_back(std::move(n));
-    temp_[0].children.push_back(index);
+    temp_[0].children.push_back({index, 0});
     byIdentity_.emplace(identity, index);
     return index;
   }
+
+  bool current(const ChildRef& child) const { return temp_[child.node].moves == child.move; }
 
   int find(const std::string& identity) const {
     auto it = byIdentity_.find(identity);
@@ -156,7 +173,9 @@ class Builder {
 
     int matteChild = -1;
     std::vector<int> normal;
-    for (int c : tn.children) {
+    for (const ChildRef& ref : tn.children) {
+      if (!current(ref)) continue;
+      const int c = ref.node;
       if (isMatte(temp_[c].kind) && isEffect(tn.kind)) {
         if (matteChild >= 0) {
           warn(temp_[c].line, "effect '" + tn.name + "' already has a matte; '" + temp_[c].name +
