@@ -18,6 +18,9 @@
 
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
+#if HRT_CAPI_COMPILED_ONLY
+#include "binary/project_file.hpp"
+#endif
 #include "hrt/playback.hpp"
 #include "hrt/render.hpp"
 
@@ -242,7 +245,16 @@ hrt_status hrt_project_open(const char* path, hrt_project** out) {
     HRT_REQUIRE(out, "out_project is null");
     *out = nullptr;
     HRT_REQUIRE(path, "path is null");
+#if HRT_CAPI_COMPILED_ONLY
+    // A runtime-only build (the web's hrt-runtime module, docs/web.md) links no importer: it
+    // reads compiled .hrt files alone, so the XML readers and the compiler stay out of it.
+    hrt::Result<hrt::Project> compiled = hrt::binary::readProjectFile(path, hrt::LoadLimits{});
+    if (!compiled) return fail(HRT_ERROR_LOAD, compiled.error());
+    hrt::Result<hrt::LoadedProject> loaded =
+        hrt::LoadedProject{std::make_shared<const hrt::Project>(std::move(*compiled)), {}};
+#else
     hrt::Result<hrt::LoadedProject> loaded = hrt::loadProject(path);
+#endif
     if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
     auto p = std::make_unique<hrt_project>();
     p->project = std::move(loaded->project);

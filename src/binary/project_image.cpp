@@ -30,6 +30,11 @@ std::vector<SectionData> sectionsOf(const ProjectData& d) {
   return s;
 }
 
+// A section's element count as a size_t. The file stores 64-bit counts; openImage has checked
+// that every section lies inside the image, whose size is a size_t, so on 32-bit targets
+// (WebAssembly) the count fits too and the cast loses nothing.
+size_t countOf(const SectionEntry& e) { return static_cast<size_t>(e.count); }
+
 // Points the Project's arrays at the sections of a verified image.
 Project view(const Image& image, const std::vector<SectionEntry>& table) {
   Project p;
@@ -41,14 +46,14 @@ Project view(const Image& image, const std::vector<SectionEntry>& table) {
     return nullptr;
   };
   if (const SectionEntry* e = find(kStringsSection)) {
-    p.strings = std::string_view(reinterpret_cast<const char*>(base + e->offset), e->count);
+    p.strings = std::string_view(reinterpret_cast<const char*>(base + e->offset), countOf(*e));
   }
   if (const SectionEntry* e = find(kTextureRootSection)) {
-    p.textureRoot = std::string_view(reinterpret_cast<const char*>(base + e->offset), e->count);
+    p.textureRoot = std::string_view(reinterpret_cast<const char*>(base + e->offset), countOf(*e));
   }
 #define HRT_VIEW(T, name, id)                                                              \
   if (const SectionEntry* e = find(id)) {                                                  \
-    p.name = Array<T>(reinterpret_cast<const T*>(base + e->offset), static_cast<size_t>(e->count)); \
+    p.name = Array<T>(reinterpret_cast<const T*>(base + e->offset), countOf(*e));        \
   }
   HRT_PROJECT_ARRAYS(HRT_VIEW)
 #undef HRT_VIEW

@@ -1,11 +1,11 @@
 #include "eval/clip_plan.hpp"
 
-#include <bit>
 #include <cmath>
 #include <map>
 
 #include "eval/curve_segments.hpp"
 #include "model/affine.hpp"
+#include "model/float_bits.hpp"
 
 namespace hrt::eval {
 
@@ -156,7 +156,7 @@ class PlanBuilder {
     // Keyed by bits: NaN keys group with themselves, −0 apart from +0 (the search sees no difference
     // there, but nothing is gained by merging them).
     std::vector<uint32_t> bits(key.size());
-    for (size_t k = 0; k < key.size(); ++k) bits[k] = std::bit_cast<uint32_t>(key[k]);
+    for (size_t k = 0; k < key.size(); ++k) bits[k] = floatBits(key[k]);
     auto [g, added] = groupIndex_.emplace(bits, static_cast<Index>(plan_.groups.size()));
     if (added) plan_.groups.push_back({c.kind, static_cast<uint8_t>(sorted), c.points.first, c.points.count});
     const auto index = static_cast<Index>(plan_.curves.size());
@@ -175,7 +175,7 @@ class PlanBuilder {
       return true;
     }
     const PivotPoint* pts = pr_.pivotPoints.data() + c.points.first;
-    auto same = [](float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); };
+    auto same = [](float a, float b) { return floatBits(a) == floatBits(b); };
     for (uint32_t k = 1; k < c.points.count; ++k) {
       if (!same(pts[k].x, pts[0].x) || !same(pts[k].y, pts[0].y) || !same(pts[k].z, pts[0].z)) return false;
     }

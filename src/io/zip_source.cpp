@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <zip.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <map>
 #include <set>
@@ -75,7 +76,9 @@ class ZipSource final : public ExportSource {
     // The declared size is only a hint: read at most one byte past the cap, whatever the
     // archive claims (a hostile deflate stream can inflate far beyond it).
     std::string bytes;
-    bytes.reserve(static_cast<size_t>(declared));
+    // On 32-bit targets (WebAssembly) size_t is narrower than the declared size: never reserve
+    // more than a string can hold (the read below fails cleanly on allocation instead).
+    bytes.reserve(static_cast<size_t>(std::min<uint64_t>(declared, bytes.max_size())));
     char buffer[64 * 1024];
     while (bytes.size() <= limits_.maxFileBytes) {
       const zip_int64_t n = zip_fread(file.get(), buffer, sizeof buffer);

@@ -3,6 +3,11 @@
 namespace hrt {
 
 ThreadPool::ThreadPool(unsigned threads) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  // WebAssembly without threads (the web build, docs/web.md): std::thread cannot start, so the
+  // pool is the calling thread alone and parallelFor runs every chunk on it.
+  threads = 1;
+#endif
   for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 

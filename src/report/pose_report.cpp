@@ -6,6 +6,7 @@
 
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
+#include "model/from_chars_double.hpp"
 #include "report/json_writer.hpp"
 
 namespace hrt::report {
@@ -44,7 +45,7 @@ Result<std::vector<double>> parseFrameList(const std::string& list) {
       for (long f = a; f <= b; ++f) frames.push_back(static_cast<double>(f));
     } else {
       double v = 0;
-      auto r = std::from_chars(item.data(), item.data() + item.size(), v);
+      auto r = fromCharsDouble(item.data(), item.data() + item.size(), v);
       if (item.empty() || r.ec != std::errc{} || r.ptr != item.data() + item.size() || !std::isfinite(v)) {
         return bad();
       }

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include "model/from_chars_double.hpp"
+
 namespace hrt::xml::detail {
 
 namespace {
@@ -82,7 +84,7 @@ bool parseDouble(std::string_view text, double& out) {
   const char first = s.front() == '-' && s.size() > 1 ? s[1] : s.front();
   if (!(first >= '0' && first <= '9') && first != '.') return false;
   double value = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  const auto [end, ec] = fromCharsDouble(s.data(), s.data() + s.size(), value);
   if (end != s.data() + s.size()) return false;
   if (ec == std::errc::result_out_of_range) {
     if (!hasNegativeExponent(s)) return false;

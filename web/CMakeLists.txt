@@ -1,0 +1,116 @@
+# The WebAssembly build of hrt (docs/web.md). Configured by scripts/build-web.sh with emcmake and
+# HRT_WEB_DEPS, the prefix scripts/web-deps.sh built (zlib, libzip, pugixml, polyclipping,
+# GoogleTest for wasm, header-only stb/CLI11/nlohmann). Its own project rather than a branch of the
+# top-level CMakeLists.txt: the native build's pkg-config lookups, install rules, viewer and
+# sanitizer options have no meaning here.
+#
+# Targets:
+#   hrt_web          dist/hrt.mjs + hrt.wasm: runtime and importer (folders, .tbg, .hrt)
+#   hrt_web_runtime  dist/hrt-runtime.mjs + .wasm: the runtime alone, reading compiled .hrt files
+#   hrt_cli_node     hrt-cli.mjs: the hrt CLI under node (NODERAWFS), for the pose comparison test
+#   hrt_tests_node   hrt_tests.mjs: the unit tests under node (tests/web/run-wasm-tests.sh)
+cmake_minimum_required(VERSION 3.20)
+project(hrt_web LANGUAGES C CXX)
+
+if(NOT EMSCRIPTEN)
+  message(FATAL_ERROR "web/CMakeLists.txt is for emscripten: scripts/build-web.sh configures it with emcmake")
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(HRT_WEB_DEPS "" CACHE PATH "prefix built by scripts/web-deps.sh")
+if(NOT EXISTS "${HRT_WEB_DEPS}/.complete")
+  message(FATAL_ERROR "HRT_WEB_DEPS (${HRT_WEB_DEPS}) is not a prefix made by scripts/web-deps.sh")
+endif()
+get_filename_component(HRT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+
+# Exceptions as WebAssembly exceptions (smaller and faster than emulating them in JS; Chromium
+# and node 18+ run them). -Os: the module is downloaded, its size matters more than the last %.
+set(HRT_WEB_FLAGS -fwasm-exceptions -Os)
+set(HRT_WEB_WARNINGS -Wall -Wextra -Wno-sign-conversion)
+
+add_library(hrt_web_deps INTERFACE)
+target_include_directories(hrt_web_deps SYSTEM INTERFACE ${HRT_WEB_DEPS}/include ${HRT_WEB_DEPS}/include/stb)
+target_link_libraries(hrt_web_deps INTERFACE ${HRT_WEB_DEPS}/lib/libzip.a ${HRT_WEB_DEPS}/lib/libz.a
+                      ${HRT_WEB_DEPS}/lib/libpugixml.a ${HRT_WEB_DEPS}/lib/libpolyclipping.a)
+
+file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/src/*.cpp)
+list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
+configure_file(${HRT_ROOT}/capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
+
+# The library once; the two modules differ in what hrt_project_open may load (capi/hrt_c.cpp is
+# compiled twice), and wasm-ld drops whatever the exported functions do not reach.
+add_library(hrt_web_core STATIC ${HRT_SOURCES})
+target_include_directories(hrt_web_core PUBLIC ${HRT_ROOT}/include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE ${HRT_ROOT}/src)
+target_link_libraries(hrt_web_core PUBLIC hrt_web_deps)
+target_compile_options(hrt_web_core PUBLIC ${HRT_WEB_FLAGS} PRIVATE ${HRT_WEB_WARNINGS})
+
+add_library(hrt_web_capi STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
+target_link_libraries(hrt_web_capi PUBLIC hrt_web_core)
+target_include_directories(hrt_web_capi PRIVATE ${HRT_ROOT}/src)
+target_compile_options(hrt_web_capi PRIVATE ${HRT_WEB_WARNINGS})
+add_library(hrt_web_capi_runtime STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
+target_link_libraries(hrt_web_capi_runtime PUBLIC hrt_web_core)
+target_include_directories(hrt_web_capi_runtime PRIVATE ${HRT_ROOT}/src)
+target_compile_definitions(hrt_web_capi_runtime PRIVATE HRT_CAPI_COMPILED_ONLY=1)
+target_compile_options(hrt_web_capi_runtime PRIVATE ${HRT_WEB_WARNINGS})
+
+# Every hrt_* function of capi/hrt.h, plus malloc/free for the JS side's arguments.
+file(STRINGS ${HRT_ROOT}/capi/hrt.h HRT_API_LINES REGEX "^HRT_API ")
+set(HRT_EXPORTS _malloc _free)
+foreach(line IN LISTS HRT_API_LINES)
+  if(line MATCHES "(hrt_[a-z0-9_]+)\\(")
+    list(APPEND HRT_EXPORTS _${CMAKE_MATCH_1})
+  endif()
+endforeach()
+list(JOIN HRT_EXPORTS "," HRT_EXPORT_LIST)
+set(HRT_MODULE_LINK
+  -fwasm-exceptions -Os
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createHrtModule -sENVIRONMENT=web,worker,node
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sTOTAL_STACK=1048576
+  -sEXPORTED_FUNCTIONS=${HRT_EXPORT_LIST}
+  "-sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8"
+  -sFILESYSTEM=1 -sDYNAMIC_EXECUTION=0 -sTEXTDECODER=2 --no-entry)
+
+set(HRT_DIST ${CMAKE_CURRENT_BINARY_DIR}/dist)
+file(MAKE_DIRECTORY ${HRT_DIST})
+add_executable(hrt_web ${CMAKE_CURRENT_SOURCE_DIR}/src/module_main.cpp)
+target_link_libraries(hrt_web PRIVATE -Wl,--whole-archive hrt_web_capi -Wl,--no-whole-archive hrt_web_core)
+target_link_options(hrt_web PRIVATE ${HRT_MODULE_LINK})
+set_target_properties(hrt_web PROPERTIES OUTPUT_NAME hrt SUFFIX .mjs RUNTIME_OUTPUT_DIRECTORY ${HRT_DIST})
+
+add_executable(hrt_web_runtime ${CMAKE_CURRENT_SOURCE_DIR}/src/module_main.cpp)
+target_link_libraries(hrt_web_runtime PRIVATE -Wl,--whole-archive hrt_web_capi_runtime -Wl,--no-whole-archive hrt_web_core)
+target_link_options(hrt_web_runtime PRIVATE ${HRT_MODULE_LINK})
+set_target_properties(hrt_web_runtime PROPERTIES OUTPUT_NAME hrt-runtime SUFFIX .mjs RUNTIME_OUTPUT_DIRECTORY ${HRT_DIST})
+
+# The CLI under node: NODERAWFS gives it the real file system, so `hrt pose` reads the demo folder
+# as the native CLI does.
+file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tools/hrt/*.cpp ${HRT_ROOT}/tools/common/*.cpp)
+add_executable(hrt_cli_node ${HRT_CLI_SOURCES})
+target_include_directories(hrt_cli_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tools/common)
+target_link_libraries(hrt_cli_node PRIVATE hrt_web_capi hrt_web_core)
+target_link_options(hrt_cli_node PRIVATE -fwasm-exceptions -Os -sNODERAWFS=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1
+                    -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=4194304)
+set_target_properties(hrt_cli_node PROPERTIES OUTPUT_NAME hrt-cli SUFFIX .js)
+
+option(HRT_WEB_TESTS "Build the unit tests for node" ON)
+if(HRT_WEB_TESTS)
+  # Every test file except those that start processes or need what node's file system emulation
+  # lacks (tests/web/README.md lists them and why).
+  file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tests/*.cpp)
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/(capi|cli|viewer|install)/")
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/io/(atomic_write|partial_write)_test\\.cpp$")
+  add_executable(hrt_tests_node ${HRT_TEST_SOURCES} ${HRT_ROOT}/fuzz/fuzz_support.cpp
+                 ${HRT_ROOT}/tools/common/allocation_counter.cpp)
+  target_include_directories(hrt_tests_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tests ${HRT_ROOT}/fuzz ${HRT_ROOT}/tools/common)
+  target_link_libraries(hrt_tests_node PRIVATE hrt_web_capi hrt_web_core ${HRT_WEB_DEPS}/lib/libgtest_main.a
+                        ${HRT_WEB_DEPS}/lib/libgtest.a)
+  target_compile_definitions(hrt_tests_node PRIVATE HRT_SOURCE_DIR="${HRT_ROOT}" HRT_CLI_PATH="")
+  target_link_options(hrt_tests_node PRIVATE -fwasm-exceptions -Os -sNODERAWFS=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1
+                      -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=8388608 -sMAXIMUM_MEMORY=4294967296)
+  set_target_properties(hrt_tests_node PROPERTIES OUTPUT_NAME hrt_tests SUFFIX .js)
+endif()
