@@ -1,0 +1,244 @@
+// The player page in a real browser: Debian's headless chromium (SwiftShader's WebGL2) driven by
+// puppeteer-core, the page served by scripts/serve-web.py on 127.0.0.1 under the page's CSP.
+// Run by tests/web/run.sh (./test.sh's web stage). HRT_UPDATE_SCREENSHOTS=1 rewrites
+// docs/images/web-*.png.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn, execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import puppeteer from 'puppeteer-core';
+import { decodePng } from './png.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+// The page's WebGL2 frames against the software rasteriser's golden images (docs/web.md gives
+// the measured figures): SwiftShader's rasterisation and filtering differ along edges by up to
+// 8–11 of 255 on about 3% of the channels, so the largest difference allowed is 16 and at most 1%
+// of the channels may differ by more than 3 (a wrong matte, a missing or misplaced drawing fails
+// both by far).
+const GOLDEN_TOLERANCE = 16;
+const GOLDEN_LOOSE_SHARE = 0.01;
+const data = fs.mkdtempSync(path.join(os.tmpdir(), 'hrt-web-'));
+let server, browser, page, base;
+const consoleErrors = [];
+
+function zipFolder(folder, out) {
+  execFileSync('zip', ['-q', '-r', '-X', out, '.'], { cwd: folder });
+}
+
+before(async () => {
+  zipFolder(path.join(ROOT, 'examples/demo'), path.join(data, 'demo.tbg'));
+  fs.writeFileSync(path.join(data, 'broken.tbg'), Buffer.from('PK\x03\x04 this is not really an archive'));
+  const wishling = path.join(ROOT, '../shared/samples/wishling');
+  if (fs.existsSync(path.join(wishling, 'stage.xml'))) zipFolder(wishling, path.join(data, 'wishling.zip'));
+  server = spawn('python3', [path.join(ROOT, 'scripts/serve-web.py'), '--port', '0', '--data', data],
+                 { stdio: ['ignore', 'pipe', 'inherit'] });
+  base = await new Promise((resolve, reject) => {
+    server.stdout.once('data', (d) => resolve(String(d).match(/http:\/\/\S+/)[0]));
+    server.once('exit', (code) => reject(new Error(`serve-web.py exited with ${code}`)));
+  });
+  browser = await puppeteer.launch({
+    executablePath: process.env.HRT_CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    protocolTimeout: 60000,   // a hung page fails its test within a minute instead of three
+    args: ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox',
+           '--disable-gpu-sandbox', '--no-first-run', '--mute-audio'],
+  });
+  page = await browser.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  page.on('requestfailed', (r) => consoleErrors.push(`request failed: ${r.url()}`));
+  await page.setViewport({ width: 1040, height: 620 });
+  await page.goto(`${base}?src=/data/demo.tbg`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.hrtPlayer?.state.firstFrameAt != null, { timeout: 30000 });
+});
+
+after(async () => {
+  await browser?.close();
+  server?.kill();
+  fs.rmSync(data, { recursive: true, force: true });
+});
+
+test('the page loads the demo from ?src= and draws a first frame', async () => {
+  const t = await page.evaluate(() => ({
+    firstFrame: window.hrtPlayer.state.firstFrameAt,
+    clips: window.hrtPlayer.state.project.stageClips.map((c) => c.name),
+  }));
+  assert.deepEqual(t.clips, ['Hop_Idle', 'Hop_Walk', 'Hop_Wave']);
+  const csp = await page.evaluate(async () => (await fetch('/')).headers.get('content-security-policy'));
+  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
+  // Load → first frame, measured in a fresh page (the module comes from the server each time).
+  const fresh = await browser.newPage();
+  await fresh.goto(`${base}?src=/data/demo.tbg`, { waitUntil: 'load' });
+  await fresh.waitForFunction(() => window.hrtPlayer?.state.firstFrameAt != null, { timeout: 30000 });
+  const ms = await fresh.evaluate(() => window.hrtPlayer.state.firstFrameAt);
+  console.log(`[web] page load -> first frame of the demo: ${ms.toFixed(0)} ms (navigation start = 0)`);
+  await fresh.close();
+});
+
+const goldens = [
+  ['Hop_Idle', 1, 'demo_idle_1.png'], ['Hop_Walk', 5, 'demo_walk_5.png'], ['Hop_Wave', 5.5, 'demo_wave_5.5.png'],
+];
+for (const [clip, frame, file] of goldens) {
+  test(`golden frame ${file} matches the software rasteriser within ${GOLDEN_TOLERANCE}/255`, async () => {
+    const pixels = await page.evaluate((clip, frame) => Array.from(window.hrtPlayer.still({
+      clip, frame, width: 256, height: 320, view: [-200, -230, 200, 270], background: '#f4f1ea' })), clip, frame);
+    const want = decodePng(fs.readFileSync(path.join(ROOT, 'tests/golden', file)));
+    assert.equal(pixels.length, want.rgba.length);
+    let worst = 0, differing = 0, loose = 0;
+    for (let i = 0; i < pixels.length; i++) {
+      const d = Math.abs(pixels[i] - want.rgba[i]);
+      if (d > worst) worst = d;
+      if (d > 0) differing++;
+      if (d > 3) loose++;
+    }
+    console.log(`[golden] ${file}: largest channel difference ${worst}, ${differing} of ${pixels.length} channels differ, ${loose} by more than 3`);
+    assert.ok(worst <= GOLDEN_TOLERANCE, `largest difference ${worst} > ${GOLDEN_TOLERANCE}`);
+    assert.ok(loose <= GOLDEN_LOOSE_SHARE * pixels.length, `${loose} channels differ by more than 3`);
+  });
+}
+
+async function drop(name) {
+  await page.evaluate(async (name) => {
+    const bytes = await (await fetch(`/data/${name}`)).arrayBuffer();
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([bytes], name));
+    document.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+  }, name);
+}
+
+test('a dropped .tbg plays: its frame advances and its events reach the log', async () => {
+  await page.evaluate(() => window.hrtPlayer.resume());
+  await drop('demo.tbg');
+  await page.waitForFunction(() => window.hrtPlayer.state.project && window.hrtPlayer.state.instances.length === 1);
+  const f0 = await page.evaluate(() => window.hrtPlayer.state.instances[0].frame);
+  await page.waitForFunction((f0) => window.hrtPlayer.state.instances[0].frame !== f0, { timeout: 10000 }, f0);
+  await page.waitForFunction(() => document.querySelectorAll('#events li').length > 0, { timeout: 10000 });
+  assert.equal(await page.evaluate(() => window.hrtPlayer.error), null);
+});
+
+test('events arrive exactly once per pass, however the time is cut', async () => {
+  const counts = await page.evaluate(() => {
+    const p = window.hrtPlayer.state.project, out = [];
+    for (const steps of [1, 7, 60, 240]) {
+      const inst = p.createInstance(), seen = [];
+      inst.on('*', (e) => seen.push(`${e.type}@${e.frame.toFixed(3)}`));
+      inst.play('Hop_Walk', { mode: 'loop', passes: 2 });
+      for (let s = 0; s < steps; s++) inst.update(2 / steps);   // 2 s: both 16-frame passes at 24 fps
+      out.push(seen);
+      inst.dispose();
+    }
+    return out;
+  });
+  for (const seen of counts) {
+    assert.deepEqual(seen.filter((e) => e.startsWith('started')).length, 1, seen.join(' '));
+    assert.deepEqual(seen.filter((e) => e.startsWith('looped')).length, 1, seen.join(' '));
+    assert.deepEqual(seen.filter((e) => e.startsWith('ended')).length, 1, seen.join(' '));
+    assert.deepEqual(seen.filter((e) => e.startsWith('sound')).length, 2, seen.join(' '));
+  }
+  assert.deepEqual(counts[1], counts[3]);
+});
+
+test('a broken file shows its error in the page, and the page keeps working', async () => {
+  await drop('broken.tbg');
+  await page.waitForFunction(() => window.hrtPlayer.error !== null, { timeout: 10000 });
+  const message = await page.evaluate(() => window.hrtPlayer.error);
+  assert.match(message, /broken\.tbg/);
+  await drop('demo.tbg');
+  await page.waitForFunction(() => window.hrtPlayer.error === null && window.hrtPlayer.state.project, { timeout: 10000 });
+});
+
+test('100 instances draw in one canvas and one context', async () => {
+  const result = await page.evaluate(() => {
+    const h = window.hrtPlayer;
+    h.setCount(100);
+    const ms = h.run(1, 10);
+    const gl = h.renderer.gl, w = gl.canvas.width, hgt = gl.canvas.height;
+    const px = new Uint8Array(w * hgt * 4);
+    gl.readPixels(0, 0, w, hgt, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    // Cells with something drawn: a pixel far from the background colour.
+    const cols = Math.ceil(Math.sqrt(100 * w / hgt)), rows = Math.ceil(100 / cols), drawn = new Set();
+    for (let y = 0; y < hgt; y += 2) {
+      for (let x = 0; x < w; x += 2) {
+        const i = (y * w + x) * 4;
+        if (Math.abs(px[i] - 0xf4) + Math.abs(px[i + 1] - 0xf1) + Math.abs(px[i + 2] - 0xea) > 60) {
+          drawn.add(Math.floor((hgt - 1 - y) / (hgt / rows)) * cols + Math.floor(x / (w / cols)));
+        }
+      }
+    }
+    return { instances: h.state.instances.length, ms, drawn: drawn.size };
+  });
+  console.log(`[web] 100 demo instances: ${result.ms.toFixed(2)} ms per frame (update + draw, SwiftShader), ${result.drawn} cells drawn`);
+  assert.equal(result.instances, 100);
+  assert.ok(result.drawn >= 100, `only ${result.drawn} of 100 cells show a character`);
+  if (process.env.HRT_UPDATE_SCREENSHOTS) {
+    await page.screenshot({ path: path.join(ROOT, 'docs/images/web-crowd.png') });
+  }
+  await page.evaluate(() => window.hrtPlayer.setCount(1));
+});
+
+test('a lost WebGL context is restored and drawing goes on', async () => {
+  const ok = await page.evaluate(async () => {
+    const h = window.hrtPlayer, ext = h.renderer.gl.getExtension('WEBGL_lose_context');
+    h.resume();   // the page's own frame loop runs while the context is away
+    const within = (p, what) => Promise.race([p, new Promise((_, no) => setTimeout(() => no(new Error(`no ${what} within 10 s`)), 10000))]);
+    const lost = new Promise((r) => h.renderer.canvas.addEventListener('webglcontextlost', r, { once: true }));
+    ext.loseContext();
+    await within(lost, 'webglcontextlost');
+    const restored = new Promise((r) => h.renderer.canvas.addEventListener('webglcontextrestored', r, { once: true }));
+    ext.restoreContext();
+    await within(restored, 'webglcontextrestored');
+    h.run(0.1, 2);
+    const gl = h.renderer.gl, px = new Uint8Array(4 * gl.canvas.width * gl.canvas.height);
+    gl.readPixels(0, 0, gl.canvas.width, gl.canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let dark = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] < 120) dark++;
+    return dark;
+  });
+  assert.ok(ok > 100, `nothing drawn after the context came back (${ok} dark pixels)`);
+});
+
+test('<hrt-player src clip> plays a character in another page', async () => {
+  const embed = await browser.newPage();
+  embed.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  embed.on('pageerror', (e) => consoleErrors.push(String(e)));
+  await embed.goto(`${base}embed.html`, { waitUntil: 'load' });
+  await embed.waitForFunction(() => {
+    const p = document.querySelector('hrt-player');
+    return p.dataset.loaded === 'yes' && Number(p.dataset.events) >= 1;   // at least 'started'
+  }, { timeout: 30000 });
+  await embed.close();
+});
+
+test('page screenshot (docs/images/web-player.png) and Wishling crowd timing', async () => {
+  await page.evaluate(() => { document.getElementById('show-bounds').click(); window.hrtPlayer.run(0.5, 3); });
+  if (process.env.HRT_UPDATE_SCREENSHOTS) await page.screenshot({ path: path.join(ROOT, 'docs/images/web-player.png') });
+  if (!fs.existsSync(path.join(data, 'wishling.zip'))) {
+    console.log('[web] ../shared/samples/wishling absent: Wishling timing skipped');
+    return;
+  }
+  await page.evaluate(() => window.hrtPlayer.open('/data/wishling.zip', 'wishling.zip'));
+  await page.waitForFunction(() => window.hrtPlayer.state.project?.name === 'wishling.zip');
+  const r = await page.evaluate(() => {
+    const h = window.hrtPlayer;
+    h.setCount(100);
+    h.run(1, 5);   // warm-up: textures, buffers
+    const gl = h.renderer.gl;
+    const t0 = performance.now();
+    for (let s = 0; s < 20; s++) for (const i of h.state.instances) i.update(1 / 60);
+    const update = (performance.now() - t0) / 20;
+    const t1 = performance.now();
+    for (let s = 0; s < 20; s++) for (const i of h.state.instances) i.drawData();
+    const drawData = (performance.now() - t1) / 20;
+    const total = h.run(20 / 60, 20);
+    gl.finish();
+    return { update, drawData, total, clip: h.state.instances[0].clip };
+  });
+  console.log(`[web] 100 Wishling instances (${r.clip}): update ${r.update.toFixed(2)} ms, drawData views ${r.drawData.toFixed(2)} ms, update + WebGL draw ${r.total.toFixed(2)} ms per frame`);
+});
+
+test('no console errors', () => {
+  assert.deepEqual(consoleErrors.filter((e) => !/favicon/.test(e)), []);
+});
