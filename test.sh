@@ -9,7 +9,10 @@
 #   3. the multi-threaded tests (every test with "Thread" in its suite or test name) in
 #      build-tsan/ under ThreadSanitizer;
 #   4. every libFuzzer target (fuzz/README.md) for HRT_FUZZ_SECONDS under ASan + UBSan, after
-#      replaying its regression inputs; a crash fails the run and prints the reproducer's path.
+#      replaying its regression inputs; a crash fails the run and prints the reproducer's path;
+#   5. the web stage (tests/web/run.sh, docs/web.md): the WebAssembly build, its unit tests under
+#      node, `hrt pose` native against wasm, the JavaScript API, and the player page in headless
+#      chromium. Its dependency build is cached outside the clone (scripts/web-deps.sh).
 # Tests that need ../shared (real exports, reference conformance data) skip themselves, with a
 # message, when it is absent.
 #
@@ -17,6 +20,7 @@
 #   HRT_SKIP_ASAN=1       skip stage 2
 #   HRT_SKIP_TSAN=1       skip stage 3
 #   HRT_SKIP_FUZZ=1       skip stage 4
+#   HRT_SKIP_WEB=1        skip stage 5
 #   HRT_FUZZ_SECONDS=N    fuzzing time per target (default 20; scripts/fuzz.sh for long runs)
 #   HRT_JOBS=N            build and test parallelism (default 2)
 set -euo pipefail
@@ -114,6 +118,19 @@ else
   fuzz_ran=1
 fi
 
+if [[ "${HRT_SKIP_WEB:-0}" == 1 ]]; then
+  section "Web SKIPPED (HRT_SKIP_WEB=1)"
+  web_ran=0
+else
+  section "Web (build-web/, tests/web/run.sh)"
+  # The sanitizer options above are for the native trees; node and chromium run without them.
+  if ! env -u ASAN_OPTIONS -u UBSAN_OPTIONS -u TSAN_OPTIONS HRT_JOBS="$jobs" ./tests/web/run.sh 2>&1 |
+       tee "$logdir/web.log"; then
+    fail "web tests"
+  fi
+  web_ran=1
+fi
+
 section "Summary"
 if [[ $asan_ran == 1 ]]; then
   echo "ASan+UBSan: $(grep -E '^[0-9]+% tests passed' "$logdir/asan.log")"
@@ -130,6 +147,11 @@ if [[ $fuzz_ran == 1 ]]; then
   sed -n '/^target  *seconds/,$p' "$logdir/fuzz.log"
 else
   echo "Fuzzing: skipped (HRT_SKIP_FUZZ=1)"
+fi
+if [[ $web_ran == 1 ]]; then
+  echo "Web: $(grep -E '^web: [0-9]+ passed, [0-9]+ failed' "$logdir/web.log" | tail -1 | sed 's/^web: //')"
+else
+  echo "Web: skipped (HRT_SKIP_WEB=1)"
 fi
 echo "Release:"
 print_summary "$logdir/release.log"

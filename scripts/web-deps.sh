@@ -35,7 +35,7 @@ for b in "${binaries[@]}"; do
   stamp_text+=" $src"
 done
 pkgver() { dpkg-query -W -f='${source:Version}' "$1" 2>/dev/null || echo unknown; }
-stamp_text+=" googletest-$(pkgver googletest) recipe-3"
+stamp_text+=" googletest-$(pkgver googletest) recipe-4"
 stamp=$(printf '%s' "$stamp_text" | sha256sum | cut -c1-16)
 root=${HRT_WEB_DEPS:-${XDG_CACHE_HOME:-$HOME/.cache}/hrt/web-deps}
 prefix=$root/$stamp
@@ -98,9 +98,12 @@ cm libzip "$(srcdir libzip)" -DENABLE_BZIP2=OFF -DENABLE_LZMA=OFF -DENABLE_ZSTD=
   -DZLIB_LIBRARY="$prefix/lib/libz.a" -DZLIB_INCLUDE_DIR="$prefix/include" \
   `# CMake's check_type_size misreads emscripten's objects (it finds 9): wasm32 sizes stated` \
   -DHAVE_SIZEOF_OFF_T=TRUE -DSIZEOF_OFF_T=8 -DHAVE_SIZEOF_SIZE_T=TRUE -DSIZEOF_SIZE_T=4
-cm pugixml "$(srcdir pugixml)" -DPUGIXML_BUILD_TESTS=OFF
-cm polyclipping "$(srcdir libpolyclipping)/cpp"
-cm googletest /usr/src/googletest -DBUILD_GMOCK=ON -DINSTALL_GTEST=ON -Dgtest_disable_pthreads=ON
+# C++ libraries use WebAssembly exceptions, as hrt does (web/CMakeLists.txt): the two exception
+# models cannot be linked together.
+cm pugixml "$(srcdir pugixml)" -DPUGIXML_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-fwasm-exceptions
+cm polyclipping "$(srcdir libpolyclipping)/cpp" -DCMAKE_CXX_FLAGS=-fwasm-exceptions
+cm googletest /usr/src/googletest -DBUILD_GMOCK=ON -DINSTALL_GTEST=ON -Dgtest_disable_pthreads=ON \
+  -DCMAKE_CXX_FLAGS=-fwasm-exceptions
 
 log "header-only libraries from the host's -dev packages"
 mkdir -p "$prefix/include"

@@ -1,0 +1,137 @@
+// The JavaScript API (web/src/hrt.mjs) under node: every way of loading, playback, events,
+// queries, errors as exceptions, the runtime-only module, disposal.
+import { test, before } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { nodeHrt, ROOT } from './node-hrt.mjs';
+
+const demo = path.join(ROOT, 'examples/demo');
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'hrt-api-'));
+let hrt, tbg, zipped, compiled;
+
+function folderFiles(dir, prefix = '') {
+  return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) => e.isDirectory()
+    ? folderFiles(path.join(dir, e.name), `${prefix}${e.name}/`)
+    : [{ path: `${prefix}${e.name}`, data: fs.readFileSync(path.join(dir, e.name)) }]);
+}
+
+before(async () => {
+  hrt = await nodeHrt();
+  execFileSync('zip', ['-q', '-r', '-X', path.join(tmp, 'demo.tbg'), '.'], { cwd: demo });
+  execFileSync('zip', ['-q', '-r', '-X', path.join(tmp, 'demo.zip'), 'demo'], { cwd: path.dirname(demo) });
+  tbg = fs.readFileSync(path.join(tmp, 'demo.tbg'));
+  zipped = fs.readFileSync(path.join(tmp, 'demo.zip'));
+  const native = process.env.HRT_NATIVE_CLI ?? path.join(ROOT, 'build/hrt');
+  if (fs.existsSync(native)) {
+    execFileSync(native, ['convert', demo, '-o', path.join(tmp, 'demo.hrt')]);
+    compiled = fs.readFileSync(path.join(tmp, 'demo.hrt'));
+  }
+});
+
+test('a .tbg, a zipped folder and a folder of files load the same clips', () => {
+  const names = (p) => p.clips.map((c) => `${c.name}:${c.kind}:${c.length}`);
+  const a = hrt.loadBytes(tbg, 'demo.tbg');
+  const b = hrt.loadBytes(zipped.buffer.slice(zipped.byteOffset, zipped.byteOffset + zipped.byteLength), 'demo.zip');
+  const c = hrt.loadFolder(folderFiles(demo, 'demo/'), 'demo');
+  assert.deepEqual(names(a), ['Hop_Idle:stage:24', 'Hop_Walk:stage:16', 'Hop_Wave:stage:20', 'Hop_Props:props:24']);
+  assert.deepEqual(names(b), names(a));
+  assert.deepEqual(names(c), names(a));
+  assert.deepEqual(a.resolutions, ['hd', 'sd']);
+  for (const p of [a, b, c]) p.dispose();
+});
+
+test('a compiled .hrt loads in both modules; the runtime-only module refuses XML exports', async (t) => {
+  if (!compiled) return t.skip('no native build/hrt to convert the demo with');
+  const full = hrt.loadBytes(compiled, 'demo.hrt');
+  const runtime = await nodeHrt({ runtimeOnly: true });
+  const small = runtime.loadBytes(compiled, 'demo.hrt');
+  assert.deepEqual(small.clips.map((c) => c.name), full.clips.map((c) => c.name));
+  assert.throws(() => runtime.loadBytes(tbg, 'demo.tbg'), (e) => e.name === 'HrtError' && /demo\.tbg/.test(e.message));
+  full.dispose();
+  small.dispose();
+});
+
+test('play, queue, crossfade, seek, speed and loop modes', () => {
+  const p = hrt.loadBytes(tbg, 'demo.tbg');
+  const i = p.createInstance();
+  i.play('Hop_Wave', { mode: 'once' }).queue('Hop_Idle');
+  i.update(0);
+  assert.equal(i.clip, 'Hop_Wave');
+  i.update(2);   // 20 frames at 24 fps: the wave ends, the idle starts
+  assert.equal(i.clip, 'Hop_Idle');
+  i.crossfade('Hop_Walk', 0.25);
+  i.update(0.1);
+  assert.equal(i.crossfading, true);
+  i.update(0.2);
+  assert.equal(i.crossfading, false);
+  assert.equal(i.clip, 'Hop_Walk');
+  i.seek(8).update(0);
+  assert.equal(i.frame, 8);
+  i.setSpeed(2).update(1 / 24);
+  assert.equal(i.frame, 10);
+  i.play('Hop_Walk', { mode: 'ping-pong', passes: 2 });
+  const types = i.update(2).map((e) => e.type);
+  assert.deepEqual(types.filter((t) => t !== 'sound'), ['started', 'looped', 'ended']);
+  assert.throws(() => i.play('Hop_Walk', { mode: 'sideways' }), /unknown play mode/);
+  p.dispose();
+});
+
+test('events come once each, to listeners and as the return value', () => {
+  const p = hrt.loadBytes(tbg, 'demo.tbg');
+  const i = p.createInstance();
+  const heard = [];
+  i.on('sound', (e) => heard.push(e));
+  i.addMarker('Hop_Walk', 9, 42);
+  i.play('Hop_Walk', { mode: 'once' });
+  const all = [];
+  for (let k = 0; k < 100; k++) all.push(...i.update(1 / 60));
+  assert.deepEqual(all.map((e) => e.type), ['started', 'sound', 'marker', 'ended']);
+  assert.equal(heard.length, 1);
+  assert.equal(heard[0].sound, 'hop.wav');
+  assert.equal(all[2].marker, 42);
+  p.dispose();
+});
+
+test('bounds, hit tests, hull, locators, draw data and sheet pixels', async () => {
+  const p = hrt.loadBytes(tbg, 'demo.tbg');
+  const i = p.createInstance().play('Hop_Idle');
+  i.update(0);
+  const b = i.bounds();
+  assert.equal(b.empty, false);
+  assert.ok(b.x1 > b.x0 && b.y1 > b.y0);
+  assert.ok(i.hitTest((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2));
+  assert.equal(i.nodeAt(b.x1 + 1000, 0), null);
+  assert.ok(i.convexHull().length >= 3);
+  const d = i.drawData();
+  assert.ok(d.vertexCount > 0 && d.indices.length % 3 === 0 && d.batches.length > 0);
+  assert.ok(d.batches.some((x) => x.mask === 1) && d.batches.some((x) => x.mask === 2), 'cutter and inverse cutter');
+  const px = p.sheetPixels(0);
+  assert.equal(px.pixels.length, px.width * px.height * 4);
+  assert.ok((await p.soundData('hop.wav')).length > 44, 'the sound inside the .tbg');
+  assert.throws(() => i.locator('No_Such_Node'), (e) => e.statusName === 'HRT_ERROR_NOT_FOUND');
+  p.dispose();
+});
+
+test('every error is an HrtError with hrt\'s message; disposed handles throw', () => {
+  assert.throws(() => hrt.loadBytes(new Uint8Array([1, 2, 3]), 'broken.tbg'),
+                (e) => e.name === 'HrtError' && /^broken\.tbg: not a ZIP archive/.test(e.message) && e.statusName === 'HRT_ERROR_LOAD');
+  const p = hrt.loadBytes(tbg, 'demo.tbg');
+  const i = p.createInstance();
+  assert.throws(() => i.play('Nope'), /no clip named 'Nope'/);
+  assert.throws(() => i.drawData(), (e) => e.statusName === 'HRT_ERROR_STATE');
+  p.dispose();
+  assert.throws(() => i.update(0.1), /disposed/);
+  assert.throws(() => p.createInstance(), /disposed/);
+});
+
+test('many instances of one project, disposed with it', () => {
+  const p = hrt.loadBytes(tbg, 'demo.tbg');
+  const crowd = Array.from({ length: 200 }, (_, k) => p.createInstance().play(p.stageClips[k % 3].name));
+  for (const i of crowd) i.update(0.5);
+  assert.equal(new Set(crowd.map((i) => i.clip)).size, 3);
+  p.dispose();
+  assert.ok(crowd.every((i) => i.disposed));
+});
