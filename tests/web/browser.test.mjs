@@ -180,6 +180,7 @@ test('100 instances draw in one canvas and one context', async () => {
 });
 
 test('a lost WebGL context is restored and drawing goes on', async () => {
+  await page.bringToFront();   // a page in the background gets its context back only when shown
   const ok = await page.evaluate(async () => {
     const h = window.hrtPlayer, ext = h.renderer.gl.getExtension('WEBGL_lose_context');
     h.resume();   // the page's own frame loop runs while the context is away
@@ -187,6 +188,11 @@ test('a lost WebGL context is restored and drawing goes on', async () => {
     const lost = new Promise((r) => h.renderer.canvas.addEventListener('webglcontextlost', r, { once: true }));
     ext.loseContext();
     await within(lost, 'webglcontextlost');
+    // Chromium allows a restore only once the lost event's dispatch has returned (it reads
+    // defaultPrevented then), so not from the listener's own microtask.
+    await new Promise((r) => setTimeout(r, 50));
+    if (!h.renderer.lost) throw new Error('the renderer did not notice the loss');
+    h.run(0.1, 2);   // drawing while lost is skipped, without errors
     const restored = new Promise((r) => h.renderer.canvas.addEventListener('webglcontextrestored', r, { once: true }));
     ext.restoreContext();
     await within(restored, 'webglcontextrestored');
