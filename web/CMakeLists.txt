@@ -28,8 +28,11 @@ endif()
 get_filename_component(HRT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
 # Exceptions as WebAssembly exceptions (smaller and faster than emulating them in JS; Chromium
-# and node 18+ run them). -Os: the module is downloaded, its size matters more than the last %.
-set(HRT_WEB_FLAGS -fwasm-exceptions -Os)
+# and node 18+ run them). The library is optimised for speed (HRT_WEB_OPT, default -O2): at -Os
+# clang keeps libc++'s per-element vector construction out of line, and the draw-data builder
+# then ran about ten times slower (docs/performance.md). The test programs stay at -Os.
+set(HRT_WEB_OPT -O2 CACHE STRING "optimisation of the library in the web modules")
+set(HRT_WEB_FLAGS -fwasm-exceptions)
 set(HRT_WEB_WARNINGS -Wall -Wextra -Wno-sign-conversion)
 
 add_library(hrt_web_deps INTERFACE)
@@ -46,17 +49,17 @@ configure_file(${HRT_ROOT}/capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hr
 add_library(hrt_web_core STATIC ${HRT_SOURCES})
 target_include_directories(hrt_web_core PUBLIC ${HRT_ROOT}/include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE ${HRT_ROOT}/src)
 target_link_libraries(hrt_web_core PUBLIC hrt_web_deps)
-target_compile_options(hrt_web_core PUBLIC ${HRT_WEB_FLAGS} PRIVATE ${HRT_WEB_WARNINGS})
+target_compile_options(hrt_web_core PUBLIC ${HRT_WEB_FLAGS} -Os PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
 
 add_library(hrt_web_capi STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
 target_link_libraries(hrt_web_capi PUBLIC hrt_web_core)
 target_include_directories(hrt_web_capi PRIVATE ${HRT_ROOT}/src)
-target_compile_options(hrt_web_capi PRIVATE ${HRT_WEB_WARNINGS})
+target_compile_options(hrt_web_capi PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
 add_library(hrt_web_capi_runtime STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
 target_link_libraries(hrt_web_capi_runtime PUBLIC hrt_web_core)
 target_include_directories(hrt_web_capi_runtime PRIVATE ${HRT_ROOT}/src)
 target_compile_definitions(hrt_web_capi_runtime PRIVATE HRT_CAPI_COMPILED_ONLY=1)
-target_compile_options(hrt_web_capi_runtime PRIVATE ${HRT_WEB_WARNINGS})
+target_compile_options(hrt_web_capi_runtime PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
 
 # Every hrt_* function of capi/hrt.h, plus malloc/free for the JS side's arguments.
 file(STRINGS ${HRT_ROOT}/capi/hrt.h HRT_API_LINES REGEX "^HRT_API ")
@@ -68,7 +71,7 @@ foreach(line IN LISTS HRT_API_LINES)
 endforeach()
 list(JOIN HRT_EXPORTS "," HRT_EXPORT_LIST)
 set(HRT_MODULE_LINK
-  -fwasm-exceptions -Os
+  -fwasm-exceptions ${HRT_WEB_OPT}
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createHrtModule -sENVIRONMENT=web,worker,node
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sTOTAL_STACK=1048576
   -sEXPORTED_FUNCTIONS=${HRT_EXPORT_LIST}

@@ -37,10 +37,14 @@ count() {   # count NAME PASSED FAILED
   failed=$((failed + $3))
 }
 
-# 1. Unit tests under node. Left out: tests that start a process (the CLI, fork, a child that
-# drops permissions) and the golden images, which run `hrt render` as a process (the browser
-# tests compare the page's frames with the same images instead).
-WASM_SKIPPED='RenderGolden.*:RestrictedChild*:*Unreadable*:*Permission*'
+# 1. Unit tests under node. Left out, besides the files web/CMakeLists.txt does not build:
+#    *RenderGolden*   runs `hrt render` as a process (the browser tests compare the page's frames
+#                     with the same images instead);
+#    *Thread*         starts std::thread itself, or asks the pool for several threads: the web
+#                     build has none (every other test runs on the single-threaded pool);
+#    IoDirectorySource.ReadingAFolderOrFifoIsAnError   makes a FIFO, which node's file system
+#                     emulation cannot open as the test expects.
+WASM_SKIPPED='*RenderGolden*:*Thread*:IoDirectorySource.ReadingAFolderOrFifoIsAnError'
 log=$(mktemp)
 if node build-web/hrt_tests.js --gtest_filter="-$WASM_SKIPPED" >"$log" 2>&1; then :; fi
 tail -n 25 "$log" | grep -E '^\[  (PASSED|FAILED)  \]|^\[  FAILED  \] [A-Za-z]' || true
