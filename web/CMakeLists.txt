@@ -29,9 +29,11 @@ get_filename_component(HRT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
 # Exceptions as WebAssembly exceptions (smaller and faster than emulating them in JS; Chromium
 # and node 18+ run them). The library is optimised for speed (HRT_WEB_OPT, default -O2): at -Os
-# clang keeps libc++'s per-element vector construction out of line, and the draw-data builder
-# then ran about ten times slower (docs/performance.md). The test programs stay at -Os.
-set(HRT_WEB_OPT -O2 CACHE STRING "optimisation of the library in the web modules")
+# emcc also turns inlining off (-fno-inline-functions, whatever -O follows), libc++'s per-element
+# vector construction stays out of line, and the draw-data builder ran several times slower
+# (docs/performance.md). -sINLINING_LIMIT=0 undoes what the consumers' -Os sets. The test
+# programs stay at -Os.
+set(HRT_WEB_OPT -O2 -sINLINING_LIMIT=0)
 set(HRT_WEB_FLAGS -fwasm-exceptions)
 set(HRT_WEB_WARNINGS -Wall -Wextra -Wno-sign-conversion)
 

@@ -232,17 +232,16 @@ test('page screenshot (docs/images/web-player.png) and Wishling crowd timing', a
     h.setCount(100);
     h.run(1, 5);   // warm-up: textures, buffers
     const gl = h.renderer.gl;
+    // hrt evaluates lazily: update() advances time, drawData() evaluates and builds, so the two
+    // are timed together, as a frame uses them.
     const t0 = performance.now();
-    for (let s = 0; s < 20; s++) for (const i of h.state.instances) i.update(1 / 60);
+    for (let s = 0; s < 20; s++) for (const i of h.state.instances) { i.update(1 / 60); i.drawData(); }
     const update = (performance.now() - t0) / 20;
-    const t1 = performance.now();
-    for (let s = 0; s < 20; s++) for (const i of h.state.instances) i.drawData();
-    const drawData = (performance.now() - t1) / 20;
     const total = h.run(20 / 60, 20);
     gl.finish();
-    return { update, drawData, total, clip: h.state.instances[0].clip };
+    return { update, total, clip: h.state.instances[0].clip };
   });
-  console.log(`[web] 100 Wishling instances (${r.clip}): update ${r.update.toFixed(2)} ms, drawData views ${r.drawData.toFixed(2)} ms, update + WebGL draw ${r.total.toFixed(2)} ms per frame`);
+  console.log(`[web] 100 Wishling instances (${r.clip}): update + drawData ${r.update.toFixed(2)} ms, update + drawData + WebGL draw (SwiftShader) ${r.total.toFixed(2)} ms per frame`);
 });
 
 test('no console errors', () => {
