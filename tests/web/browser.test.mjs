@@ -219,7 +219,14 @@ test('<hrt-player src clip> plays a character in another page', async () => {
 });
 
 test('page screenshot (docs/images/web-player.png) and Wishling crowd timing', async () => {
-  await page.evaluate(() => { document.getElementById('show-bounds').click(); window.hrtPlayer.run(0.5, 3); });
+  await page.evaluate(() => {
+    const view = document.getElementById('view');
+    [view.width, view.height] = [640, 480];   // the golden frames left it at 256 × 320
+    window.hrtPlayer.setCount(1);
+    document.getElementById('show-bounds').click();
+    document.getElementById('show-anchors').click();
+    window.hrtPlayer.run(0.5, 3);
+  });
   if (process.env.HRT_UPDATE_SCREENSHOTS) await page.screenshot({ path: path.join(ROOT, 'docs/images/web-player.png') });
   if (!fs.existsSync(path.join(data, 'wishling.zip'))) {
     console.log('[web] ../shared/samples/wishling absent: Wishling timing skipped');

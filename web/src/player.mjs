@@ -126,7 +126,7 @@ function setClip(clip, fade) {
 }
 
 function layout(count) {   // a grid of cells, one per instance
-  const cols = Math.ceil(Math.sqrt(count * ui.view.width / ui.view.height));
+  const cols = Math.min(count, Math.ceil(Math.sqrt(count * ui.view.width / ui.view.height)));
   const rows = Math.ceil(count / cols);
   return { cols, rows, w: ui.view.width / cols, h: ui.view.height / rows };
 }
