@@ -18,6 +18,9 @@
 
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
+#if HRT_CAPI_COMPILED_ONLY
+#include "binary/project_file.hpp"
+#endif
 #include "hrt/playback.hpp"
 #include "hrt/render.hpp"
 #include "model/resolution_error.hpp"
@@ -245,9 +248,19 @@ hrt_status hrt_project_open_with(const char* path, const hrt_open_options* optio
     HRT_REQUIRE(out, "out_project is null");
     *out = nullptr;
     HRT_REQUIRE(path, "path is null");
+#if HRT_CAPI_COMPILED_ONLY
+    // A runtime-only build (the web's hrt-runtime module, docs/web.md) links no importer: it
+    // reads compiled .hrt files alone, so the XML readers and the compiler stay out of it.
+    hrt::Result<hrt::Project> compiled = hrt::binary::readProjectFile(path, hrt::LoadLimits{});
+    if (!compiled) return fail(HRT_ERROR_LOAD, compiled.error());
+    hrt::Result<hrt::LoadedProject> loaded =
+        hrt::LoadedProject{std::make_shared<const hrt::Project>(std::move(*compiled)), {}};
+    (void)options;   // pages come from the converter: its .hrt already holds them
+#else
     hrt::LoadOptions loadOptions;
     if (options) loadOptions.maxTextureSide = options->max_texture_side;
     hrt::Result<hrt::LoadedProject> loaded = hrt::loadProject(path, loadOptions);
+#endif
     if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
     auto p = std::make_unique<hrt_project>();
     p->project = std::move(loaded->project);
@@ -410,6 +423,11 @@ hrt_status hrt_project_read_file(const hrt_project* p, const char* relativePath,
                                  size_t* outSize) {
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(p && relativePath && outSize, "null argument");
+#if HRT_CAPI_COMPILED_ONLY
+    (void)buffer;
+    (void)capacity;
+    return fail(HRT_ERROR_LOAD, std::string(relativePath) + ": this build reads compiled .hrt files only, not exports");
+#else
     hrt::Result<std::string> bytes = hrt::readExportFile(*p->project, relativePath);
     if (!bytes) return fail(HRT_ERROR_LOAD, bytes.error());
     *outSize = bytes->size();
@@ -418,6 +436,7 @@ hrt_status hrt_project_read_file(const hrt_project* p, const char* relativePath,
     }
     std::memcpy(buffer, bytes->data(), bytes->size());
     return HRT_OK;
+#endif
   });
 }
 
