@@ -109,6 +109,8 @@ if(HRT_WEB_TESTS)
   # lacks (tests/web/README.md lists them and why).
   file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tests/*.cpp)
   list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/(capi|cli|viewer|install)/")
+  # A program of its own natively: it replaces operator new to fail the k-th allocation.
+  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/oom/")
   list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/io/(atomic_write|partial_write)_test\\.cpp$")
   # The test itself calls std::from_chars / std::to_chars for double, which libc++ 13 lacks.
   list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/xml/number_parsing_test\\.cpp$")
