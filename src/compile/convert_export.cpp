@@ -53,6 +53,13 @@ xml::SpriteSheetDoc packedSheetDoc(const Project& p, Index sheetIndex) {
   return doc;
 }
 
+// A packed sheet's image (loose sprites, or a page of a split sheet), copied from its sources.
+Result<io::Image> assembledSheet(const Project& p, Index sheetIndex, io::ExportSource* source,
+                                 const LoadLimits& limits) {
+  if (!source) return makeError("sprites", 0, "the project has no export to read its sprites from");
+  return compile::assemblePackedSheet(*source, packedSheetDoc(p, sheetIndex), limits);
+}
+
 // The sheet's PNG file bytes: embedded, read from the export, or assembled and encoded.
 Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSource* source, const LoadLimits& limits) {
   const Sheet& sheet = p.sheets[sheetIndex];
@@ -63,7 +70,7 @@ Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSourc
     return makeError(std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
   }
   if (!sheet.packed) return source->read(std::string(p.str(sheet.filename)));
-  Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(p, sheetIndex), limits);
+  Result<io::Image> image = assembledSheet(p, sheetIndex, source, limits);
   if (!image) return image.error();
   return io::encodePng(*image);
 }
@@ -113,8 +120,7 @@ Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const L
   if (s.packed && s.image.count == 0) {
     // Assembled straight from the loose PNGs: encoding the sheet only to decode it again cost
     // most of a one-frame `hrt render` of a loose-sprite export, and rounded through straight alpha.
-    if (!source) return makeError("sprites", 0, "the project has no export to read its loose sprites from");
-    Result<io::Image> image = compile::assemblePackedSheet(*source, packedSheetDoc(project, sheet), limits);
+    Result<io::Image> image = assembledSheet(project, sheet, source.get(), limits);
     if (!image) return image.error();
     return SheetPixels{image->width, image->height, std::move(image->rgba)};
   }
