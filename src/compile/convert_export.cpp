@@ -1,5 +1,7 @@
 // hrt convert: the compiled model written as one file, textures referenced or embedded.
 #include <filesystem>
+#include <new>
+#include <string>
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
@@ -80,9 +82,7 @@ Result<std::unique_ptr<io::ExportSource>> openOrigin(const Project& p, const Loa
   return io::openExport(p.origin, limits);
 }
 
-}  // namespace
-
-Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options) {
+Status writeProject(const Project& project, const std::string& outPath, const ConvertOptions& options) {
   ProjectData data = binary::unpackProject(project);
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -109,7 +109,7 @@ Status writeCompiledProject(const Project& project, const std::string& outPath, 
   return binary::writeProjectFile(packed, outPath);
 }
 
-Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
+Result<SheetPixels> sheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
   std::unique_ptr<io::ExportSource> source;
   if (project.sheets[sheet].image.count == 0) {
     Result<std::unique_ptr<io::ExportSource>> opened = openOrigin(project, limits);
@@ -129,6 +129,31 @@ Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const L
   Result<io::Image> image = io::decodePng(*png, std::string(project.str(s.filename)), limits);
   if (!image) return image.error();
   return SheetPixels{image->width, image->height, std::move(image->rgba)};
+}
+
+}  // namespace
+
+// Running out of memory is an error, as for loading (load_project.cpp): a game decoding its
+// textures, or a converter, gets an Error rather than an exception.
+Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options) {
+  try {
+    return writeProject(project, outPath, options);
+  } catch (const std::bad_alloc&) {
+    return makeError(outPath, 0, "out of memory while converting");
+  }
+}
+
+Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
+  if (sheet >= project.sheets.size()) {
+    return makeError("", 0, "no sheet " + std::to_string(sheet) + " (the project has " +
+                                std::to_string(project.sheets.size()) + ")");
+  }
+  try {
+    return sheetPixels(project, sheet, limits);
+  } catch (const std::bad_alloc&) {
+    return makeError(std::string(project.str(project.sheets[sheet].filename)), 0,
+                     "out of memory while decoding the sheet");
+  }
 }
 
 }  // namespace hrt

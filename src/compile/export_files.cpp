@@ -3,6 +3,8 @@
 #include "hrt/load.hpp"
 #include "io/export_source.hpp"
 
+#include <new>
+
 namespace hrt {
 
 Result<std::string> readExportFile(const Project& project, std::string_view relativePath, const LoadLimits& limits) {
@@ -10,9 +12,13 @@ Result<std::string> readExportFile(const Project& project, std::string_view rela
   if (project.origin.empty()) {
     return makeError(path, 0, "the project has no export to read files from (a .hrt file with embedded textures)");
   }
-  Result<std::unique_ptr<io::ExportSource>> source = io::openExport(project.origin, limits);
-  if (!source) return source.error();
-  return (*source)->read(path);
+  try {
+    Result<std::unique_ptr<io::ExportSource>> source = io::openExport(project.origin, limits);
+    if (!source) return source.error();
+    return (*source)->read(path);
+  } catch (const std::bad_alloc&) {   // an error like any other, as for loading
+    return makeError(path, 0, "out of memory while reading");
+  }
 }
 
 }  // namespace hrt

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hrt/convert.hpp"
 #include "hrt/crowd.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/hrt.h"
@@ -147,6 +148,22 @@ TEST_F(HostileValues, NamesThatDoNotExistAreErrors) {
   EXPECT_TRUE(in.setResolution(""));   // the default: the first of every sheet
   in.update(0.1);
   expectFinite(in, "after unknown names");
+}
+
+TEST_F(HostileValues, SheetsAndFilesThatDoNotExistAreErrors) {
+  for (const Index sheet : {static_cast<Index>(project().sheets.size()), Index{1000000}, kNoIndex}) {
+    Result<SheetPixels> pixels = loadSheetPixels(project(), sheet);
+    ASSERT_FALSE(pixels) << sheet;
+    EXPECT_NE(pixels.error().message.find("no sheet"), std::string::npos) << pixels.error().toString();
+  }
+  for (const std::string& name : kNames) {
+    Result<std::string> file = readExportFile(project(), name);
+    EXPECT_FALSE(file) << name.substr(0, 20);
+    if (!file) {
+      EXPECT_FALSE(file.error().message.empty());
+    }
+  }
+  EXPECT_TRUE(readExportFile(project(), "stage.xml"));
 }
 
 TEST_F(HostileValues, AnUnknownResolutionKeepsTheOneInUse) {
