@@ -9,7 +9,9 @@
 #   3. the multi-threaded tests (every test with "Thread" in its suite or test name) in
 #      build-tsan/ under ThreadSanitizer;
 #   4. every libFuzzer target (fuzz/README.md) for HRT_FUZZ_SECONDS under ASan + UBSan, after
-#      replaying its regression inputs; a crash fails the run and prints the reproducer's path;
+#      replaying its regression inputs, then the .hrt and ZIP readers under AFL++ (the second
+#      engine, scripts/fuzz-afl.sh) for HRT_FUZZ_SECONDS / 2 each; a crash fails the run and
+#      prints the reproducer's path;
 #   5. the web stage (tests/web/run.sh, docs/web.md): the WebAssembly build, its unit tests under
 #      node, `hrt pose` native against wasm, the JavaScript API, and the player page in headless
 #      chromium. Its dependency build is cached outside the clone (scripts/web-deps.sh).
@@ -115,6 +117,10 @@ else
   if ! ASAN_OPTIONS=detect_leaks=1 ./scripts/fuzz.sh "${HRT_FUZZ_SECONDS:-20}" 2>&1 | tee "$logdir/fuzz.log"; then
     fail "fuzzing (reproducers: the 'fuzz.sh: reproducer' / 'regression still fails' lines above; fuzz/README.md)"
   fi
+  afl_seconds=$(( ${HRT_FUZZ_SECONDS:-20} / 2 > 0 ? ${HRT_FUZZ_SECONDS:-20} / 2 : 1 ))
+  if ! ASAN_OPTIONS=detect_leaks=1 ./scripts/fuzz-afl.sh "$afl_seconds" 2>&1 | tee "$logdir/afl.log"; then
+    fail "AFL++ fuzzing (reproducers: the 'fuzz-afl.sh: reproducer' lines above; fuzz/README.md)"
+  fi
   fuzz_ran=1
 fi
 
@@ -145,6 +151,7 @@ fi
 if [[ $fuzz_ran == 1 ]]; then
   echo "Fuzzing:"
   sed -n '/^target  *seconds/,$p' "$logdir/fuzz.log"
+  sed -n '/^target  *seconds/,$p' "$logdir/afl.log" | tail -n +2
 else
   echo "Fuzzing: skipped (HRT_SKIP_FUZZ=1)"
 fi

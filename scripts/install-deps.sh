@@ -11,6 +11,7 @@ PACKAGES=(
   pkg-config
   clang                # second compiler; libFuzzer targets
   libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes
+  afl++                # second fuzzing engine for the .hrt and ZIP readers (scripts/fuzz-afl.sh)
   libpugixml-dev       # XML
   libzip-dev           # .tbg archives
   libpolyclipping-dev  # Clipper: outline polygons of a frame
