@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -21,6 +22,17 @@
 namespace hrt::cli {
 
 namespace {
+
+struct BenchArgs {
+  std::string input, clip;   // clip: empty = the first stage clip
+  int step = 20;
+  unsigned threads = 1;
+  bool json = false;
+  int repetitions = 7;
+  double minTimeMs = 100;    // per repetition
+  size_t crowd = 2000;       // instances in the crowd measurement
+};
+
 
 using Clock = std::chrono::steady_clock;
 
@@ -88,8 +100,6 @@ double crowdPer16ms(const BenchArgs& args, const ClipPose& prototype, const Draw
   const double nsPerInstance = medianPerUnit(args, static_cast<double>(count), round);
   return nsPerInstance > 0 ? 16.6e6 / nsPerInstance : 0;
 }
-
-}  // namespace
 
 int runBench(const BenchArgs& args) {
   // Load time: the whole export (every clip), as a game loading it would.
@@ -193,5 +203,20 @@ int runBench(const BenchArgs& args) {
   }
   return kExitOk;
 }
+
+const RegisterCommand kBench{{70, "bench", "Measure load, evaluation, draw data, memory and crowd size", [](CLI::App& cmd) {
+  auto args = std::make_shared<BenchArgs>();
+  addExportArgument(cmd, args->input);
+  addClipOption(cmd, args->clip, "clip name (default: the first stage clip)");
+  addStepOption(cmd, args->step);
+  cmd.add_option("--threads", args->threads, "threads of the crowd update")->check(CLI::Range(1, 64));
+  addJsonFlag(cmd, args->json, "print one JSON object");
+  cmd.add_option("--repetitions", args->repetitions, "repetitions per measurement (median)")->check(CLI::Range(1, 1000));
+  cmd.add_option("--min-time", args->minTimeMs, "milliseconds per repetition")->check(CLI::Range(0.0, 60000.0));
+  cmd.add_option("--crowd", args->crowd, "instances in the crowd measurement")->check(CLI::Range(1, 1000000));
+  return std::function<int()>([args] { return runBench(*args); });
+}}};
+
+}  // namespace
 
 }  // namespace hrt::cli

@@ -1,10 +1,15 @@
-// The hrt CLI's subcommands. Exit codes: 0 success, 1 the export has errors (validate, which
-// counts an export it cannot read at all among them), 2 bad usage or, for the other commands, an
-// export that cannot be loaded.
+// The hrt CLI's subcommands. Each command lives in its own file (tools/hrt/*_command.cpp), where
+// it registers itself with its name, its options and what runs it (RegisterCommand below): adding
+// a command touches nothing else. Options shared by several commands are added through the
+// functions below, so that one name keeps one meaning everywhere.
+//
+// Exit codes: 0 success, 1 the export has errors (validate, which counts an export it cannot read
+// at all among them), 2 bad usage or, for the other commands, an export that cannot be loaded.
 #pragma once
 
-#include <cstdint>
-#include <cstddef>
+#include <CLI/CLI.hpp>
+
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,60 +19,31 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInvalid = 1;
 inline constexpr int kExitFailure = 2;
 
-struct InfoArgs {
-  std::string input;
-  bool clipsOnly = false;
+// What a command is: its place in `hrt --help`, its name and summary, and `define`, which adds the
+// command's options to its CLI::App (binding them to state it owns) and returns what runs it.
+struct CommandSpec {
+  int order;
+  const char* name;
+  const char* summary;
+  std::function<std::function<int()>(CLI::App& command)> define;
 };
-int runInfo(const InfoArgs& args);
 
-struct ValidateArgs {
-  std::string input;
-};
-int runValidate(const ValidateArgs& args);
+// Every registered command, in registration order (main sorts them by `order`).
+std::vector<CommandSpec>& registeredCommands();
 
-struct PoseArgs {
-  std::string input, clip, resolution, frames;
-  int meshStep = 4;
-  std::vector<std::string> skins;   // GROUP=SKIN
+// A command file registers itself with one static `const RegisterCommand k…{{…}};`.
+struct RegisterCommand {
+  explicit RegisterCommand(CommandSpec spec) { registeredCommands().push_back(std::move(spec)); }
 };
-int runPose(const PoseArgs& args);
 
-struct ConvertArgs {
-  std::string input, output;
-  bool embedTextures = false;
-  uint32_t maxTextureSide = 0;   // 0: sheets as they are
-};
-int runConvert(const ConvertArgs& args);
-
-struct RenderArgs {
-  std::string input, clip, frame, frames, resolution, size, view, background = "transparent", output,
-      contactSheet;
-  std::vector<std::string> skins;
-  int step = 20;
-  double fps = 0;
-  uint32_t maxTextureSide = 0;
-};
-int runRender(const RenderArgs& args);
-
-struct PlayArgs {
-  std::string input, clip, mode = "loop", range;
-  std::vector<std::string> then;   // clips queued after it
-  std::vector<double> markers;     // marker frames (their id is the frame)
-  uint32_t passes = 0;
-  bool reverse = false, wholeFrames = false, json = false;
-  double seconds = 2, rate = 60, speed = 1, fps = 0;
-};
-int runPlay(const PlayArgs& args);
-
-struct BenchArgs {
-  std::string input, clip;   // clip: empty = the first stage clip
-  int step = 20;
-  unsigned threads = 1;
-  bool json = false;
-  int repetitions = 7;
-  double minTimeMs = 100;    // per repetition
-  size_t crowd = 2000;       // instances in the crowd measurement
-};
-int runBench(const BenchArgs& args);
+// ---- options shared by several commands: one name, one meaning, one help text --------------
+void addExportArgument(CLI::App& command, std::string& input);       // EXPORT (folder, .tbg or .hrt)
+CLI::Option* addClipOption(CLI::App& command, std::string& clip, const char* what = "stage or props clip name");
+void addResolutionOption(CLI::App& command, std::string& resolution);
+void addSkinOption(CLI::App& command, std::vector<std::string>& skins);   // GROUP=SKIN, repeatable
+void addStepOption(CLI::App& command, int& step);                    // deformed drawings' grid step
+void addFpsOption(CLI::App& command, double& fps);                   // the clip's frames per second
+void addMaxTextureSideOption(CLI::App& command, uint32_t& side, const char* what);
+void addJsonFlag(CLI::App& command, bool& json, const char* what);
 
 }  // namespace hrt::cli

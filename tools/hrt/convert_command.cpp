@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "hrt/convert.hpp"
@@ -7,14 +8,25 @@
 
 namespace hrt::cli {
 
+namespace {
+
+struct ConvertArgs {
+  std::string input, output;
+  bool embedTextures = false;
+  uint32_t maxTextureSide = 0;   // 0: sheets as they are
+};
+
 int runConvert(const ConvertArgs& args) {
   LoadOptions loadOptions;
   loadOptions.maxTextureSide = args.maxTextureSide;
-  auto loaded = loadOrReport(args.input, loadOptions);
+  Progress progress;
+  auto loaded = loadOrReport(args.input, loadOptions, &progress);
   if (!loaded) return kExitFailure;
   ConvertOptions options;
   options.embedTextures = args.embedTextures;
+  progress.phase("writing " + args.output);
   Status s = writeCompiledProject(*loaded->project, args.output, options);
+  progress.clear();
   if (!s) {
     std::fprintf(stderr, "hrt: error: %s\n", s.error().toString().c_str());
     return kExitFailure;
@@ -25,5 +37,16 @@ int runConvert(const ConvertArgs& args) {
               static_cast<uintmax_t>(size), args.embedTextures ? " (textures embedded)" : "");
   return kExitOk;
 }
+
+const RegisterCommand kConvert{{40, "convert", "Compile an export into one verified binary .hrt file", [](CLI::App& cmd) {
+  auto args = std::make_shared<ConvertArgs>();
+  addExportArgument(cmd, args->input);
+  cmd.add_option("-o,--output", args->output, "output .hrt file")->required();
+  cmd.add_flag("--embed-textures", args->embedTextures, "store the sheet PNGs in the file");
+  addMaxTextureSideOption(cmd, args->maxTextureSide, "repack sheets larger than N pixels a side into pages of at most N");
+  return std::function<int()>([args] { return runConvert(*args); });
+}}};
+
+}  // namespace
 
 }  // namespace hrt::cli

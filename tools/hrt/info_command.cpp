@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <filesystem>
@@ -14,9 +15,12 @@ namespace hrt::cli {
 
 namespace {
 
-std::string s(const Project& p, StringRef r) { return std::string(p.str(r)); }
+struct InfoArgs {
+  std::string input;
+  bool clipsOnly = false;
+};
 
-}  // namespace
+std::string s(const Project& p, StringRef r) { return std::string(p.str(r)); }
 
 int runInfo(const InfoArgs& args) {
   auto loaded = loadOrReport(args.input);
@@ -105,5 +109,15 @@ int runInfo(const InfoArgs& args) {
   }
   return kExitOk;
 }
+
+
+const RegisterCommand kInfo{{10, "info", "Summarise an export: clips, skeletons, curves, sheets", [](CLI::App& cmd) {
+  auto args = std::make_shared<InfoArgs>();
+  addExportArgument(cmd, args->input);
+  cmd.add_flag("--clips", args->clipsOnly, "print only the clip names, one per line");
+  return std::function<int()>([args] { return runInfo(*args); });
+}}};
+
+}  // namespace
 
 }  // namespace hrt::cli

@@ -2,6 +2,7 @@
 // for checking sound timing, loops and queues without a game.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,16 @@
 namespace hrt::cli {
 
 namespace {
+
+struct PlayArgs {
+  std::string input, clip, mode = "loop", range;
+  std::vector<std::string> then;   // clips queued after it
+  std::vector<double> markers;     // marker frames (their id is the frame)
+  uint32_t passes = 0;
+  bool reverse = false, wholeFrames = false, json = false;
+  double seconds = 2, rate = 60, speed = 1, fps = 0;
+};
+
 
 const char* eventName(EventType t) {
   switch (t) {
@@ -52,8 +63,6 @@ Result<PlayOptions> playOptions(const PlayArgs& args) {
   }
   return o;
 }
-
-}  // namespace
 
 int runPlay(const PlayArgs& args) {
   auto loaded = loadOrReport(args.input);
@@ -113,5 +122,26 @@ int runPlay(const PlayArgs& args) {
   }
   return kExitOk;
 }
+
+const RegisterCommand kPlay{{60, "play", "Play a clip as a game would and print its events with their times", [](CLI::App& cmd) {
+  auto args = std::make_shared<PlayArgs>();
+  addExportArgument(cmd, args->input);
+  addClipOption(cmd, args->clip, "stage clip name")->required();
+  cmd.add_option("--then", args->then, "clip queued after it (repeatable)");
+  cmd.add_option("--seconds", args->seconds, "how long to play (default 2)");
+  cmd.add_option("--rate", args->rate, "game updates per second (default 60)");
+  cmd.add_option("--mode", args->mode, "once, loop, pingpong or static (default loop)");
+  cmd.add_option("--passes", args->passes, "loop / ping-pong passes (default 0: forever)");
+  cmd.add_flag("--reverse", args->reverse, "first pass backwards");
+  cmd.add_option("--range", args->range, "frames FIRST..LAST");
+  cmd.add_option("--speed", args->speed, "time multiplier (default 1)");
+  addFpsOption(cmd, args->fps);
+  cmd.add_flag("--whole-frames", args->wholeFrames, "floor frames as Toon Boom's Unity plugin");
+  cmd.add_option("--marker", args->markers, "a marker at this frame of --clip (repeatable)");
+  addJsonFlag(cmd, args->json, "print the events as JSON");
+  return std::function<int()>([args] { return runPlay(*args); });
+}}};
+
+}  // namespace
 
 }  // namespace hrt::cli

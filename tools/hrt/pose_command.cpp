@@ -1,11 +1,20 @@
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "load_or_report.hpp"
 #include "report/pose_report.hpp"
 
 namespace hrt::cli {
+
+namespace {
+
+struct PoseArgs {
+  std::string input, clip, resolution, frames;
+  int step = 4;
+  std::vector<std::string> skins;   // GROUP=SKIN
+};
 
 int runPose(const PoseArgs& args) {
   auto loaded = loadOrReport(args.input);
@@ -21,7 +30,7 @@ int runPose(const PoseArgs& args) {
   std::filesystem::path p(args.input);
   options.exportName = (p.has_filename() ? p : p.parent_path()).stem().string();
   options.resolution = args.resolution;
-  options.meshStep = args.meshStep;
+  options.meshStep = args.step;
   if (!args.frames.empty()) {
     auto frames = report::parseFrameList(args.frames);
     if (!frames) {
@@ -46,5 +55,18 @@ int runPose(const PoseArgs& args) {
   std::fwrite(json->data(), 1, json->size(), stdout);
   return kExitOk;
 }
+
+const RegisterCommand kPose{{30, "pose", "Evaluate a clip and print the pose as JSON", [](CLI::App& cmd) {
+  auto args = std::make_shared<PoseArgs>();
+  addExportArgument(cmd, args->input);
+  addClipOption(cmd, args->clip)->required();
+  addResolutionOption(cmd, args->resolution);
+  cmd.add_option("--frames", args->frames, "comma-separated frames and ranges a..b");
+  addStepOption(cmd, args->step);
+  addSkinOption(cmd, args->skins);
+  return std::function<int()>([args] { return runPose(*args); });
+}}};
+
+}  // namespace
 
 }  // namespace hrt::cli

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "commands.hpp"
 #include "hrt/convert.hpp"
@@ -14,6 +15,7 @@
 #include "load_or_report.hpp"
 #include "output_name.hpp"
 #include "png_output.hpp"
+#include "progress.hpp"
 #include "render_framing.hpp"
 #include "text_label.hpp"
 #include "report/pose_report.hpp"
@@ -22,7 +24,18 @@ namespace hrt::cli {
 
 namespace {
 
+struct RenderArgs {
+  std::string input, clip, frame, frames, resolution, size, view, background = "transparent", output,
+      contactSheet;
+  std::vector<std::string> skins;
+  int step = 20;
+  double fps = 0;
+  uint32_t maxTextureSide = 0;
+};
+
+
 int fail(const std::string& message) {
+  Progress::clearShown();
   std::fprintf(stderr, "hrt: error: %s\n", message.c_str());
   return kExitFailure;
 }
@@ -72,8 +85,8 @@ std::string exportName(const std::string& input) {
   return (p.has_filename() ? p : p.parent_path()).stem().string();
 }
 
-int writeContactSheet(FrameRenderer& r, const std::vector<double>& frames, int32_t cols, int32_t rows,
-                      const std::string& input, const std::string& clip, const std::string& output) {
+int writeContactSheet(FrameRenderer& r, Progress& progress, const std::vector<double>& frames, int32_t cols,
+                      int32_t rows, const std::string& input, const std::string& clip, const std::string& output) {
   const int32_t width = r.image.width, height = r.image.height;
   const int32_t labelHeight = 3 * tools::kLabelLineHeight;
   const int32_t cellHeight = height + labelHeight;
@@ -85,6 +98,7 @@ int writeContactSheet(FrameRenderer& r, const std::vector<double>& frames, int32
   const std::string name = exportName(input);
   for (size_t k = 0; k < picks.size(); ++k) {
     const double frame = frames[picks[k]];
+    progress.count("rendering", k + 1, picks.size());
     const RasterImage& img = r.render(frame);
     const int32_t ox = static_cast<int32_t>(k % static_cast<size_t>(cols)) * width;
     const int32_t oy = static_cast<int32_t>(k / static_cast<size_t>(cols)) * cellHeight;
@@ -103,7 +117,9 @@ int writeContactSheet(FrameRenderer& r, const std::vector<double>& frames, int32
       tools::drawLabel(sheet, ox + 2, oy + height + line * tools::kLabelLineHeight, width - 4, lines[line], labelText);
     }
   }
+  progress.phase("writing " + output);
   Status s = tools::writePng(sheet, output);
+  progress.clear();
   if (!s) return fail(s.error().toString());
   std::string picked;
   for (size_t k = 0; k < picks.size(); ++k) picked += (k ? ", " : "") + frameText(frames[picks[k]]);
@@ -119,7 +135,8 @@ int writeContactSheet(FrameRenderer& r, const std::vector<double>& frames, int32
 
 // Two passes over the frames: the first gathers their colours (one palette for all when they
 // fit one), the second encodes each frame straight into the file.
-int writeGif(FrameRenderer& r, const std::vector<double>& frames, double fps, const std::string& output) {
+int writeGif(FrameRenderer& r, Progress& progress, const std::vector<double>& frames, double fps,
+             const std::string& output) {
   // GIF delays are whole centiseconds, at least 1 (some viewers slow anything under 2 down).
   const long delay = std::clamp(std::lround(100.0 / fps), 1L, 65535L);
   io::GifColours colours;
@@ -129,8 +146,9 @@ int writeGif(FrameRenderer& r, const std::vector<double>& frames, double fps, co
     frame.height = img.height;
     frame.rgba = img.rgba;   // a copy of one frame, reused
   };
-  for (double f : frames) {
-    toGifFrame(r.render(f));
+  for (size_t k = 0; k < frames.size(); ++k) {
+    progress.count("rendering (colours)", k + 1, frames.size());
+    toGifFrame(r.render(frames[k]));
     colours.add(frame);
   }
   io::AtomicFileWriter file;
@@ -139,8 +157,9 @@ int writeGif(FrameRenderer& r, const std::vector<double>& frames, double fps, co
   Result<io::GifEncoder> encoder =
       io::GifEncoder::begin(r.image.width, r.image.height, colours, static_cast<int>(delay), true, bytes);
   if (!encoder) return fail(output + ": " + encoder.error().message);
-  for (double f : frames) {
-    toGifFrame(r.render(f));
+  for (size_t k = 0; k < frames.size(); ++k) {
+    progress.count("rendering (encoding)", k + 1, frames.size());
+    toGifFrame(r.render(frames[k]));
     if (Status s = encoder->addFrame(frame, bytes); !s) return fail(output + ": " + s.error().message);
     if (Status s = file.append(bytes); !s) return fail(s.error().toString());
     bytes.clear();
@@ -148,6 +167,7 @@ int writeGif(FrameRenderer& r, const std::vector<double>& frames, double fps, co
   encoder->finish(bytes);
   if (Status s = file.append(bytes); !s) return fail(s.error().toString());
   if (Status s = file.commit(); !s) return fail(s.error().toString());
+  progress.clear();
   const double shown = 100.0 / static_cast<double>(delay);
   if (std::fabs(shown - fps) > 1e-9 * fps) {
     std::printf("%s: %zu frames of %ld cs each (%g fps; asked for %g, GIF delays are whole centiseconds), %dx%d\n",
@@ -157,8 +177,6 @@ int writeGif(FrameRenderer& r, const std::vector<double>& frames, double fps, co
   }
   return kExitOk;
 }
-
-}  // namespace
 
 int runRender(const RenderArgs& args) {
   // The options that need no export first, so that a typo fails at once.
@@ -187,7 +205,8 @@ int runRender(const RenderArgs& args) {
 
   LoadOptions options;
   options.maxTextureSide = args.maxTextureSide;
-  auto loaded = loadOrReport(args.input, options);
+  Progress progress;
+  auto loaded = loadOrReport(args.input, options, &progress);
   if (!loaded) return kExitFailure;
   const Project& project = *loaded->project;
   const Index clip = project.findClip(args.clip);
@@ -231,6 +250,7 @@ int runRender(const RenderArgs& args) {
   const SoftwareRasterizer& rasterizer = textures.rasterizer;
 
   DrawData data;
+  progress.phase("framing " + args.clip);
   const tools::Framing framing = tools::frameClip(pose, builder, data, args.view.empty() ? nullptr : &givenView,
                                                   args.size.empty() ? nullptr : givenSize, &rasterizer);
   FrameRenderer renderer{pose, builder, rasterizer, data,
@@ -239,10 +259,10 @@ int runRender(const RenderArgs& args) {
                          {background[0], background[1], background[2], background[3]},
                          RasterImage{framing.width, framing.height, {}}};
 
-  if (!args.contactSheet.empty()) return writeContactSheet(renderer, frames, cols, rows, args.input, args.clip, args.output);
+  if (!args.contactSheet.empty()) return writeContactSheet(renderer, progress, frames, cols, rows, args.input, args.clip, args.output);
   if (gif) {
     const double fps = args.fps > 0 ? args.fps : (c.framerate > 0 ? c.framerate : 24.0);
-    return writeGif(renderer, frames, fps, args.output);
+    return writeGif(renderer, progress, frames, fps, args.output);
   }
   for (size_t k = 0; k < frames.size(); ++k) {
     const std::string path = output->forFrame(k + 1);
@@ -252,5 +272,27 @@ int runRender(const RenderArgs& args) {
   }
   return kExitOk;
 }
+
+const RegisterCommand kRender{{50, "render", "Draw frames of a clip to PNG, GIF or a contact sheet", [](CLI::App& cmd) {
+  auto args = std::make_shared<RenderArgs>();
+  addExportArgument(cmd, args->input);
+  addClipOption(cmd, args->clip)->required();
+  cmd.add_option("--frame", args->frame, "one frame (1-based, fractional allowed)");
+  cmd.add_option("--frames", args->frames, "frames and ranges a..b (default: every frame)");
+  addResolutionOption(cmd, args->resolution);
+  addSkinOption(cmd, args->skins);
+  cmd.add_option("--size", args->size, "image size WxH (default: 512 on the longer side)");
+  cmd.add_option("--view", args->view, "world rectangle x0,y0,x1,y1, y up (default: the clip's bounds)");
+  cmd.add_option("--background", args->background, "#rrggbb or transparent");
+  addStepOption(cmd, args->step);
+  addFpsOption(cmd, args->fps);
+  cmd.add_option("--contact-sheet", args->contactSheet, "COLSxROWS grid of frames in one PNG");
+  cmd.add_option("-o,--output", args->output, "out.png, frames_%03d.png or out.gif")->required();
+  addMaxTextureSideOption(cmd, args->maxTextureSide,
+                          "draw from pages of at most N pixels a side, as an engine with that limit would");
+  return std::function<int()>([args] { return runRender(*args); });
+}}};
+
+}  // namespace
 
 }  // namespace hrt::cli
