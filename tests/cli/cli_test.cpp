@@ -166,11 +166,19 @@ TEST(Cli, BenchPrintsEveryFigureAsJson) {
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out, nullptr, false);
   ASSERT_TRUE(j.is_object()) << run.out;
-  for (const char* key : {"load_ms", "nodes", "drawn_nodes", "eval_ns_per_frame", "eval_ns_per_node", "frame_ns",
-                          "vertices", "allocations_per_frame", "instance_bytes", "crowd_instances_per_16ms",
-                          "crowd_threads", "crowd_instances_per_16ms_one_thread"}) {
+  for (const char* key : {"first_load_ms", "first_load_cpu_ms", "first_load_page_faults", "load_ms", "load_cpu_ms",
+                          "load_page_faults", "nodes", "drawn_nodes", "eval_ns_per_frame", "eval_cpu_ns_per_frame",
+                          "eval_ns_per_node", "frame_ns", "frame_cpu_ns", "vertices", "allocations_per_frame",
+                          "instance_bytes", "crowd_instances_per_16ms", "crowd_threads",
+                          "crowd_instances_per_16ms_one_thread"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
+  // A fresh process maps its memory anew: its first load faults in more pages than a repeated one.
+  EXPECT_GT(j.value("first_load_ms", 0.0), 0);
+  EXPECT_GT(j.value("first_load_cpu_ms", 0.0), 0);
+  EXPECT_GT(j.value("first_load_page_faults", 0.0), j.value("load_page_faults", 0.0));
+  EXPECT_GT(j.value("eval_cpu_ns_per_frame", 0.0), 0);
+  EXPECT_GT(j.value("frame_cpu_ns", 0.0), 0);
   EXPECT_EQ(j.value("clip", ""), "Hop_Walk");
   EXPECT_GT(j.value("load_ms", 0.0), 0);
   const double nodes = j.value("nodes", 0.0);
@@ -193,6 +201,26 @@ TEST(Cli, BenchPrintsEveryFigureAsJson) {
   EXPECT_EQ(table.status, 0);
   EXPECT_NE(table.out.find("evaluation per node"), std::string::npos) << table.out;
   EXPECT_EQ(hrt("bench " + quoted(kDemo) + " --clip NoSuchClip --repetitions 1 --min-time 0").status, 2);
+}
+
+// hrt bench --compare A.json B.json: B / A for every figure both have; bad files are errors.
+TEST(Cli, BenchComparesTwoRuns) {
+  using testing::TempDir;
+  using testing::writeFile;
+  TempDir dir;
+  writeFile(dir / "a.json", R"({"clip":"x","frame_ns":2000,"load_ms":4,"only_a":1,"zero":0})");
+  writeFile(dir / "b.json", R"({"clip":"y","frame_ns":1000,"load_ms":6,"zero":3})");
+  CliRun run = hrt("bench --compare " + quoted(dir / "a.json") + " " + quoted(dir / "b.json"));
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(run.out.find("frame_ns"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("0.500x"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("1.500x"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("only_a"), std::string::npos) << run.out;   // not in both
+  writeFile(dir / "bad.json", "[1, 2");
+  EXPECT_EQ(hrt("bench --compare " + quoted(dir / "a.json") + " " + quoted(dir / "bad.json")).status, 2);
+  EXPECT_EQ(hrt("bench --compare " + quoted(dir / "a.json") + " " + quoted(dir / "missing.json")).status, 2);
+  EXPECT_EQ(hrt("bench --compare " + quoted(dir / "a.json")).status, 2);   // needs two
+  EXPECT_EQ(hrt("bench").status, 2);
 }
 
 }  // namespace

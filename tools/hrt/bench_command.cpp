@@ -1,10 +1,21 @@
 // hrt bench: how fast one clip of an export loads, evaluates and turns into draw data on this
 // machine, what an instance costs in memory, and how many instances a 16.6 ms frame holds.
-// Every time is the median over repetitions, each repetition running for at least --min-time.
+//
+// What it reports is meant to hold on a busy machine too: per-frame times are medians of frames
+// timed one by one (a frame the process was switched out in is an outlier, not a share of a
+// mean), CPU time stands beside wall time, and the first load in a fresh process (as a game
+// loads) is measured apart from loads repeated in one process, which find their memory already
+// mapped; page faults are counted for both. `--compare A.json B.json` prints B / A for every figure.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -31,6 +42,7 @@ struct BenchArgs {
   int repetitions = 7;
   double minTimeMs = 100;    // per repetition
   size_t crowd = 2000;       // instances in the crowd measurement
+  std::vector<std::string> compare;   // two JSON outputs of --json: print their ratios instead
 };
 
 
@@ -44,6 +56,115 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// CPU time of this thread (what it ran, not what the machine let it wait), in nanoseconds.
+double threadCpuNs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+}
+
+long minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
+// Medians of one measured operation.
+struct Timing {
+  double wallNs = 0;   // median wall time per unit
+  double cpuNs = 0;    // median CPU time per unit
+};
+
+// Each repetition first runs `once` (one unit of work) unit by unit, each timed alone, until
+// minTime has passed; the wall time is the median of every unit timed. Then it runs as many units
+// again untimed, between two reads of the thread's CPU clock (too slow and coarse to read per
+// unit); the CPU time is the median over repetitions of that CPU time per unit.
+template <class Once>
+Timing timeEach(const BenchArgs& args, Once&& once) {
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < args.repetitions; ++r) {
+    const Clock::time_point start = Clock::now();
+    long units = 0;
+    Clock::time_point t = start;
+    do {
+      once(units);
+      const Clock::time_point now = Clock::now();
+      wall.push_back(std::chrono::duration<double, std::nano>(now - t).count());
+      t = now;
+      ++units;
+    } while (std::chrono::duration<double, std::milli>(t - start).count() < args.minTimeMs);
+    const double cpuStart = threadCpuNs();
+    for (long k = 0; k < units; ++k) once(k);
+    cpu.push_back((threadCpuNs() - cpuStart) / static_cast<double>(units));
+  }
+  return {median(std::move(wall)), median(std::move(cpu))};
+}
+
+// The first load of the export in a fresh process, as a game does it: a child forked before this
+// process loaded anything loads it once and reports its wall and CPU time and page faults.
+struct FirstLoad {
+  double wallNs = 0, cpuNs = 0;
+  long faults = 0;
+};
+std::optional<FirstLoad> firstLoadInFreshProcess(const std::string& input) {
+  int fds[2];
+  if (pipe(fds) != 0) return std::nullopt;
+  const pid_t child = fork();
+  if (child < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return std::nullopt;
+  }
+  if (child == 0) {
+    close(fds[0]);
+    const long faults = minorFaults();
+    const double cpu = threadCpuNs();
+    const Clock::time_point start = Clock::now();
+    Result<LoadedProject> loaded = loadProject(input);
+    FirstLoad r{elapsedNs(start), threadCpuNs() - cpu, minorFaults() - faults};
+    const bool ok = loaded.ok() && write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+    _exit(ok ? 0 : 1);
+  }
+  close(fds[1]);
+  FirstLoad r;
+  const ssize_t n = read(fds[0], &r, sizeof r);
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (n != static_cast<ssize_t>(sizeof r) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return r;
+}
+
+// `hrt bench --compare A.json B.json`: every number both runs report, with B / A.
+int compareRuns(const std::vector<std::string>& files) {
+  nlohmann::ordered_json runs[2];
+  for (int k = 0; k < 2; ++k) {
+    std::ifstream in(files[static_cast<size_t>(k)]);
+    if (!in) {
+      std::fprintf(stderr, "hrt: error: %s: cannot be read\n", files[static_cast<size_t>(k)].c_str());
+      return kExitFailure;
+    }
+    runs[k] = nlohmann::ordered_json::parse(in, nullptr, false);
+    if (!runs[k].is_object()) {
+      std::fprintf(stderr, "hrt: error: %s: not the JSON object of `hrt bench --json`\n",
+                   files[static_cast<size_t>(k)].c_str());
+      return kExitFailure;
+    }
+  }
+  std::printf("%-36s %14s %14s %9s\n", "", "A", "B", "B / A");
+  for (const auto& [key, a] : runs[0].items()) {
+    if (!a.is_number() || !runs[1].contains(key) || !runs[1][key].is_number()) continue;
+    const double x = a.get<double>(), y = runs[1][key].get<double>();
+    if (x != 0) {
+      std::printf("%-36s %14.6g %14.6g %8.3fx\n", key.c_str(), x, y, y / x);
+    } else {
+      std::printf("%-36s %14.6g %14.6g %9s\n", key.c_str(), x, y, "-");
+    }
+  }
+  std::printf("A: %s\nB: %s\n", files[0].c_str(), files[1].c_str());
+  return kExitOk;
 }
 
 // Median over repetitions of the time per unit of `round` (which does `units` units of work),
@@ -102,14 +223,29 @@ double crowdPer16ms(const BenchArgs& args, const ClipPose& prototype, const Draw
 }
 
 int runBench(const BenchArgs& args) {
-  // Load time: the whole export (every clip), as a game loading it would.
-  std::vector<double> loadNs;
+  if (!args.compare.empty()) return compareRuns(args.compare);
+  // Load time: the whole export (every clip), first in fresh processes (before this one loads
+  // anything), then repeated in this one.
+  std::vector<double> firstWall, firstCpu, firstFaults;
+  for (int r = 0; r < std::max(1, args.repetitions); ++r) {
+    const std::optional<FirstLoad> first = firstLoadInFreshProcess(args.input);
+    if (!first) break;   // the export does not load: loadOrReport below says why
+    firstWall.push_back(first->wallNs);
+    firstCpu.push_back(first->cpuNs);
+    firstFaults.push_back(static_cast<double>(first->faults));
+  }
+  std::vector<double> loadNs, loadCpuNs, loadFaults;
   std::optional<LoadedProject> loaded;
   for (int r = 0; r < std::max(1, args.repetitions); ++r) {
+    loaded.reset();
+    const long faults = minorFaults();
+    const double cpu = threadCpuNs();
     const Clock::time_point start = Clock::now();
     loaded = loadOrReport(args.input);
     if (!loaded) return kExitFailure;
     loadNs.push_back(elapsedNs(start));
+    loadCpuNs.push_back(threadCpuNs() - cpu);
+    loadFaults.push_back(static_cast<double>(minorFaults() - faults));
   }
   const Project& p = *loaded->project;
   const Index clip = chooseClip(p, args.clip);
@@ -140,15 +276,13 @@ int runBench(const BenchArgs& args) {
   }
   const long allocations = allocationCount() - allocationsBefore;
 
-  const double evalNs = medianPerUnit(args, frameCount, [&] {
-    for (double f : frames) pose.evaluate(f);
+  const size_t frameTotal = frames.size();
+  const Timing eval = timeEach(args, [&](long k) { pose.evaluate(frames[static_cast<size_t>(k) % frameTotal]); });
+  const Timing frame = timeEach(args, [&](long k) {
+    pose.evaluate(frames[static_cast<size_t>(k) % frameTotal]);
+    builder.build(pose, data);
   });
-  const double frameNs = medianPerUnit(args, frameCount, [&] {
-    for (double f : frames) {
-      pose.evaluate(f);
-      builder.build(pose, data);
-    }
-  });
+  const double evalNs = eval.wallNs, frameNs = frame.wallNs;
   const auto nodes = static_cast<double>(pose.nodes().size());
   const unsigned threads = std::max(1u, args.threads);
   const double crowd = crowdPer16ms(args, pose, settings, length, threads, args.crowd);
@@ -159,12 +293,19 @@ int runBench(const BenchArgs& args) {
   j["clip"] = std::string(p.str(p.clips[clip].name));
   j["step"] = args.step;
   j["repetitions"] = args.repetitions;
+  j["first_load_ms"] = median(firstWall) / 1e6;
+  j["first_load_cpu_ms"] = median(firstCpu) / 1e6;
+  j["first_load_page_faults"] = median(firstFaults);
   j["load_ms"] = median(loadNs) / 1e6;
+  j["load_cpu_ms"] = median(loadCpuNs) / 1e6;
+  j["load_page_faults"] = median(loadFaults);
   j["nodes"] = pose.nodes().size();
   j["drawn_nodes"] = draws / frameCount;
   j["eval_ns_per_frame"] = evalNs;
+  j["eval_cpu_ns_per_frame"] = eval.cpuNs;
   j["eval_ns_per_node"] = nodes > 0 ? evalNs / nodes : 0;
   j["frame_ns"] = frameNs;
+  j["frame_cpu_ns"] = frame.cpuNs;
   j["vertices"] = vertices / frameCount;
   if (countingAllocations()) {
     j["allocations_per_frame"] = static_cast<double>(allocations) / frameCount;
@@ -181,14 +322,18 @@ int runBench(const BenchArgs& args) {
     std::printf("%s\n", j.dump().c_str());
     return kExitOk;
   }
-  std::printf("hrt bench %s, clip '%s', step %d (medians of %d repetitions)\n", args.input.c_str(),
+  std::printf("hrt bench %s, clip '%s', step %d (medians; %d repetitions)\n", args.input.c_str(),
               j["clip"].get<std::string>().c_str(), args.step, args.repetitions);
-  std::printf("  %-34s %12.3f ms\n", "load (all clips)", median(loadNs) / 1e6);
+  std::printf("  %-34s %12s %12s %12s\n", "", "wall", "CPU", "page faults");
+  std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "first load in a fresh process", median(firstWall) / 1e6,
+              median(firstCpu) / 1e6, median(firstFaults));
+  std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "load repeated in one process", median(loadNs) / 1e6,
+              median(loadCpuNs) / 1e6, median(loadFaults));
   std::printf("  %-34s %12.0f\n", "nodes", nodes);
   std::printf("  %-34s %12.1f\n", "drawn nodes per frame", draws / frameCount);
-  std::printf("  %-34s %12.1f ns\n", "evaluation per frame", evalNs);
+  std::printf("  %-34s %9.1f ns %9.1f ns\n", "evaluation per frame", evalNs, eval.cpuNs);
   std::printf("  %-34s %12.1f ns\n", "evaluation per node", nodes > 0 ? evalNs / nodes : 0);
-  std::printf("  %-34s %12.1f ns\n", "frame (evaluation + draw data)", frameNs);
+  std::printf("  %-34s %9.1f ns %9.1f ns\n", "frame (evaluation + draw data)", frameNs, frame.cpuNs);
   std::printf("  %-34s %12.1f\n", "vertices per frame", vertices / frameCount);
   if (countingAllocations()) {
     std::printf("  %-34s %12.2f\n", "allocations per frame", static_cast<double>(allocations) / frameCount);
@@ -206,7 +351,9 @@ int runBench(const BenchArgs& args) {
 
 const RegisterCommand kBench{{70, "bench", "Measure load, evaluation, draw data, memory and crowd size", [](CLI::App& cmd) {
   auto args = std::make_shared<BenchArgs>();
-  addExportArgument(cmd, args->input);
+  cmd.add_option("EXPORT", args->input, "export folder, .tbg or .hrt");
+  cmd.add_option("--compare", args->compare, "A.json B.json: print B / A for every figure of two --json runs")
+      ->expected(2);
   addClipOption(cmd, args->clip, "clip name (default: the first stage clip)");
   addStepOption(cmd, args->step);
   cmd.add_option("--threads", args->threads, "threads of the crowd update")->check(CLI::Range(1, 64));
@@ -214,7 +361,13 @@ const RegisterCommand kBench{{70, "bench", "Measure load, evaluation, draw data,
   cmd.add_option("--repetitions", args->repetitions, "repetitions per measurement (median)")->check(CLI::Range(1, 1000));
   cmd.add_option("--min-time", args->minTimeMs, "milliseconds per repetition")->check(CLI::Range(0.0, 60000.0));
   cmd.add_option("--crowd", args->crowd, "instances in the crowd measurement")->check(CLI::Range(1, 1000000));
-  return std::function<int()>([args] { return runBench(*args); });
+  return std::function<int()>([args] {
+    if (args->input.empty() == args->compare.empty()) {
+      std::fprintf(stderr, "hrt: error: bench takes an EXPORT, or --compare A.json B.json\n");
+      return kExitFailure;
+    }
+    return runBench(*args);
+  });
 }}};
 
 }  // namespace
