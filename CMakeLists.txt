@@ -60,9 +60,10 @@ file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
 # Consumers write #include <hrt/hrt.h> (its installed place); the build tree gets the same path.
 configure_file(capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
+configure_file(capi/hrt_import.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt_import.h COPYONLY)
 set(HRT_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-add_library(hrt_objects OBJECT ${HRT_SOURCES} capi/hrt_c.cpp)
+add_library(hrt_objects OBJECT ${HRT_SOURCES} capi/hrt_c.cpp capi/hrt_import_c.cpp)
 target_include_directories(hrt_objects PUBLIC ${HRT_PUBLIC_INCLUDES} PRIVATE src)
 target_include_directories(hrt_objects SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(hrt_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING Threads::Threads)
@@ -142,7 +143,7 @@ endif()
 # gl_renderer.hpp stays out until hrt_gl itself is installed.
 install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
         PATTERN "gl_renderer.hpp" EXCLUDE)
-install(FILES capi/hrt.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt)
+install(FILES capi/hrt.h capi/hrt_import.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt)
 install(TARGETS hrt_shared EXPORT hrtTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

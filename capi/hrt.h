@@ -40,7 +40,8 @@ enum {
   HRT_ERROR_STATE = 4,            /* not possible now (e.g. nothing is playing) */
   HRT_ERROR_BUFFER_TOO_SMALL = 5, /* a caller-provided buffer is too small */
   HRT_ERROR_OUT_OF_MEMORY = 6,
-  HRT_ERROR_INTERNAL = 7          /* an unexpected failure inside the library */
+  HRT_ERROR_INTERNAL = 7,         /* an unexpected failure inside the library */
+  HRT_ERROR_UNSUPPORTED = 8       /* not what this library opens: an export given to the runtime */
 };
 
 /* The message of the last failing call on this thread ("" when none failed yet). Successful
@@ -60,22 +61,45 @@ HRT_API hrt_status hrt_version(uint32_t* out_version);
 
 typedef struct hrt_project hrt_project;
 
-/* Opens an export: a folder (stage.xml …), a .tbg archive or a compiled .hrt file. The new
- * project has one reference; hrt_project_release drops it. Instances hold their own. */
+/* Opens a compiled .hrt file (`hrt convert` makes them). This is the runtime (libhrt_runtime): an
+ * export (a folder or a .tbg archive) gives HRT_ERROR_UNSUPPORTED, with a message saying to open
+ * it with hrt_import_open (<hrt/hrt_import.h>, libhrt_import) or to convert it. A damaged .hrt
+ * gives HRT_ERROR_LOAD naming the byte offset. The new project has one reference;
+ * hrt_project_release drops it. Instances hold their own. */
 HRT_API hrt_status hrt_project_open(const char* path, hrt_project** out_project);
 
-/* Options of hrt_project_open_with; zero-initialise, then set what you need. */
+/* Options of the hrt_project_open* and hrt_import_open* calls; zero-initialise, then set what you
+ * need. A null options pointer means all zero. */
 typedef struct {
   /* The largest texture side the engine takes (0: any). Sheets wider or taller are repacked into
-   * pages of at most that side: each page is a sheet of its own (hrt_project_sheet_count counts
-   * them, hrt_project_sheet_pixels gives their pixels) and hrt_batch.sheet names the page. A
-   * compiled .hrt keeps the pages it was converted with; one whose textures exceed this side
-   * fails with HRT_ERROR_LOAD. */
+   * pages of at most that side (exports, by the importer): each page is a sheet of its own
+   * (hrt_project_sheet_count counts them, hrt_project_sheet_pixels gives their pixels) and
+   * hrt_batch.sheet names the page. A compiled .hrt keeps the pages it was converted with; one
+   * whose textures exceed this side fails with HRT_ERROR_LOAD. */
   uint32_t max_texture_side;
 } hrt_open_options;
-/* hrt_project_open with options; a null `options` is the same as hrt_project_open. */
+/* hrt_project_open with options. */
 HRT_API hrt_status hrt_project_open_with(const char* path, const hrt_open_options* options,
                                          hrt_project** out_project);
+
+/* Bytes the caller supplies (a pak file, an engine's file API): `read` fills `buffer` with
+ * `length` bytes at `offset` (offset + length <= size) and returns HRT_OK, or an error status,
+ * which fails the open with HRT_ERROR_LOAD. hrt reads in pieces of at most 1 MiB, only during the
+ * open call, never beyond `size` and never more than the load limits allow. */
+typedef struct {
+  void* user;
+  uint64_t size; /* total bytes */
+  hrt_status (*read)(void* user, uint64_t offset, void* buffer, size_t length);
+} hrt_reader;
+
+/* A compiled .hrt from bytes in memory, which are copied (free them when the call returns).
+ * `name` (may be null) names the input in messages. A project opened from memory or a reader
+ * has no file beside it: its textures must be embedded (`hrt convert --embed-textures`). */
+HRT_API hrt_status hrt_project_open_memory(const void* data, size_t size, const char* name,
+                                           const hrt_open_options* options, hrt_project** out_project);
+/* A compiled .hrt through a reader. */
+HRT_API hrt_status hrt_project_open_reader(const hrt_reader* reader, const char* name,
+                                           const hrt_open_options* options, hrt_project** out_project);
 HRT_API hrt_status hrt_project_retain(hrt_project* project);
 HRT_API hrt_status hrt_project_release(hrt_project* project);
 
@@ -129,15 +153,6 @@ HRT_API hrt_status hrt_project_meta(const hrt_project* project, uint32_t clip, u
 HRT_API hrt_status hrt_project_skin_group(const hrt_project* project, uint32_t clip, uint32_t group,
                                           const char** out_name);
 HRT_API hrt_status hrt_project_skin(const hrt_project* project, uint32_t clip, uint32_t skin, const char** out_name);
-
-/* The bytes of one file of the export the project was loaded from, whatever its container (folder,
- * .tbg archive, or the export a .hrt file refers to): e.g. a sound's "audio/<name>", which
- * hrt_sound_info.path cannot give for an archive. relative_path may not leave the export. *out_size
- * is set even when the buffer is too small (HRT_ERROR_BUFFER_TOO_SMALL), so a first call with a
- * null buffer asks the size. Each call reads the file anew: read sounds once, at load.
- * HRT_ERROR_LOAD: the file is missing, outside the export or unreadable (hrt_last_error says which). */
-HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char* relative_path, uint8_t* buffer,
-                                         size_t capacity, size_t* out_size);
 
 /* ---- textures ------------------------------------------------------------------------------ */
 

@@ -1,4 +1,5 @@
-// The C API (hrt.h) over hrt's C++ API. Every entry point catches every exception, checks its
+// The C API (hrt.h) over hrt's C++ API: the runtime's part, which opens compiled .hrt files
+// (hrt_import_c.cpp is the importer's). Every entry point catches every exception, checks its
 // arguments and reports failures through a status and a thread-local message.
 #include "hrt/hrt.h"
 
@@ -16,11 +17,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "binary/input_kind.hpp"
+#include "capi_bridge.hpp"
 #include "hrt/convert.hpp"
-#include "hrt/load.hpp"
-#if HRT_CAPI_COMPILED_ONLY
-#include "binary/project_file.hpp"
-#endif
+#include "hrt/open.hpp"
 #include "hrt/playback.hpp"
 #include "hrt/render.hpp"
 #include "model/resolution_error.hpp"
@@ -80,8 +80,10 @@ struct hrt_instance {
 };
 
 namespace {
-
 thread_local char lastError[1024] = "";
+}  // namespace
+
+namespace hrt::capi {
 
 hrt_status fail(hrt_status status, std::string_view message) noexcept {
   const size_t n = std::min(message.size(), sizeof lastError - 1);
@@ -90,7 +92,7 @@ hrt_status fail(hrt_status status, std::string_view message) noexcept {
   return status;
 }
 
-hrt_status fail(hrt_status status, const hrt::Error& error) noexcept {
+hrt_status fail(hrt_status status, const Error& error) noexcept {
   try {
     return fail(status, error.toString());
   } catch (...) {
@@ -98,22 +100,12 @@ hrt_status fail(hrt_status status, const hrt::Error& error) noexcept {
   }
 }
 
-// Runs `body`, turning exceptions into statuses: nothing thrown crosses into C.
-template <class F>
-hrt_status guarded(F&& body) noexcept {
-  try {
-    return body();
-  } catch (const std::bad_alloc&) {
-    return fail(HRT_ERROR_OUT_OF_MEMORY, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(HRT_ERROR_INTERNAL, e.what());
-  } catch (...) {
-    return fail(HRT_ERROR_INTERNAL, "unknown exception");
-  }
-}
+}  // namespace hrt::capi
 
-#define HRT_REQUIRE(cond, what) \
-  if (!(cond)) return fail(HRT_ERROR_INVALID_ARGUMENT, what)
+namespace {
+
+using hrt::capi::fail;
+using hrt::capi::guarded;
 
 bool isFinite(double v) { return std::isfinite(v); }
 
@@ -149,6 +141,14 @@ void addPaths(hrt_project& p) {
     p.sheetPaths.push_back(onDisk ? (std::filesystem::path(m.origin) / std::string(m.str(sheet.filename))).string()
                                   : std::string());
   }
+}
+
+bool isExport(hrt::binary::InputKind kind) {
+  return kind == hrt::binary::InputKind::Folder || kind == hrt::binary::InputKind::Archive;
+}
+
+hrt_status refuseExport(const std::string& name, hrt::binary::InputKind kind) {
+  return fail(HRT_ERROR_UNSUPPORTED, name + ": " + hrt::binary::exportRefusal(kind, "hrt_import_open (<hrt/hrt_import.h>, libhrt_import)"));
 }
 
 const hrt::Clip* clipAt(const hrt_project* p, uint32_t clip) {
@@ -208,6 +208,22 @@ hrt_status startClip(hrt_instance* in, const char* clip, const hrt_play_options*
 
 }  // namespace
 
+namespace hrt::capi {
+
+hrt_status adopt(LoadedProject loaded, hrt_project** out) {
+  auto p = std::make_unique<hrt_project>();
+  p->project = std::move(loaded.project);
+  for (const Diagnostic& d : loaded.diagnostics) p->warnings.push_back(d.toString());
+  addStrings(*p);
+  addPaths(*p);
+  *out = p.release();
+  return HRT_OK;
+}
+
+const Project& modelOf(const hrt_project* project) { return *project->project; }
+
+}  // namespace hrt::capi
+
 extern "C" {
 
 // ---- status and errors ------------------------------------------------------------------------
@@ -229,6 +245,7 @@ const char* hrt_status_name(hrt_status status) {
     case HRT_ERROR_BUFFER_TOO_SMALL: return "HRT_ERROR_BUFFER_TOO_SMALL";
     case HRT_ERROR_OUT_OF_MEMORY: return "HRT_ERROR_OUT_OF_MEMORY";
     case HRT_ERROR_INTERNAL: return "HRT_ERROR_INTERNAL";
+    case HRT_ERROR_UNSUPPORTED: return "HRT_ERROR_UNSUPPORTED";
     default: return "unknown status";
   }
 }
@@ -248,27 +265,30 @@ hrt_status hrt_project_open_with(const char* path, const hrt_open_options* optio
     HRT_REQUIRE(out, "out_project is null");
     *out = nullptr;
     HRT_REQUIRE(path, "path is null");
-#if HRT_CAPI_COMPILED_ONLY
-    // A runtime-only build (the web's hrt-runtime module, docs/web.md) links no importer: it
-    // reads compiled .hrt files alone, so the XML readers and the compiler stay out of it.
-    hrt::Result<hrt::Project> compiled = hrt::binary::readProjectFile(path, hrt::LoadLimits{});
-    if (!compiled) return fail(HRT_ERROR_LOAD, compiled.error());
-    hrt::Result<hrt::LoadedProject> loaded =
-        hrt::LoadedProject{std::make_shared<const hrt::Project>(std::move(*compiled)), {}};
-    (void)options;   // pages come from the converter: its .hrt already holds them
-#else
-    hrt::LoadOptions loadOptions;
-    if (options) loadOptions.maxTextureSide = options->max_texture_side;
-    hrt::Result<hrt::LoadedProject> loaded = hrt::loadProject(path, loadOptions);
-#endif
-    if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
-    auto p = std::make_unique<hrt_project>();
-    p->project = std::move(loaded->project);
-    for (const hrt::Diagnostic& d : loaded->diagnostics) p->warnings.push_back(d.toString());
-    addStrings(*p);
-    addPaths(*p);
-    *out = p.release();
-    return HRT_OK;
+    if (const hrt::binary::InputKind kind = hrt::binary::kindOfPath(path); isExport(kind)) return refuseExport(path, kind);
+    return hrt::capi::adoptOrFail(hrt::openCompiledProject(path, hrt::capi::loadOptionsOf(options)), out);
+  });
+}
+
+hrt_status hrt_project_open_memory(const void* data, size_t size, const char* name, const hrt_open_options* options,
+                                   hrt_project** out) {
+  return guarded([&]() -> hrt_status {
+    if (hrt_status s = hrt::capi::checkMemory(data, size, out)) return s;
+    const std::string file = hrt::capi::nameOr(name, "<memory>");
+    const std::span<const std::byte> bytes(static_cast<const std::byte*>(data), size);
+    if (const hrt::binary::InputKind kind = hrt::binary::kindOfBytes(bytes); isExport(kind)) return refuseExport(file, kind);
+    return hrt::capi::adoptOrFail(hrt::openCompiledProject(bytes, file, hrt::capi::loadOptionsOf(options)), out);
+  });
+}
+
+hrt_status hrt_project_open_reader(const hrt_reader* reader, const char* name, const hrt_open_options* options,
+                                   hrt_project** out) {
+  return guarded([&]() -> hrt_status {
+    if (hrt_status s = hrt::capi::checkReader(reader, out)) return s;
+    const std::string file = hrt::capi::nameOr(name, "<reader>");
+    hrt::capi::CallbackReader bytes(*reader);
+    if (const hrt::binary::InputKind kind = hrt::binary::kindOfReader(bytes); isExport(kind)) return refuseExport(file, kind);
+    return hrt::capi::adoptOrFail(hrt::openCompiledProject(bytes, file, hrt::capi::loadOptionsOf(options)), out);
   });
 }
 
@@ -416,27 +436,6 @@ hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_
     }
     std::memcpy(rgba, pixels->rgba.data(), pixels->rgba.size());
     return HRT_OK;
-  });
-}
-
-hrt_status hrt_project_read_file(const hrt_project* p, const char* relativePath, uint8_t* buffer, size_t capacity,
-                                 size_t* outSize) {
-  return guarded([&]() -> hrt_status {
-    HRT_REQUIRE(p && relativePath && outSize, "null argument");
-#if HRT_CAPI_COMPILED_ONLY
-    (void)buffer;
-    (void)capacity;
-    return fail(HRT_ERROR_LOAD, std::string(relativePath) + ": this build reads compiled .hrt files only, not exports");
-#else
-    hrt::Result<std::string> bytes = hrt::readExportFile(*p->project, relativePath);
-    if (!bytes) return fail(HRT_ERROR_LOAD, bytes.error());
-    *outSize = bytes->size();
-    if (!buffer || capacity < bytes->size()) {
-      return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than the file");
-    }
-    std::memcpy(buffer, bytes->data(), bytes->size());
-    return HRT_OK;
-#endif
   });
 }
 

@@ -45,51 +45,59 @@ target_link_libraries(hrt_web_deps INTERFACE ${HRT_WEB_DEPS}/lib/libzip.a ${HRT_
 file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/src/*.cpp)
 list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
 configure_file(${HRT_ROOT}/capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
+configure_file(${HRT_ROOT}/capi/hrt_import.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt_import.h COPYONLY)
 
-# The library once; the two modules differ in what hrt_project_open may load (capi/hrt_c.cpp is
-# compiled twice), and wasm-ld drops whatever the exported functions do not reach.
+# The library once; the two modules differ in the C API's parts they link: the runtime's
+# (capi/hrt_c.cpp: hrt_project_open* read compiled .hrt files only) or both (capi/hrt_import_c.cpp
+# adds hrt_import_open*, folders and .tbg archives), and wasm-ld drops whatever the exported
+# functions do not reach.
 add_library(hrt_web_core STATIC ${HRT_SOURCES})
 target_include_directories(hrt_web_core PUBLIC ${HRT_ROOT}/include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE ${HRT_ROOT}/src)
 target_link_libraries(hrt_web_core PUBLIC hrt_web_deps)
 target_compile_options(hrt_web_core PUBLIC ${HRT_WEB_FLAGS} -Os PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
 
-add_library(hrt_web_capi STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
-target_link_libraries(hrt_web_capi PUBLIC hrt_web_core)
-target_include_directories(hrt_web_capi PRIVATE ${HRT_ROOT}/src)
-target_compile_options(hrt_web_capi PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
 add_library(hrt_web_capi_runtime STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
 target_link_libraries(hrt_web_capi_runtime PUBLIC hrt_web_core)
 target_include_directories(hrt_web_capi_runtime PRIVATE ${HRT_ROOT}/src)
-target_compile_definitions(hrt_web_capi_runtime PRIVATE HRT_CAPI_COMPILED_ONLY=1)
 target_compile_options(hrt_web_capi_runtime PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
+add_library(hrt_web_capi STATIC ${HRT_ROOT}/capi/hrt_import_c.cpp)
+target_link_libraries(hrt_web_capi PUBLIC hrt_web_capi_runtime)
+target_include_directories(hrt_web_capi PRIVATE ${HRT_ROOT}/src)
+target_compile_options(hrt_web_capi PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
 
-# Every hrt_* function of capi/hrt.h, plus malloc/free for the JS side's arguments.
-file(STRINGS ${HRT_ROOT}/capi/hrt.h HRT_API_LINES REGEX "^HRT_API ")
-set(HRT_EXPORTS _malloc _free)
-foreach(line IN LISTS HRT_API_LINES)
-  if(line MATCHES "(hrt_[a-z0-9_]+)\\(")
-    list(APPEND HRT_EXPORTS _${CMAKE_MATCH_1})
-  endif()
-endforeach()
-list(JOIN HRT_EXPORTS "," HRT_EXPORT_LIST)
+# Every hrt_* function of capi/hrt.h (the runtime module) and of capi/hrt_import.h too (the full
+# one), plus malloc/free for the JS side's arguments.
+function(hrt_exports_of header out)
+  file(STRINGS ${header} lines REGEX "^HRT_API ")
+  set(names)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "(hrt_[a-z0-9_]+)\\(")
+      list(APPEND names _${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  set(${out} ${names} PARENT_SCOPE)
+endfunction()
+hrt_exports_of(${HRT_ROOT}/capi/hrt.h HRT_RUNTIME_EXPORTS)
+hrt_exports_of(${HRT_ROOT}/capi/hrt_import.h HRT_IMPORT_EXPORTS)
+list(JOIN HRT_RUNTIME_EXPORTS "," HRT_RUNTIME_EXPORT_LIST)
+list(JOIN HRT_IMPORT_EXPORTS "," HRT_IMPORT_EXPORT_LIST)
 set(HRT_MODULE_LINK
   -fwasm-exceptions ${HRT_WEB_OPT}
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createHrtModule -sENVIRONMENT=web,worker,node
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sTOTAL_STACK=1048576
-  -sEXPORTED_FUNCTIONS=${HRT_EXPORT_LIST}
   "-sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8"
   -sFILESYSTEM=1 -sDYNAMIC_EXECUTION=0 -sTEXTDECODER=2 --no-entry)
 
 set(HRT_DIST ${CMAKE_CURRENT_BINARY_DIR}/dist)
 file(MAKE_DIRECTORY ${HRT_DIST})
 add_executable(hrt_web ${CMAKE_CURRENT_SOURCE_DIR}/src/module_main.cpp)
-target_link_libraries(hrt_web PRIVATE -Wl,--whole-archive hrt_web_capi -Wl,--no-whole-archive hrt_web_core)
-target_link_options(hrt_web PRIVATE ${HRT_MODULE_LINK})
+target_link_libraries(hrt_web PRIVATE -Wl,--whole-archive hrt_web_capi hrt_web_capi_runtime -Wl,--no-whole-archive hrt_web_core)
+target_link_options(hrt_web PRIVATE ${HRT_MODULE_LINK} -sEXPORTED_FUNCTIONS=_malloc,_free,${HRT_RUNTIME_EXPORT_LIST},${HRT_IMPORT_EXPORT_LIST})
 set_target_properties(hrt_web PROPERTIES OUTPUT_NAME hrt SUFFIX .mjs RUNTIME_OUTPUT_DIRECTORY ${HRT_DIST})
 
 add_executable(hrt_web_runtime ${CMAKE_CURRENT_SOURCE_DIR}/src/module_main.cpp)
 target_link_libraries(hrt_web_runtime PRIVATE -Wl,--whole-archive hrt_web_capi_runtime -Wl,--no-whole-archive hrt_web_core)
-target_link_options(hrt_web_runtime PRIVATE ${HRT_MODULE_LINK})
+target_link_options(hrt_web_runtime PRIVATE ${HRT_MODULE_LINK} -sEXPORTED_FUNCTIONS=_malloc,_free,${HRT_RUNTIME_EXPORT_LIST})
 set_target_properties(hrt_web_runtime PROPERTIES OUTPUT_NAME hrt-runtime SUFFIX .mjs RUNTIME_OUTPUT_DIRECTORY ${HRT_DIST})
 
 # The CLI under node: NODERAWFS gives it the real file system, so `hrt pose` reads the demo folder

@@ -1,5 +1,6 @@
-/* c_minimal: open an export, play a clip for one second at 60 Hz, print its events and what
- * there is to draw.   usage: c_minimal EXPORT [CLIP] */
+/* c_minimal: open a compiled project (`hrt convert EXPORT -o game.hrt`), play a clip for one
+ * second at 60 Hz, print its events and what there is to draw. It needs the runtime alone
+ * (libhrt_runtime): no XML, no archives.   usage: c_minimal PROJECT.hrt [CLIP] */
 #include <hrt/hrt.h>
 
 #include <stdio.h>
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   int step, ok = 0;
 
   if (argc < 2) {
-    fprintf(stderr, "usage: c_minimal EXPORT [CLIP]\n");
+    fprintf(stderr, "usage: c_minimal PROJECT.hrt [CLIP]\n");
     return 2;
   }
   if (!check(hrt_project_open(argv[1], &project), "open")) return 1;

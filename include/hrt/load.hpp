@@ -1,33 +1,29 @@
-// Loading an export: a folder with stage.xml …, or a .tbg archive.
+// Loading an export: a folder with stage.xml …, or a .tbg archive (the importer, libhrt_import).
+// Compiled .hrt files open here too; a game that ships only those needs hrt/open.hpp alone.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <string_view>
 
-#include "hrt/error.hpp"
-#include "hrt/limits.hpp"
-#include "hrt/project.hpp"
+#include "hrt/open.hpp"
 
 namespace hrt {
 
-struct LoadOptions {
-  LoadLimits limits;
-  // The largest texture side the engine takes (0: any). Sheets wider or taller are repacked into
-  // pages of at most that side, and draw data names each batch's page (Project::textureOf). A
-  // compiled .hrt keeps the pages it was converted with; opening one whose textures exceed this
-  // side is an error that says to convert it with the side.
-  uint32_t maxTextureSide = 0;
-};
-
-struct LoadedProject {
-  std::shared_ptr<const Project> project;
-  Diagnostics diagnostics;   // warnings: unknown tags/attributes, missing sprites, ...
-};
-
 // Reads and compiles an export. Fails on the first error (file:line and the problem); problems
 // that do not prevent evaluation are returned as warnings.
+// `path` is a folder, a .tbg archive or a compiled .hrt (told apart by content, not by name).
 Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options = {});
+
+// The same from the bytes of one file: a .tbg (ZIP) or a .hrt, told apart by their first bytes
+// ("PK" or the .hrt magic), not by `name`, which names the input in messages. The bytes are
+// copied. A .tbg read this way has its sheets' PNGs embedded in the project (there is no file to
+// read them from later), so hrt::loadSheetPixels works; readExportFile does not (no origin).
+Result<LoadedProject> loadProject(std::span<const std::byte> bytes, std::string_view name,
+                                  const LoadOptions& options = {});
+
+// The same through a reader (a .tbg is read whole, up to options.limits.maxTotalBytes).
+Result<LoadedProject> loadProject(ByteReader& reader, std::string_view name, const LoadOptions& options = {});
 
 // Checks an export as thoroughly as possible and returns every problem found (errors and
 // warnings), including those loadProject tolerates, and decodes every image.

@@ -4,11 +4,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 
 #include "binary/format.hpp"
+#include "binary/input_kind.hpp"
 #include "binary/project_image.hpp"
 #include "io/atomic_write.hpp"
 
@@ -22,14 +25,7 @@ Error fileError(const std::string& path, const std::string& what) {
 
 }  // namespace
 
-bool isProjectFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return false;
-  char magic[sizeof kMagic] = {};
-  const ssize_t n = ::read(fd, magic, sizeof magic);
-  ::close(fd);
-  return n == static_cast<ssize_t>(sizeof magic) && std::memcmp(magic, kMagic, sizeof kMagic) == 0;
-}
+bool isProjectFile(const std::string& path) { return kindOfPath(path) == InputKind::Compiled; }
 
 FormatVersion projectFileVersion(const std::string& path) {
   FormatVersion v;
@@ -48,6 +44,71 @@ Status writeProjectFile(const Project& project, const std::string& path) {
   return io::writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));
 }
 
+namespace {
+
+// A regular file read with pread (the descriptor is owned and closed by the reader).
+class FileReader final : public ByteReader {
+ public:
+  FileReader(int fd, uint64_t size) : fd_(fd), size_(size) {}
+  ~FileReader() override { ::close(fd_); }
+  FileReader(const FileReader&) = delete;
+  FileReader& operator=(const FileReader&) = delete;
+  uint64_t size() const override { return size_; }
+  Status read(uint64_t offset, std::span<std::byte> out) override {
+    size_t done = 0;
+    while (done < out.size()) {
+      const ssize_t n = ::pread(fd_, out.data() + done, out.size() - done, static_cast<off_t>(offset + done));
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) return Error{Location{{}, 0, static_cast<int64_t>(offset + done)}, std::strerror(errno)};
+      if (n == 0) return Error{Location{{}, 0, static_cast<int64_t>(offset + done)}, "the file ended early"};
+      done += static_cast<size_t>(n);
+    }
+    return {};
+  }
+
+ private:
+  int fd_;
+  uint64_t size_;
+};
+
+// Pieces small enough for any reader's buffer and for a size_t on 32-bit targets.
+constexpr uint64_t kReadPiece = 1u << 20;
+
+}  // namespace
+
+Status readAll(ByteReader& reader, std::span<std::byte> out, const std::string& name) {
+  for (uint64_t at = 0; at < out.size(); at += kReadPiece) {
+    const size_t piece = static_cast<size_t>(std::min<uint64_t>(kReadPiece, out.size() - at));
+    Status read = reader.read(at, out.subspan(static_cast<size_t>(at), piece));
+    if (!read) {
+      Error e = read.error();
+      if (e.where.file.empty()) e.where.file = name;
+      if (e.where.offset < 0) e.where.offset = static_cast<int64_t>(at);
+      e.message = "cannot read " + std::to_string(piece) + " of its " + std::to_string(out.size()) +
+                  " bytes: " + e.message;
+      return e;
+    }
+  }
+  return {};
+}
+
+Result<Project> readProject(ByteReader& reader, const std::string& name, const LoadLimits& limits) {
+  const uint64_t size = reader.size();
+  if (size > limits.maxTotalBytes) {
+    return Error{Location{name, 0, -1}, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
+                                            std::to_string(limits.maxTotalBytes)};
+  }
+  if (size > SIZE_MAX) return Error{Location{name, 0, -1}, "file of " + std::to_string(size) + " bytes is too large to address"};
+  // One buffer: on the virtual machines games are built and tested on, the page faults of a
+  // mapping cost more than copying a file of this size (docs/performance.md).
+  Image image;
+  image.size = static_cast<size_t>(size);
+  std::shared_ptr<std::byte> buffer = allocateImage(image.size);
+  if (Status s = readAll(reader, std::span<std::byte>(buffer.get(), image.size), name); !s) return s.error();
+  image.bytes = buffer;
+  return openImage(image, name, limits);
+}
+
 Result<Project> readProjectFile(const std::string& path, const LoadLimits& limits) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return fileError(path, "cannot open");
@@ -56,30 +117,8 @@ Result<Project> readProjectFile(const std::string& path, const LoadLimits& limit
     ::close(fd);
     return Error{Location{path, 0, -1}, "not a regular file"};
   }
-  const auto size = static_cast<size_t>(st.st_size);
-  if (size > limits.maxTotalBytes) {
-    ::close(fd);
-    return Error{Location{path, 0, -1}, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
-                                            std::to_string(limits.maxTotalBytes)};
-  }
-  // One read into an aligned buffer: on the virtual machines games are built and tested on, the
-  // page faults of a mapping cost more than copying a file of this size (docs/performance.md).
-  Image image;
-  image.size = size;
-  std::shared_ptr<std::byte> buffer = allocateImage(size);
-  size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::read(fd, buffer.get() + done, size - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      return fileError(path, "cannot read");
-    }
-    done += static_cast<size_t>(n);
-  }
-  image.bytes = buffer;
-  ::close(fd);
-  Result<Project> project = openImage(image, path, limits);
+  FileReader reader(fd, static_cast<uint64_t>(st.st_size));
+  Result<Project> project = readProject(reader, path, limits);
   if (!project) return project;
   Project p = std::move(project.value());
   if (!p.textureRoot.empty()) {

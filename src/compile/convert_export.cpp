@@ -3,6 +3,7 @@
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
+#include "compile/embed_sheets.hpp"
 #include "compile/loose_sprites.hpp"
 #include "hrt/convert.hpp"
 #include "io/png.hpp"
@@ -82,6 +83,17 @@ Result<std::unique_ptr<io::ExportSource>> openOrigin(const Project& p, const Loa
 
 }  // namespace
 
+Status embedSheetImages(ProjectData& data, const Project& project, io::ExportSource* source, const LoadLimits& limits) {
+  data.imageBytes.clear();
+  for (Index s = 0; s < data.sheets.size(); ++s) {
+    Result<std::string> png = sheetPng(project, s, source, limits);
+    if (!png) return png.error();
+    data.sheets[s].image = {static_cast<Index>(data.imageBytes.size()), static_cast<uint32_t>(png->size())};
+    data.imageBytes.insert(data.imageBytes.end(), png->begin(), png->end());
+  }
+  return {};
+}
+
 Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options) {
   ProjectData data = binary::unpackProject(project);
   namespace fs = std::filesystem;
@@ -95,13 +107,7 @@ Status writeCompiledProject(const Project& project, const std::string& outPath, 
   if (options.embedTextures) {
     Result<std::unique_ptr<io::ExportSource>> source = openOrigin(project, options.limits);
     if (!source) return source.error();
-    data.imageBytes.clear();
-    for (Index s = 0; s < data.sheets.size(); ++s) {
-      Result<std::string> png = sheetPng(project, s, source->get(), options.limits);
-      if (!png) return png.error();
-      data.sheets[s].image = {static_cast<Index>(data.imageBytes.size()), static_cast<uint32_t>(png->size())};
-      data.imageBytes.insert(data.imageBytes.end(), png->begin(), png->end());
-    }
+    if (Status s = embedSheetImages(data, project, source->get(), options.limits); !s) return s;
   }
   const Project packed = binary::packProject(data);
   Result<Project> verified = binary::openImage(binary::imageOf(packed), outPath, options.limits);

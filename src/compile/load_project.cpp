@@ -1,9 +1,12 @@
 // loadProject / validateExport: io → xml → compile.
+#include <algorithm>
 #include <memory>
 #include <new>
 
+#include "binary/input_kind.hpp"
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
+#include "compile/embed_sheets.hpp"
 #include "compile/export_checks.hpp"
 #include "compile/load_source.hpp"
 #include "compile/loose_sprites.hpp"
@@ -12,6 +15,7 @@
 #include "hrt/load.hpp"
 #include "io/export_source.hpp"
 #include "io/png.hpp"
+#include "io/zip_source.hpp"
 #include "xml/readers.hpp"
 
 namespace hrt {
@@ -130,7 +134,7 @@ void placeInExport(Diagnostics& diagnostics, const std::string& exportPath) {
 
 }  // namespace
 
-Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& options) {
+Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& options, SheetImages images) {
   LoadedProject loaded;
   Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
@@ -144,43 +148,61 @@ Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& o
     return inExport(paged.error(), exportPath);
   }
   Project project = binary::packProject(data.value());
+  if (images == SheetImages::Embedded) {
+    if (Status embedded = embedSheetImages(data.value(), project, &source, options.limits); !embedded) {
+      return inExport(embedded.error(), exportPath);
+    }
+    project = binary::packProject(data.value());
+  }
   // The compiled image must pass the same verification as a file from disk: what the compiler
   // accepts, every reader of .hrt files accepts too (cheap next to parsing).
   Result<Project> verified = binary::openImage(binary::imageOf(project), source.description(), options.limits);
   if (!verified) {
     return Error{verified.error().where, "compiled project fails verification: " + verified.error().message};
   }
-  project.origin = source.description();
+  if (images == SheetImages::FromSource) project.origin = source.description();
   loaded.project = std::make_shared<const Project>(std::move(project));
   return loaded;
 }
 
 namespace {
 
-// A compiled file keeps the pages it was converted with: textures beyond the side asked for are
-// an error, not a silent oversize texture.
-Status checkTextureSides(const Project& project, const std::string& path, uint32_t maxSide) {
-  if (maxSide == 0) return {};
-  for (const Sheet& sheet : project.sheets) {
-    if (static_cast<uint32_t>(sheet.width) > maxSide || static_cast<uint32_t>(sheet.height) > maxSide) {
-      return makeError(path, 0, "a texture of this compiled file is " + std::to_string(sheet.width) + "x" +
-                                    std::to_string(sheet.height) + ", larger than the largest side " +
-                                    std::to_string(maxSide) + " asked for; convert the export with that side");
-    }
-  }
-  return {};
-}
-
 Result<LoadedProject> loadFromPath(const std::string& path, const LoadOptions& options) {
-  if (binary::isProjectFile(path)) {
-    Result<Project> compiled = binary::readProjectFile(path, options.limits);
-    if (!compiled) return compiled.error();
-    if (Status s = checkTextureSides(*compiled, path, options.maxTextureSide); !s) return s.error();
-    return LoadedProject{std::make_shared<const Project>(std::move(compiled.value())), {}};
-  }
+  if (binary::isProjectFile(path)) return openCompiledProject(path, options);
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(path, options.limits);
   if (!source) return source.error();
   return loadProject(**source, options);   // folders and archives describe themselves by `path`
+}
+
+// A .tbg or a .hrt through a reader, told apart by its first bytes.
+Result<LoadedProject> loadFromReader(ByteReader& reader, const std::string& name, const LoadOptions& options) {
+  std::byte head[8] = {};
+  const size_t headSize = static_cast<size_t>(std::min<uint64_t>(reader.size(), sizeof head));
+  const std::span<std::byte> first(head, headSize);
+  if (Status s = reader.read(0, first); !s) {
+    Error e = s.error();
+    if (e.where.file.empty()) e.where.file = name;
+    e.message = "cannot read the first bytes: " + e.message;
+    return e;
+  }
+  const binary::InputKind kind = binary::kindOfBytes(first);
+  if (kind == binary::InputKind::Compiled) return openCompiledProject(reader, name, options);
+  if (kind != binary::InputKind::Archive) {
+    return makeError(name, 0, "neither a .tbg (ZIP) archive nor a compiled .hrt (it starts with bytes " +
+                                  io::hexBytes(std::string_view(reinterpret_cast<const char*>(first.data()), first.size())) + "); an export folder opens by its path");
+  }
+  const uint64_t size = reader.size();
+  if (size > options.limits.maxTotalBytes || size > std::string().max_size()) {
+    return makeError(name, 0, "archive of " + std::to_string(size) + " bytes exceeds the limit of " +
+                                  std::to_string(options.limits.maxTotalBytes));
+  }
+  // The archive whole in memory, as openZipFile keeps archives of ordinary size: libzip then
+  // reads its entries in place.
+  std::string bytes(static_cast<size_t>(size), '\0');
+  if (Status s = binary::readAll(reader, std::as_writable_bytes(std::span<char>(bytes)), name); !s) return s.error();
+  Result<std::unique_ptr<io::ExportSource>> source = io::openZipMemory(std::move(bytes), name, options.limits);
+  if (!source) return source.error();
+  return loadProject(**source, options, SheetImages::Embedded);
 }
 
 }  // namespace
@@ -193,6 +215,20 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
   } catch (const std::bad_alloc&) {
     return makeError(path, 0, "out of memory while loading");
   }
+}
+
+Result<LoadedProject> loadProject(ByteReader& reader, std::string_view name, const LoadOptions& options) {
+  const std::string file(name);
+  try {
+    return loadFromReader(reader, file, options);
+  } catch (const std::bad_alloc&) {
+    return makeError(file, 0, "out of memory while loading");
+  }
+}
+
+Result<LoadedProject> loadProject(std::span<const std::byte> bytes, std::string_view name, const LoadOptions& options) {
+  MemoryReader reader(bytes);
+  return loadProject(reader, name, options);
 }
 
 Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options) {

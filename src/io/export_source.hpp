@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hrt/error.hpp"
@@ -32,6 +33,9 @@ class ExportSource {
   // Human-readable origin, e.g. "/path/to/export" or "/path/to/Manhole.tbg".
   virtual const std::string& description() const = 0;
 };
+
+// A file's first bytes as hex ("50 4b 03 04"; "<empty file>"), for messages about what it is not.
+std::string hexBytes(std::string_view bytes);
 
 // Opens a folder or a .tbg archive (detected by content: ZIP signature). The archive may hold
 // the export at its root or inside a single top-level folder. Entries with absolute paths or '..'

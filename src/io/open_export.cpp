@@ -12,9 +12,8 @@
 
 namespace hrt::io {
 
-namespace {
-
 std::string hexBytes(std::string_view bytes) {
+  if (bytes.empty()) return "<empty file>";
   std::string out;
   for (unsigned char c : bytes) {
     char buf[4];
@@ -23,8 +22,6 @@ std::string hexBytes(std::string_view bytes) {
   }
   return out;
 }
-
-}  // namespace
 
 Result<std::unique_ptr<ExportSource>> openExport(const std::string& path,
                                                  const LoadLimits& limits) {
@@ -59,7 +56,7 @@ Result<std::unique_ptr<ExportSource>> openExport(const std::string& path,
   if (!looksLikeZip(first)) {
     return makeError(path, 0,
                      "not a ZIP archive (it starts with bytes " +
-                         (first.empty() ? std::string("<empty file>") : hexBytes(first)) +
+                         hexBytes(first) +
                          ", expected 50 4b 03 04); give an export folder or a .tbg archive");
   }
   return openZipFile(path, limits);

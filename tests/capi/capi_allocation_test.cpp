@@ -6,6 +6,7 @@
 
 #include "allocation_counter.hpp"
 #include "hrt/hrt.h"
+#include "hrt/hrt_import.h"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
 
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
   hrt_project* project = nullptr;
   hrt_instance* instance = nullptr;
   uint32_t prop = 0;
-  if (!ok(hrt_project_open(argv[1], &project)) || !ok(hrt_instance_create(project, &instance)) ||
+  if (!ok(hrt_import_open(argv[1], nullptr, &project)) || !ok(hrt_instance_create(project, &instance)) ||
       !ok(hrt_instance_play(instance, "Hop_Walk", nullptr)) ||
       !ok(hrt_instance_attach_prop(instance, "Hop_Props", "Hop_Balloon", "Hop_Hand_R", nullptr, &prop)) ||
       !ok(hrt_instance_play_prop(instance, prop, nullptr))) {

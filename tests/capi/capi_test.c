@@ -5,6 +5,7 @@
  * Each CASE is one CTest test (tests/capi/CMakeLists.txt). The .tbg and .hrt are made from the
  * demo folder at build time. */
 #include <hrt/hrt.h>
+#include <hrt/hrt_import.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -67,9 +68,14 @@ static int file_exists(const char* path) {
   return 1;
 }
 
+/* The runtime opens the .hrt; exports go through the importer. */
 static hrt_project* open_demo(const char* path) {
   hrt_project* project = NULL;
-  REQUIRE(hrt_project_open(path, &project) == HRT_OK && project != NULL);
+  if (ends_with(path, ".hrt")) {
+    REQUIRE(hrt_project_open(path, &project) == HRT_OK && project != NULL);
+  } else {
+    REQUIRE(hrt_import_open(path, NULL, &project) == HRT_OK && project != NULL);
+  }
   return project;
 }
 
@@ -147,6 +153,17 @@ static void test_errors(void) {
   CHECK_FAILS(hrt_project_open("", &project), HRT_ERROR_LOAD);
   /* A file that is no export at all: this source file. */
   CHECK_FAILS(hrt_project_open(__FILE__, &project), HRT_ERROR_LOAD);
+  /* Exports are the importer's: the runtime says so and where to go. */
+  CHECK_FAILS(hrt_project_open(demo_folder, &project), HRT_ERROR_UNSUPPORTED);
+  CHECK(project == NULL && strstr(hrt_last_error(), "hrt_import_open") != NULL && strstr(hrt_last_error(), "hrt convert") != NULL);
+  CHECK_FAILS(hrt_project_open_with(demo_tbg, NULL, &project), HRT_ERROR_UNSUPPORTED);
+  CHECK(strstr(hrt_last_error(), demo_tbg) != NULL && strstr(hrt_last_error(), "archive") != NULL);
+  CHECK(strcmp(hrt_status_name(HRT_ERROR_UNSUPPORTED), "HRT_ERROR_UNSUPPORTED") == 0);
+  CHECK_FAILS(hrt_import_open("/nonexistent/hrt/export", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(project == NULL && strstr(hrt_last_error(), "nonexistent") != NULL);
+  CHECK_FAILS(hrt_import_open(NULL, NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_import_open(demo_folder, NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_import_open(__FILE__, NULL, &project), HRT_ERROR_LOAD);
 
   /* Null handles, for every function that takes one. */
   CHECK_FAILS(hrt_project_retain(NULL), HRT_ERROR_INVALID_ARGUMENT);
@@ -692,7 +709,7 @@ static void test_pages(void) {
 
   memset(&options, 0, sizeof options);
   options.max_texture_side = 400;
-  REQUIRE(hrt_project_open_with(demo_folder, &options, &project) == HRT_OK);
+  REQUIRE(hrt_import_open(demo_folder, &options, &project) == HRT_OK);
   CHECK_OK(hrt_project_sheet_count(project, &sheets));
   for (i = 0; i < sheets; ++i) {
     hrt_sheet_info info;
@@ -711,12 +728,12 @@ static void test_pages(void) {
   CHECK_OK(hrt_instance_destroy(instance));
   CHECK_OK(hrt_project_release(project));
 
-  REQUIRE(hrt_project_open_with(demo_folder, NULL, &project) == HRT_OK); /* null options: as opened */
+  REQUIRE(hrt_import_open(demo_folder, NULL, &project) == HRT_OK); /* null options: as opened */
   CHECK_OK(hrt_project_sheet_count(project, &sheets_plain));
   CHECK(sheets_plain == 2 && sheets > sheets_plain);
   CHECK_OK(hrt_project_release(project));
   options.max_texture_side = 300; /* the balloon is 340 pixels tall */
-  CHECK_FAILS(hrt_project_open_with(demo_folder, &options, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open(demo_folder, &options, &project), HRT_ERROR_LOAD);
   CHECK(project == NULL);
 }
 
@@ -997,6 +1014,205 @@ static void test_instances(void) {
   for (i = 0; i < N; ++i) CHECK_OK(hrt_instance_destroy(instances[i])); /* the last frees the project */
 }
 
+/* ---- opening from memory and through a reader ---------------------------------------------- */
+
+typedef struct {
+  unsigned char* bytes;
+  size_t size;
+} file_bytes;
+
+static file_bytes read_whole(const char* path) {
+  file_bytes f = {NULL, 0};
+  FILE* in = fopen(path, "rb");
+  long n;
+  REQUIRE(in != NULL);
+  REQUIRE(fseek(in, 0, SEEK_END) == 0 && (n = ftell(in)) > 0 && fseek(in, 0, SEEK_SET) == 0);
+  f.size = (size_t)n;
+  f.bytes = (unsigned char*)malloc(f.size);
+  REQUIRE(f.bytes != NULL && fread(f.bytes, 1, f.size, in) == f.size);
+  fclose(in);
+  return f;
+}
+
+/* A reader over bytes that checks what hrt asks of it. `fail_at`: the read covering that offset
+ * fails (or -1). `true_size`: how many bytes there really are (a reader whose size lies). */
+typedef struct {
+  const unsigned char* bytes;
+  uint64_t true_size;
+  int64_t fail_at;
+  int reads, bad_requests;
+  uint64_t largest;
+} test_source;
+
+static hrt_status test_read(void* user, uint64_t offset, void* buffer, size_t length) {
+  test_source* src = (test_source*)user;
+  ++src->reads;
+  if (length > src->largest) src->largest = length;
+  if (length > (1u << 20)) ++src->bad_requests; /* pieces of at most 1 MiB, as documented */
+  if (src->fail_at >= 0 && (uint64_t)src->fail_at >= offset && (uint64_t)src->fail_at < offset + length) {
+    return HRT_ERROR_INTERNAL;
+  }
+  if (offset > src->true_size || length > src->true_size - offset) return HRT_ERROR_INVALID_ARGUMENT;
+  memcpy(buffer, src->bytes + offset, length);
+  return HRT_OK;
+}
+
+static hrt_reader reader_of(test_source* src, uint64_t size) {
+  hrt_reader r;
+  r.user = src;
+  r.size = size;
+  r.read = test_read;
+  return r;
+}
+
+static uint32_t clip_count_of(hrt_project* project) {
+  uint32_t n = 0;
+  CHECK_OK(hrt_project_clip_count(project, &n));
+  return n;
+}
+
+static void test_memory(void) {
+  file_bytes hrt = read_whole(demo_hrt), tbg = read_whole(demo_tbg);
+  hrt_project* project = NULL;
+  hrt_project* reference = open_demo(demo_hrt);
+  const uint32_t clips = clip_count_of(reference);
+  uint32_t sheets = 0, i;
+
+  /* The runtime: a .hrt from memory is the same project; a .tbg is the importer's. */
+  CHECK_OK(hrt_project_open_memory(hrt.bytes, hrt.size, "demo.hrt", NULL, &project));
+  REQUIRE(project != NULL);
+  CHECK(clip_count_of(project) == clips);
+  CHECK_OK(hrt_project_release(project));
+  CHECK_FAILS(hrt_project_open_memory(tbg.bytes, tbg.size, "demo.tbg", NULL, &project), HRT_ERROR_UNSUPPORTED);
+  CHECK(project == NULL && strstr(hrt_last_error(), "demo.tbg") != NULL && strstr(hrt_last_error(), "hrt_import_open") != NULL);
+
+  /* The importer: a .tbg from memory, told by content whatever its name; its sheets are kept in the
+   * project, so their pixels come without a file. */
+  CHECK_OK(hrt_import_open_memory(tbg.bytes, tbg.size, "renamed.bin", NULL, &project));
+  REQUIRE(project != NULL);
+  CHECK(clip_count_of(project) == clips);
+  CHECK_OK(hrt_project_sheet_count(project, &sheets));
+  CHECK(sheets == 2);
+  for (i = 0; i < sheets; ++i) {
+    hrt_sheet_info info;
+    int32_t w = 0, h = 0;
+    uint8_t* rgba;
+    CHECK_OK(hrt_project_sheet_info(project, i, &info));
+    CHECK(info.png != NULL && info.png_size > 8 && info.file_path == NULL);
+    CHECK_FAILS(hrt_project_sheet_pixels(project, i, NULL, 0, &w, &h), HRT_ERROR_BUFFER_TOO_SMALL);
+    CHECK(w == info.width && h == info.height && w > 0);
+    rgba = (uint8_t*)malloc((size_t)w * (size_t)h * 4);
+    CHECK_OK(hrt_project_sheet_pixels(project, i, rgba, (size_t)w * (size_t)h * 4, &w, &h));
+    free(rgba);
+  }
+  { /* no export to read the sound from: an error that says so */
+    size_t size = 0;
+    CHECK_FAILS(hrt_project_read_file(project, "audio/hop.wav", NULL, 0, &size), HRT_ERROR_LOAD);
+  }
+  CHECK_OK(hrt_project_release(project));
+  CHECK_OK(hrt_import_open_memory(hrt.bytes, hrt.size, NULL, NULL, &project));
+  CHECK(clip_count_of(project) == clips);
+  CHECK_OK(hrt_project_release(project));
+
+  /* Hostile values, both parts alike. */
+  CHECK_FAILS(hrt_project_open_memory(NULL, 16, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK(project == NULL);
+  CHECK_FAILS(hrt_import_open_memory(NULL, 16, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_project_open_memory(hrt.bytes, hrt.size, "x", NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_import_open_memory(hrt.bytes, hrt.size, "x", NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_project_open_memory(NULL, 0, "empty.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "empty.hrt") != NULL);
+  CHECK_FAILS(hrt_import_open_memory(hrt.bytes, 0, "empty.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "empty.tbg") != NULL);
+  /* Truncated: a load error naming the input and a byte offset. */
+  CHECK_FAILS(hrt_project_open_memory(hrt.bytes, hrt.size / 2, "half.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "half.hrt at byte") != NULL);
+  CHECK_FAILS(hrt_import_open_memory(tbg.bytes, tbg.size / 2, "half.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "half.tbg") != NULL);
+  CHECK_FAILS(hrt_import_open_memory(hrt.bytes + 8, 64, "junk", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "junk") != NULL);
+  CHECK(project == NULL);
+  CHECK_OK(hrt_project_release(reference));
+  free(hrt.bytes);
+  free(tbg.bytes);
+}
+
+static void test_reader(void) {
+  file_bytes hrt = read_whole(demo_hrt), tbg = read_whole(demo_tbg);
+  hrt_project* project = NULL;
+  test_source src;
+  hrt_reader reader;
+  uint32_t clips;
+
+  memset(&src, 0, sizeof src);
+  src.bytes = hrt.bytes;
+  src.true_size = hrt.size;
+  src.fail_at = -1;
+  reader = reader_of(&src, hrt.size);
+  CHECK_OK(hrt_project_open_reader(&reader, "demo.hrt", NULL, &project));
+  REQUIRE(project != NULL);
+  clips = clip_count_of(project);
+  CHECK(clips > 0 && src.reads > 0 && src.bad_requests == 0);
+  CHECK_OK(hrt_project_release(project));
+
+  memset(&src, 0, sizeof src);
+  src.bytes = tbg.bytes;
+  src.true_size = tbg.size;
+  src.fail_at = -1;
+  reader = reader_of(&src, tbg.size);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "demo.tbg", NULL, &project), HRT_ERROR_UNSUPPORTED);
+  CHECK_OK(hrt_import_open_reader(&reader, "demo.tbg", NULL, &project));
+  REQUIRE(project != NULL);
+  CHECK(clip_count_of(project) == clips && src.bad_requests == 0);
+  CHECK_OK(hrt_project_release(project));
+
+  /* A read that fails: a load error naming the input, where, and the reader's status. */
+  src.bytes = hrt.bytes;
+  src.true_size = hrt.size;
+  src.fail_at = (int64_t)(hrt.size / 2);
+  reader = reader_of(&src, hrt.size);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "failing.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(project == NULL && strstr(hrt_last_error(), "failing.hrt") != NULL &&
+        strstr(hrt_last_error(), "HRT_ERROR_INTERNAL") != NULL);
+  src.fail_at = 0;
+  CHECK_FAILS(hrt_import_open_reader(&reader, "failing.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "failing.tbg") != NULL);
+
+  /* A size that lies: larger than the bytes (the reader refuses past its end), smaller (truncated),
+   * and far beyond every limit (refused before anything is read or allocated). */
+  src.fail_at = -1;
+  reader = reader_of(&src, hrt.size + 100);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "longer.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "longer.hrt") != NULL);
+  reader = reader_of(&src, hrt.size - 1);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "shorter.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "shorter.hrt") != NULL);
+  src.reads = 0;
+  reader = reader_of(&src, UINT64_MAX);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "huge.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "exceeds the limit") != NULL);
+  src.bytes = tbg.bytes;
+  src.true_size = tbg.size;
+  CHECK_FAILS(hrt_import_open_reader(&reader, "huge.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK(strstr(hrt_last_error(), "exceeds the limit") != NULL);
+  CHECK(src.reads <= 4); /* the first bytes only, to tell what it is */
+  reader = reader_of(&src, 0);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "none.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open_reader(&reader, "none.tbg", NULL, &project), HRT_ERROR_LOAD);
+
+  /* Null arguments. */
+  CHECK_FAILS(hrt_project_open_reader(NULL, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_import_open_reader(NULL, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  reader.read = NULL;
+  CHECK_FAILS(hrt_project_open_reader(&reader, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_import_open_reader(&reader, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
+  reader = reader_of(&src, tbg.size);
+  CHECK_FAILS(hrt_import_open_reader(&reader, "x", NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK(project == NULL);
+  free(hrt.bytes);
+  free(tbg.bytes);
+}
+
 int main(int argc, char** argv) {
   const char* which;
   if (argc != 5) {
@@ -1031,6 +1247,10 @@ int main(int argc, char** argv) {
     test_skins();
   } else if (strcmp(which, "instances") == 0) {
     test_instances();
+  } else if (strcmp(which, "memory") == 0) {
+    test_memory();
+  } else if (strcmp(which, "reader") == 0) {
+    test_reader();
   } else {
     fprintf(stderr, "capi_test: unknown case '%s'\n", which);
     return 2;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hrt/hrt.h"
+#include "hrt/hrt_import.h"
 
 namespace {
 
@@ -59,7 +60,7 @@ uint64_t playOne(hrt_project* project, int which, std::string& error) {
 TEST(CApiThread, InstancesOnSeveralThreadsAgreeWithOneThreadAndKeepTheirOwnErrors) {
   const std::string demo = std::string(HRT_SOURCE_DIR) + "/examples/demo";
   hrt_project* project = nullptr;
-  ASSERT_EQ(hrt_project_open(demo.c_str(), &project), HRT_OK) << hrt_last_error();
+  ASSERT_EQ(hrt_import_open(demo.c_str(), nullptr, &project), HRT_OK) << hrt_last_error();
   constexpr int kAll = kThreads * kInstancesPerThread;
 
   std::vector<uint64_t> alone(kAll);

@@ -32,6 +32,8 @@ for f in include/hrt/hrt.h include/hrt/playback.hpp include/hrt/load.hpp bin/hrt
 done
 "$prefix/bin/hrt" info "$demo" >"$work/hrt_info.txt" || fail "the installed hrt CLI failed"
 expect "$work/hrt_info.txt" "Hop_Walk"
+# c_minimal is a game that ships compiled projects: it opens a .hrt.
+"$prefix/bin/hrt" convert "$demo" -o "$work/demo.hrt" >"$work/convert.log" || fail "the installed hrt convert failed"
 
 # The consumers build with the same compilers as hrt; Ninja when there is one.
 generator=()
@@ -56,7 +58,7 @@ cmake -S "$src/examples/c_minimal" -B "$work/c_minimal" "${generator[@]}" -DCMAK
   || { cat "$work/c_minimal.configure.log"; fail "configuring c_minimal"; }
 cmake --build "$work/c_minimal" >"$work/c_minimal.build.log" \
   || { cat "$work/c_minimal.build.log"; fail "building c_minimal"; }
-"$work/c_minimal/c_minimal" "$demo" Hop_Walk >"$work/c_minimal.txt"
+"$work/c_minimal/c_minimal" "$work/demo.hrt" Hop_Walk >"$work/c_minimal.txt"
 expect "$work/c_minimal.txt" "^clip Hop_Props: props, 24 frames$"
 expect "$work/c_minimal.txt" "^step [0-9]+: sound hop\.wav at frame 5 \(.*audio/hop\.wav\)$"
 expect "$work/c_minimal.txt" "^draw: [1-9][0-9]* vertices"
@@ -73,7 +75,7 @@ pkg-config --exists hrt || fail "pkg-config does not find hrt.pc"
 # shellcheck disable=SC2046  # pkg-config's output is a list of words by design
 cc -std=c99 -Wall -Wextra -Werror -pedantic "$src/examples/c_minimal/main.c" -o "$work/c_minimal_pc" \
    $(pkg-config --cflags --libs hrt) || fail "building c_minimal with pkg-config"
-LD_LIBRARY_PATH="$prefix/$libdir" "$work/c_minimal_pc" "$demo" Hop_Walk >"$work/c_minimal_pc.txt"
+LD_LIBRARY_PATH="$prefix/$libdir" "$work/c_minimal_pc" "$work/demo.hrt" Hop_Walk >"$work/c_minimal_pc.txt"
 cmp -s "$work/c_minimal.txt" "$work/c_minimal_pc.txt" || fail "the pkg-config build prints other results"
 
 rm -rf "$work"

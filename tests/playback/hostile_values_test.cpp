@@ -12,6 +12,7 @@
 #include "hrt/crowd.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/hrt.h"
+#include "hrt/hrt_import.h"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
 #include "hrt/render.hpp"
@@ -201,7 +202,7 @@ TEST_F(HostileValues, CrowdsAndClipBoundsTakeHostileFrames) {
 // The C API over the same values: a status other than HRT_OK with a message, or a finite result.
 TEST_F(HostileValues, TheCApi) {
   hrt_project* p = nullptr;
-  ASSERT_EQ(hrt_project_open(kDemo.c_str(), &p), HRT_OK) << hrt_last_error();
+  ASSERT_EQ(hrt_import_open(kDemo.c_str(), nullptr, &p), HRT_OK) << hrt_last_error();
   hrt_instance* in = nullptr;
   ASSERT_EQ(hrt_instance_create(p, &in), HRT_OK);
   auto expectFailure = [](hrt_status s, const char* what) {

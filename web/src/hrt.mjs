@@ -1,7 +1,7 @@
 // hrt for JavaScript: a thin layer over the C API (capi/hrt.h) of the WebAssembly module.
-// Exports are loaded into the module's in-memory file system and opened with hrt_project_open, so
-// folders, .tbg archives (or any zipped export folder) and compiled .hrt files take the same path
-// as natively. Every failing call throws an HrtError carrying hrt's own message. docs/web.md.
+// Exports are loaded into the module's in-memory file system and opened with hrt_import_open (the
+// runtime-only module: hrt_project_open, compiled .hrt only), so folders, .tbg archives (or any
+// zipped export folder) and compiled .hrt files take the same path as natively. Every failing call throws an HrtError carrying hrt's own message. docs/web.md.
 import * as L from './layout.mjs';
 
 const EVENT_TYPES = ['started', 'looped', 'ended', 'sound', 'marker'];
@@ -138,7 +138,10 @@ class Hrt {
 
   openPath(path, dir, name, bytes) {
     try {
-      this.withStrings([path], (p) => this.check(this.m._hrt_project_open(p, this.scratch)));
+      // The full module has the importer; the runtime-only one opens .hrt files alone.
+      const m = this.m;
+      const open = m._hrt_import_open ? (p) => m._hrt_import_open(p, 0, this.scratch) : (p) => m._hrt_project_open(p, this.scratch);
+      this.withStrings([path], (p) => this.check(open(p)));
     } catch (e) {
       removeTree(this.m.FS, dir);
       // Messages name the in-memory path; show the name the caller gave instead.

@@ -1,0 +1,43 @@
+/* hrt_import.h — the importer's part of hrt's C API (libhrt_import; docs/c-api.md).
+ *
+ * Opens exports as Toon Boom Harmony writes them: a folder (stage.xml …), a .tbg archive, or a
+ * compiled .hrt, told apart by content (a .tbg or .hrt in memory by its first bytes, "PK" or the
+ * .hrt magic), and reads the files of an export. The projects it makes are the runtime's
+ * hrt_project (<hrt/hrt.h>): everything else is there. A game that ships only .hrt files needs
+ * neither this header nor libhrt_import. */
+#ifndef HRT_IMPORT_H
+#define HRT_IMPORT_H
+
+#include "hrt/hrt.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Reads and compiles an export (or opens a .hrt). HRT_ERROR_LOAD names the file and line (XML)
+ * or byte offset (.hrt, archives) of the first error; warnings: hrt_project_warning. */
+HRT_API hrt_status hrt_import_open(const char* path, const hrt_open_options* options, hrt_project** out_project);
+/* The same from the bytes of one .tbg or .hrt file, which are copied. `name` (may be null) names
+ * the input in messages. A .tbg's sheet images are kept in the project (there is no file to read
+ * them from later); hrt_project_read_file has no export to read from. */
+HRT_API hrt_status hrt_import_open_memory(const void* data, size_t size, const char* name,
+                                          const hrt_open_options* options, hrt_project** out_project);
+/* The same through a reader (<hrt/hrt.h>); a .tbg is read whole, up to the load limits. */
+HRT_API hrt_status hrt_import_open_reader(const hrt_reader* reader, const char* name,
+                                          const hrt_open_options* options, hrt_project** out_project);
+
+/* The bytes of one file of the export the project was loaded from, whatever its container (folder,
+ * .tbg archive, or the export a .hrt file refers to): e.g. a sound's "audio/<name>", which
+ * hrt_sound_info.path cannot give for an archive. relative_path may not leave the export. *out_size
+ * is set even when the buffer is too small (HRT_ERROR_BUFFER_TOO_SMALL), so a first call with a
+ * null buffer asks the size. Each call reads the file anew: read sounds once, at load.
+ * HRT_ERROR_LOAD: the file is missing, outside the export or unreadable (hrt_last_error says which). */
+HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char* relative_path, uint8_t* buffer,
+                                         size_t capacity, size_t* out_size);
+
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HRT_IMPORT_H */

@@ -1,0 +1,48 @@
+// Opening a compiled .hrt: the runtime's loading (libhrt_runtime, no XML). Exports (folders,
+// .tbg archives) are the importer's: hrt/load.hpp (libhrt_import), or `hrt convert` ahead of time.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "hrt/byte_reader.hpp"
+#include "hrt/error.hpp"
+#include "hrt/limits.hpp"
+#include "hrt/project.hpp"
+
+namespace hrt {
+
+struct LoadOptions {
+  LoadLimits limits;
+  // The largest texture side the engine takes (0: any). Sheets wider or taller are repacked into
+  // pages of at most that side, and draw data names each batch's page (Project::textureOf). A
+  // compiled .hrt keeps the pages it was converted with; opening one whose textures exceed this
+  // side is an error that says to convert it with the side.
+  uint32_t maxTextureSide = 0;
+};
+
+struct LoadedProject {
+  std::shared_ptr<const Project> project;
+  Diagnostics diagnostics;   // warnings: unknown tags/attributes, missing sprites, ...
+};
+
+// Opens a compiled .hrt file: read into one buffer, verified (errors give the byte offset),
+// evaluated in place. A folder or a .tbg is refused with a message saying it is an export, to be
+// loaded with hrt::loadProject (the importer) or converted with `hrt convert`. Project::origin is
+// the file's folder joined with the texture root recorded at conversion.
+Result<LoadedProject> openCompiledProject(const std::string& path, const LoadOptions& options = {});
+
+// The same from bytes in memory, which are copied (they need not outlive the call). `name` names
+// the input in messages. The project has no origin: textures not embedded in the file, and the
+// export's other files (sounds), cannot be read through it; convert with --embed-textures.
+Result<LoadedProject> openCompiledProject(std::span<const std::byte> bytes, std::string_view name,
+                                          const LoadOptions& options = {});
+
+// The same through a reader: reader.size() is checked against options.limits.maxTotalBytes before
+// anything is read, then the bytes are read in pieces into one buffer.
+Result<LoadedProject> openCompiledProject(ByteReader& reader, std::string_view name, const LoadOptions& options = {});
+
+}  // namespace hrt
