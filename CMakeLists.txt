@@ -27,9 +27,6 @@ endif()
 if(HRT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # stb_image calls memcpy(NULL, p, 0) for an empty first IDAT chunk (fuzz/regressions/png/): a
-  # harmless zero-length copy in third-party code, so that one check is off for its translation unit.
-  set_source_files_properties(src/io/stb_impl.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
 endif()
 
 if(HRT_SANITIZE_THREAD)
@@ -38,6 +35,15 @@ if(HRT_SANITIZE_THREAD)
   endif()
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+
+option(HRT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; the libraries are instrumented)" OFF)
+if(HRT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HRT_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  set(HRT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Threads REQUIRED)
@@ -51,57 +57,68 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
 include(GNUInstallDirs)
 
-# The library: every layer under src/ (one folder per layer, see docs/architecture.md) and the C API
-# (capi/). Compiled once, position-independent, into an OBJECT library; hrt_core (static, libhrt.a,
-# exported as hrt::hrt_static) and hrt_shared (libhrt.so, exported as hrt::hrt) are both made of
-# those objects. The CLI, tests and benchmarks link hrt_core. See docs/packaging.md.
-file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-# The OpenGL backend is its own optional target (hrt_gl below): the core never depends on GL.
-list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
+# Two libraries (docs/architecture.md, docs/packaging.md):
+#   hrt_runtime  model, binary (.hrt), image (PNG), eval, render, playback and the C API's runtime
+#                part (hrt.h). No XML, no archives: it needs no pugixml, libzip or polyclipping.
+#   hrt_import   io, xml, compile (loading exports, convert, loose-sprite packing), outline
+#                polygons and the C API's importer part (hrt_import.h); built over hrt_runtime.
+# Each is compiled once, position-independent and with hidden visibility (only HRT_API
+# declarations are exported, include/hrt/export.hpp), into an OBJECT library, then made into a
+# shared and a static library. src/<layer>/CMakeLists.txt and capi/CMakeLists.txt list the sources.
 # Consumers write #include <hrt/hrt.h> (its installed place); the build tree gets the same path.
 configure_file(capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
 configure_file(capi/hrt_import.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt_import.h COPYONLY)
 set(HRT_PUBLIC_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-add_library(hrt_objects OBJECT ${HRT_SOURCES} capi/hrt_c.cpp capi/hrt_import_c.cpp)
-target_include_directories(hrt_objects PUBLIC ${HRT_PUBLIC_INCLUDES} PRIVATE src)
-target_include_directories(hrt_objects SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(hrt_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING Threads::Threads)
-target_compile_options(hrt_objects PRIVATE ${HRT_WARNINGS})
-set_target_properties(hrt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(hrt_runtime_objects OBJECT)
+add_library(hrt_import_objects OBJECT)
+foreach(objects IN ITEMS hrt_runtime_objects hrt_import_objects)
+  target_include_directories(${objects} PUBLIC ${HRT_PUBLIC_INCLUDES} PRIVATE src)
+  target_include_directories(${objects} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  target_compile_options(${objects} PRIVATE ${HRT_WARNINGS})
+  set_target_properties(${objects} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endforeach()
+target_link_libraries(hrt_runtime_objects PRIVATE Threads::Threads)
+target_link_libraries(hrt_import_objects PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+if(HRT_FUZZ)
+  # The fuzz tree instruments the libraries themselves (and nothing else uses them there).
+  foreach(objects IN ITEMS hrt_runtime_objects hrt_import_objects)
+    target_compile_options(${objects} PRIVATE ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g)
+  endforeach()
+endif()
+add_subdirectory(src)
+add_subdirectory(capi)
 
-foreach(lib IN ITEMS hrt_core hrt_shared)
-  if(lib STREQUAL hrt_core)
-    add_library(${lib} STATIC $<TARGET_OBJECTS:hrt_objects>)
-    set_target_properties(${lib} PROPERTIES EXPORT_NAME hrt_static)
-  else()
-    add_library(${lib} SHARED $<TARGET_OBJECTS:hrt_objects>)
-    set_target_properties(${lib} PROPERTIES EXPORT_NAME hrt VERSION ${PROJECT_VERSION}
-                          SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-  endif()
-  set_target_properties(${lib} PROPERTIES OUTPUT_NAME hrt)
+# Shared libraries: SONAME libhrt_runtime.so.0 / libhrt_import.so.0 while hrt is 0.x (the ABI
+# policy is in docs/packaging.md). Static ones: libhrt_runtime.a, libhrt_import.a.
+add_library(hrt_runtime SHARED $<TARGET_OBJECTS:hrt_runtime_objects>)
+add_library(hrt_runtime_static STATIC $<TARGET_OBJECTS:hrt_runtime_objects>)
+add_library(hrt_import SHARED $<TARGET_OBJECTS:hrt_import_objects>)
+add_library(hrt_import_static STATIC $<TARGET_OBJECTS:hrt_import_objects>)
+foreach(lib IN ITEMS hrt_runtime hrt_runtime_static hrt_import hrt_import_static)
+  string(REGEX REPLACE "_static$" "" name ${lib})
+  set_target_properties(${lib} PROPERTIES OUTPUT_NAME ${name} EXPORT_NAME ${lib})
   target_include_directories(${lib} PUBLIC ${HRT_PUBLIC_INCLUDES})
   target_compile_features(${lib} PUBLIC cxx_std_20)
-  # Static: pugixml, libzip and polyclipping become part of the link interface (hrtConfig.cmake
-  # finds them).
-  target_link_libraries(${lib} PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING Threads::Threads)
 endforeach()
-# The test oracles use nlohmann-json through hrt_core; installed consumers do not need it.
-target_link_libraries(hrt_core PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-add_library(hrt::hrt ALIAS hrt_shared)
-add_library(hrt::hrt_static ALIAS hrt_core)
-
-# The command-line tool.
-# tools/common: option parsing and view framing shared with hrt-viewer.
-file(GLOB HRT_TOOLS_COMMON_SOURCES CONFIGURE_DEPENDS tools/common/*.cpp)
-# The counting operator new is linked only into what reports allocations (hrt bench, the tests).
-list(REMOVE_ITEM HRT_TOOLS_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/common/allocation_counter.cpp)
-file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS tools/hrt/*.cpp)
-add_executable(hrt ${HRT_CLI_SOURCES} ${HRT_TOOLS_COMMON_SOURCES} tools/common/allocation_counter.cpp)
-target_include_directories(hrt PRIVATE src tools/common)
-target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(hrt PRIVATE hrt_core)
-target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
+set_target_properties(hrt_runtime hrt_import PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# The shared libraries link their dependencies themselves and refuse undefined symbols (what one
+# leaves to the other must be exported by it).
+target_link_options(hrt_runtime PRIVATE -Wl,--no-undefined)
+target_link_options(hrt_import PRIVATE -Wl,--no-undefined)
+target_link_libraries(hrt_runtime PRIVATE Threads::Threads)
+target_link_libraries(hrt_import PUBLIC hrt_runtime PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+# Static: what they need becomes part of their link interface (hrtConfig.cmake finds it).
+target_link_libraries(hrt_runtime_static PUBLIC Threads::Threads)
+target_link_libraries(hrt_import_static PUBLIC hrt_runtime_static PkgConfig::PUGIXML PkgConfig::LIBZIP PkgConfig::POLYCLIPPING)
+foreach(lib IN ITEMS hrt_runtime hrt_runtime_static hrt_import hrt_import_static)
+  add_library(hrt::${lib} ALIAS ${lib})
+endforeach()
+# Everything, static: what the CLI, the tests and the benchmarks link. The test oracles use
+# nlohmann-json through it; installed consumers do not need it.
+add_library(hrt_core INTERFACE)
+target_link_libraries(hrt_core INTERFACE hrt_import_static $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # The OpenGL 3.3 backend (hrt_gl), hrt-viewer and the SDL2 example: built when libepoxy (GL
 # loader), SDL2 and Dear ImGui are found (scripts/install-deps.sh installs them).
@@ -112,25 +129,12 @@ if(HRT_BUILD_VIEWER)
   pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 endif()
 if(HRT_BUILD_VIEWER AND EPOXY_FOUND)
-  file(GLOB HRT_GL_SOURCES CONFIGURE_DEPENDS src/render/gl/*.cpp)
-  add_library(hrt_gl STATIC ${HRT_GL_SOURCES})
-  target_include_directories(hrt_gl PRIVATE src)
-  target_link_libraries(hrt_gl PUBLIC hrt_core PkgConfig::EPOXY)
-  target_compile_options(hrt_gl PRIVATE ${HRT_WARNINGS})
+  add_subdirectory(src/render/gl)
 else()
   message(STATUS "hrt: libepoxy not found: no OpenGL backend, viewer or SDL2 example")
 endif()
-if(TARGET hrt_gl AND SDL2_FOUND AND IMGUI_FOUND)
-  file(GLOB HRT_VIEWER_SOURCES CONFIGURE_DEPENDS tools/viewer/*.cpp)
-  add_executable(hrt-viewer ${HRT_VIEWER_SOURCES} ${HRT_TOOLS_COMMON_SOURCES})
-  target_include_directories(hrt-viewer PRIVATE src tools/common)
-  # Third-party headers as SYSTEM includes: their warnings are not ours.
-  target_include_directories(hrt-viewer SYSTEM PRIVATE ${CLI11_INCLUDE_DIR} ${SDL2_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
-  target_link_libraries(hrt-viewer PRIVATE hrt_gl ${IMGUI_LINK_LIBRARIES} ${SDL2_LINK_LIBRARIES} ${CMAKE_DL_LIBS})
-  target_compile_options(hrt-viewer PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
-elseif(HRT_BUILD_VIEWER)
-  message(STATUS "hrt: SDL2 or Dear ImGui not found: no hrt-viewer")
-endif()
+# The CLI (tools/hrt), hrt-viewer (tools/viewer), what they share (tools/common, tools/report).
+add_subdirectory(tools)
 if(SDL2_FOUND)
   add_executable(hrt_example_sdl2 examples/sdl2/main.cpp)
   target_include_directories(hrt_example_sdl2 SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS})
@@ -138,128 +142,61 @@ if(SDL2_FOUND)
   target_compile_options(hrt_example_sdl2 PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
 endif()
 
-# Installation: headers, both libraries, the CLI, a CMake package (find_package(hrt): hrt::hrt,
-# hrt::hrt_static) and hrt.pc. Both files are relocatable: they find the prefix from where they are.
-# gl_renderer.hpp stays out until hrt_gl itself is installed.
-install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
+# Installation: headers, the libraries (shared and static), hrt_gl with its header, the CLI, a
+# CMake package (find_package(hrt): hrt::hrt_runtime, hrt::hrt_import, their _static variants,
+# hrt::hrt_gl; hrt::hrt and hrt::hrt_static as before) and hrt.pc / hrt_runtime.pc. Both kinds of
+# file are relocatable: they find the prefix from where they are. docs/packaging.md.
+install(DIRECTORY include/hrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development FILES_MATCHING PATTERN "*.hpp"
         PATTERN "gl_renderer.hpp" EXCLUDE)
-install(FILES capi/hrt.h capi/hrt_import.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt)
-install(TARGETS hrt_shared EXPORT hrtTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS hrt_core EXPORT hrtStaticTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS hrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES capi/hrt.h capi/hrt_import.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt COMPONENT development)
+install(TARGETS hrt_runtime hrt_import EXPORT hrtTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hrt_runtime_static EXPORT hrtRuntimeStaticTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hrt_import_static EXPORT hrtStaticTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TARGET hrt_gl)
+  install(FILES include/hrt/gl_renderer.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrt COMPONENT development)
+  install(TARGETS hrt_gl EXPORT hrtGlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
+install(TARGETS hrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 if(TARGET hrt-viewer)
-  install(TARGETS hrt-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS hrt-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endif()
 set(HRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hrt)
-install(EXPORT hrtTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
-install(EXPORT hrtStaticTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR})
+install(EXPORT hrtTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR} COMPONENT development)
+install(EXPORT hrtRuntimeStaticTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR} COMPONENT development)
+install(EXPORT hrtStaticTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR} COMPONENT development)
+if(TARGET hrt_gl)
+  install(EXPORT hrtGlTargets NAMESPACE hrt:: DESTINATION ${HRT_CMAKE_DIR} COMPONENT development)
+endif()
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/hrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hrtConfig.cmake
                               INSTALL_DESTINATION ${HRT_CMAKE_DIR})
 # 0.x: a new minor version may break the API.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hrtConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hrtConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hrtConfigVersion.cmake
-        DESTINATION ${HRT_CMAKE_DIR})
+        DESTINATION ${HRT_CMAKE_DIR} COMPONENT development)
 file(RELATIVE_PATH HRT_PC_PREFIX_FROM_PCDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 string(REGEX REPLACE "/$" "" HRT_PC_PREFIX_FROM_PCDIR "${HRT_PC_PREFIX_FROM_PCDIR}")
-configure_file(cmake/hrt.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hrt.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hrt.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+foreach(pc IN ITEMS hrt hrt_runtime)
+  configure_file(cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT development)
+endforeach()
+include(cmake/packaging.cmake)
 
-# libFuzzer targets (fuzz/README.md, scripts/fuzz.sh); clang only. The library is compiled a second
-# time, instrumented for coverage and with ASan + UBSan (hrt_fuzz_core), so hrt_core, the CLI and
-# the tests of the same tree are unchanged. Build them with the `hrt_fuzz` target.
-option(HRT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# libFuzzer targets (fuzz/CMakeLists.txt, fuzz/README.md, scripts/fuzz.sh): build-fuzz/ only.
 if(HRT_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "HRT_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
-  endif()
-  set(HRT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  # stb_image calls memcpy(NULL, p, 0) for an empty first IDAT chunk (UBSan nonnull-attribute,
-  # fuzz/regressions/png/): until src/io/stb_impl.cpp avoids it, that one check is off there.
-  add_library(hrt_fuzz_stb OBJECT src/io/stb_impl.cpp)
-  target_include_directories(hrt_fuzz_stb PRIVATE src)
-  target_include_directories(hrt_fuzz_stb SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-  target_compile_options(hrt_fuzz_stb PRIVATE ${HRT_WARNINGS} ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g
-                         -fno-sanitize=nonnull-attribute)
-  set(HRT_FUZZ_LIB_SOURCES ${HRT_SOURCES})
-  list(FILTER HRT_FUZZ_LIB_SOURCES EXCLUDE REGEX "/src/io/stb_impl\\.cpp$")
-  add_library(hrt_fuzz_core STATIC ${HRT_FUZZ_LIB_SOURCES} $<TARGET_OBJECTS:hrt_fuzz_stb>)
-  target_include_directories(hrt_fuzz_core PUBLIC include src)
-  target_include_directories(hrt_fuzz_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-  target_link_libraries(hrt_fuzz_core PRIVATE PkgConfig::PUGIXML PkgConfig::LIBZIP PUBLIC nlohmann_json::nlohmann_json)
-  target_compile_options(hrt_fuzz_core PRIVATE ${HRT_WARNINGS} PUBLIC ${HRT_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link -g)
-  target_link_options(hrt_fuzz_core PUBLIC -fsanitize=address,undefined)
-
-  add_library(hrt_fuzz_support STATIC fuzz/fuzz_support.cpp fuzz/xml_mutator.cpp)
-  target_include_directories(hrt_fuzz_support PUBLIC fuzz)
-  target_link_libraries(hrt_fuzz_support PUBLIC hrt_fuzz_core)
-  target_compile_options(hrt_fuzz_support PRIVATE ${HRT_WARNINGS})
-
-  set(HRT_FUZZ_TARGETS stage_xml skeleton_xml animation_xml drawing_animation_xml sprite_sheets_xml
-      sprite_crop project_xml tbg_zip hrt_file png)
-  add_custom_target(hrt_fuzz)
-  foreach(name IN LISTS HRT_FUZZ_TARGETS)
-    add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
-    target_link_libraries(fuzz_${name} PRIVATE hrt_fuzz_support)
-    target_compile_options(fuzz_${name} PRIVATE ${HRT_WARNINGS} -fsanitize=fuzzer)
-    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-    add_dependencies(hrt_fuzz fuzz_${name})
-  endforeach()
+  add_subdirectory(fuzz)
 endif()
 
 if(HRT_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
-  file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  # tests/capi/ and tests/oom/ have programs of their own (their CMakeLists.txt).
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/(capi|oom)/")
-  if(HRT_SANITIZE_THREAD)
-    # The ThreadSanitizer tree only runs the multi-threaded tests (test.sh: ctest -R Thread), which
-    # by convention have "Thread" in their suite or test name: build just the files declaring one.
-    set(HRT_THREAD_TEST_SOURCES)
-    foreach(test_source IN LISTS HRT_TEST_SOURCES)
-      file(STRINGS ${test_source} thread_tests REGEX "^[ \t]*TEST(_F|_P)?\\([^)]*Thread")
-      if(thread_tests)
-        list(APPEND HRT_THREAD_TEST_SOURCES ${test_source})
-      endif()
-    endforeach()
-    set(HRT_TEST_SOURCES ${HRT_THREAD_TEST_SOURCES})
-  endif()
-  # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
-  # allocation_counter: the counting operator new the allocation tests read (as hrt bench does).
-  add_executable(hrt_tests ${HRT_TEST_SOURCES} fuzz/fuzz_support.cpp tools/common/allocation_counter.cpp)
-  target_include_directories(hrt_tests PRIVATE src tests fuzz tools/common)
-  target_include_directories(hrt_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-  target_link_libraries(hrt_tests PRIVATE hrt_core GTest::gtest GTest::gtest_main PkgConfig::LIBZIP PkgConfig::PUGIXML)
-  target_compile_options(hrt_tests PRIVATE ${HRT_WARNINGS})
-  target_compile_definitions(hrt_tests PRIVATE
-    HRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    HRT_CLI_PATH="$<TARGET_FILE:hrt>")
-  add_dependencies(hrt_tests hrt)
-  if(TARGET hrt-viewer)
-    # tests/viewer run the viewer under Xvfb; without it they report themselves as skipped.
-    target_compile_definitions(hrt_tests PRIVATE HRT_VIEWER_PATH="$<TARGET_FILE:hrt-viewer>")
-    add_dependencies(hrt_tests hrt-viewer)
-  endif()
-  include(GoogleTest)
-  gtest_discover_tests(hrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
-  add_subdirectory(tests/capi)
-  add_subdirectory(tests/oom)
-  add_subdirectory(tests/install)
+  add_subdirectory(tests)
 endif()
 
 if(HRT_BUILD_BENCH)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    file(GLOB HRT_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-    if(HRT_BENCH_SOURCES)
-      add_executable(hrt_bench ${HRT_BENCH_SOURCES})
-      target_include_directories(hrt_bench PRIVATE src)
-      target_link_libraries(hrt_bench PRIVATE hrt_core benchmark::benchmark)
-      target_compile_definitions(hrt_bench PRIVATE HRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    endif()
-  endif()
+  add_subdirectory(bench)
 endif()

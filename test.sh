@@ -6,8 +6,8 @@
 #      viewer tests run here too, with leak checking off for the viewer process only: Mesa, X and
 #      SDL keep allocations until exit that LeakSanitizer would blame on the viewer, while ASan's
 #      and UBSan's other checks stay meaningful (tests/viewer/viewer_process.hpp);
-#   3. the multi-threaded tests (every test with "Thread" in its suite or test name) in
-#      build-tsan/ under ThreadSanitizer;
+#   3. the multi-threaded tests (CTest label `thread`, tests/CMakeLists.txt) in build-tsan/ under
+#      ThreadSanitizer;
 #   4. every libFuzzer target (fuzz/README.md) for HRT_FUZZ_SECONDS under ASan + UBSan, after
 #      replaying its regression inputs; a crash fails the run and prints the reproducer's path;
 #   5. the web stage (tests/web/run.sh, docs/web.md): the WebAssembly build, its unit tests under
@@ -97,9 +97,9 @@ else
   section "ThreadSanitizer build (build-tsan/)"
   ./scripts/build.sh tsan hrt_tests || fail "ThreadSanitizer build"
 
-  section "ThreadSanitizer tests (ctest -R Thread)"
-  # --no-tests=error: a filter that matches nothing (a renamed suite) fails instead of passing.
-  if ! ctest --test-dir build-tsan -R Thread --output-on-failure --no-tests=error -j "$jobs" 2>&1 |
+  section "ThreadSanitizer tests (ctest -L thread)"
+  # --no-tests=error: a label that matches nothing (no test carries it) fails instead of passing.
+  if ! ctest --test-dir build-tsan -L thread --output-on-failure --no-tests=error -j "$jobs" 2>&1 |
        tee "$logdir/tsan.log"; then
     fail "ThreadSanitizer tests"
   fi
@@ -138,7 +138,7 @@ else
   echo "ASan+UBSan: skipped (HRT_SKIP_ASAN=1)"
 fi
 if [[ $tsan_ran == 1 ]]; then
-  echo "TSan (Thread tests): $(grep -E '^[0-9]+% tests passed' "$logdir/tsan.log")"
+  echo "TSan (thread tests): $(grep -E '^[0-9]+% tests passed' "$logdir/tsan.log")"
 else
   echo "TSan: skipped (HRT_SKIP_TSAN=1)"
 fi

@@ -14,7 +14,7 @@
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt::bench {
 
@@ -85,12 +85,12 @@ std::string generatedArchive(int resolutions) {
   write(root / "animation.xml", "<animations><animation name=\"A\"><attrlinks/><timedvalues/></animation></animations>");
   write(root / "drawingAnimation.xml", "<drawingAnimations><drawingAnimation name=\"D\" spritesheet=\"sheet\">" +
                                            drawings + "</drawingAnimation></drawingAnimations>");
-  io::Image png{96, 96, std::vector<uint8_t>(96 * 96 * 4)};
+  image::Image png{96, 96, std::vector<uint8_t>(96 * 96 * 4)};
   for (size_t i = 0; i < png.rgba.size(); ++i) png.rgba[i] = static_cast<uint8_t>((i * 2654435761u) >> 24);
   for (int r = 0; r < resolutions; ++r) {
     for (int s = 0; s < 90; ++s) {
       const fs::path base = root / "sprites/sheet" / ("res" + std::to_string(r)) / ("part_" + std::to_string(s) + ".png");
-      Result<std::string> bytes = io::encodePng(png);
+      Result<std::string> bytes = image::encodePng(png);
       if (!bytes) return {};
       write(base, *bytes);
       write(base.string() + ".sprite", "<crop pivotX=\"3\" pivotY=\"-2\" scaleX=\"1\" scaleY=\"1\" rectX=\"4\" "

@@ -10,9 +10,12 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hrt/hrt.h"
+#include "image/png.hpp"
 #include "hrt/open.hpp"
+#include "hrt/playback.hpp"
 
 namespace hrt::capi {
 
@@ -20,12 +23,22 @@ namespace hrt::capi {
 HRT_API hrt_status fail(hrt_status status, std::string_view message) noexcept;
 HRT_API hrt_status fail(hrt_status status, const Error& error) noexcept;
 
-// A handle with one reference over a loaded project (its warnings kept as strings).
-HRT_API hrt_status adopt(LoadedProject loaded, hrt_project** out);
+// Decodes a sheet of a project (hrt_project_sheet_pixels).
+using SheetImageSource = Result<image::Image> (*)(const Project& project, Index sheet);
+
+// A handle with one reference over a loaded project (its warnings kept as strings); its sheets'
+// pixels come from `sheetImage`, or from the runtime's reader when null.
+HRT_API hrt_status adopt(LoadedProject loaded, hrt_project** out, SheetImageSource sheetImage = nullptr);
+// An instance's parts, for the importer's outline polygons: HRT_ERROR_STATE before any play.
+HRT_API hrt_status requirePlaying(const hrt_instance* instance);
+HRT_API ClipInstance& clipOf(hrt_instance* instance);
+HRT_API std::vector<std::vector<Vec2>>& polygonsOf(hrt_instance* instance);
+HRT_API const std::vector<std::vector<Vec2>>& polygonsOf(const hrt_instance* instance);
+
 // The loaded project as a handle, or its error as HRT_ERROR_LOAD.
-inline hrt_status adoptOrFail(Result<LoadedProject> loaded, hrt_project** out) {
+inline hrt_status adoptOrFail(Result<LoadedProject> loaded, hrt_project** out, SheetImageSource sheetImage = nullptr) {
   if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
-  return adopt(std::move(loaded.value()), out);
+  return adopt(std::move(loaded.value()), out, sheetImage);
 }
 HRT_API const Project& modelOf(const hrt_project* project);
 

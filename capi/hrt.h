@@ -19,11 +19,7 @@
 extern "C" {
 #endif
 
-#if defined(_WIN32)
-#define HRT_API
-#else
-#define HRT_API __attribute__((visibility("default")))
-#endif
+#include "hrt/export.hpp" /* HRT_API: what the shared libraries export */
 
 #define HRT_VERSION_MAJOR 0
 #define HRT_VERSION_MINOR 1
@@ -367,11 +363,6 @@ typedef struct {
 HRT_API hrt_status hrt_instance_bounds(hrt_instance* instance, hrt_bounds* out_bounds);
 /* Convex hull of what is drawn, counter-clockwise (the instance's buffer). */
 HRT_API hrt_status hrt_instance_convex_hull(hrt_instance* instance, const hrt_point** out_points, size_t* out_count);
-/* Outline polygons of what is drawn: computes them and gives their number; read each with
- * hrt_instance_outline_polygon (valid until the instance next changes). */
-HRT_API hrt_status hrt_instance_outline_polygons(hrt_instance* instance, uint32_t* out_polygon_count);
-HRT_API hrt_status hrt_instance_outline_polygon(const hrt_instance* instance, uint32_t polygon,
-                                                const hrt_point** out_points, size_t* out_count);
 /* What hrt_instance_node_at found. */
 typedef struct {
   const char* node_name; /* the node whose drawing it is, or null when nothing is drawn there */

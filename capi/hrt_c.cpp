@@ -19,11 +19,11 @@
 
 #include "binary/input_kind.hpp"
 #include "capi_bridge.hpp"
-#include "hrt/convert.hpp"
 #include "hrt/open.hpp"
 #include "hrt/playback.hpp"
 #include "hrt/render.hpp"
 #include "model/resolution_error.hpp"
+#include "render/sheet_image.hpp"
 
 // The draw data is handed out in place: the C structs must be the C++ ones, byte for byte.
 static_assert(sizeof(hrt_vertex) == sizeof(hrt::RenderVertex) && offsetof(hrt_vertex, x) == offsetof(hrt::RenderVertex, x) &&
@@ -56,6 +56,9 @@ struct hrt_project {
   std::unordered_map<uint64_t, size_t> arenaOffset;   // (offset << 32 | size) in the table → arena
   std::vector<std::string> soundPaths;                // per Project::sounds; "" when not on disk
   std::vector<std::string> sheetPaths;                // per Project::sheets; "" when not on disk
+  // Where sheet pixels come from: the importer's for projects it opened (archives, loose
+  // sprites), else the runtime's (embedded PNGs, PNG files of a folder).
+  hrt::capi::SheetImageSource sheetImage = nullptr;
 
   const char* cstr(hrt::StringRef s) const {
     if (s.size == 0) return "";
@@ -210,8 +213,9 @@ hrt_status startClip(hrt_instance* in, const char* clip, const hrt_play_options*
 
 namespace hrt::capi {
 
-hrt_status adopt(LoadedProject loaded, hrt_project** out) {
+hrt_status adopt(LoadedProject loaded, hrt_project** out, SheetImageSource sheetImage) {
   auto p = std::make_unique<hrt_project>();
+  p->sheetImage = sheetImage;
   p->project = std::move(loaded.project);
   for (const Diagnostic& d : loaded.diagnostics) p->warnings.push_back(d.toString());
   addStrings(*p);
@@ -221,6 +225,11 @@ hrt_status adopt(LoadedProject loaded, hrt_project** out) {
 }
 
 const Project& modelOf(const hrt_project* project) { return *project->project; }
+
+hrt_status requirePlaying(const hrt_instance* instance) { return requireClip(instance); }
+ClipInstance& clipOf(hrt_instance* instance) { return instance->clip; }
+std::vector<std::vector<Vec2>>& polygonsOf(hrt_instance* instance) { return instance->polygons; }
+const std::vector<std::vector<Vec2>>& polygonsOf(const hrt_instance* instance) { return instance->polygons; }
 
 }  // namespace hrt::capi
 
@@ -427,7 +436,8 @@ hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(p && outWidth && outHeight, "null argument");
     if (sheet >= p->project->sheets.size()) return fail(HRT_ERROR_NOT_FOUND, "sheet index out of range");
-    hrt::Result<hrt::SheetPixels> pixels = hrt::loadSheetPixels(*p->project, sheet);
+    hrt::Result<hrt::image::Image> pixels = p->sheetImage ? p->sheetImage(*p->project, sheet)
+                                                          : hrt::render::sheetImage(*p->project, sheet, hrt::LoadLimits{});
     if (!pixels) return fail(HRT_ERROR_LOAD, pixels.error());
     *outWidth = pixels->width;
     *outHeight = pixels->height;
@@ -788,26 +798,6 @@ hrt_status hrt_instance_convex_hull(hrt_instance* in, const hrt_point** outPoint
     *outCount = in->hull.size();
     return HRT_OK;
   });
-}
-
-hrt_status hrt_instance_outline_polygons(hrt_instance* in, uint32_t* outCount) {
-  return guarded([&]() -> hrt_status {
-    HRT_REQUIRE(in && outCount, "null argument");
-    *outCount = 0;
-    if (hrt_status s = requireClip(in)) return s;
-    in->clip.outlinePolygons(in->polygons);
-    *outCount = static_cast<uint32_t>(in->polygons.size());
-    return HRT_OK;
-  });
-}
-
-hrt_status hrt_instance_outline_polygon(const hrt_instance* in, uint32_t polygon, const hrt_point** outPoints,
-                                        size_t* outCount) {
-  HRT_REQUIRE(in && outPoints && outCount, "null argument");
-  if (polygon >= in->polygons.size()) return fail(HRT_ERROR_NOT_FOUND, "polygon index out of range");
-  *outPoints = reinterpret_cast<const hrt_point*>(in->polygons[polygon].data());
-  *outCount = in->polygons[polygon].size();
-  return HRT_OK;
 }
 
 hrt_status hrt_instance_node_at(hrt_instance* in, double x, double y, hrt_node_hit* out) {

@@ -36,6 +36,14 @@ HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char*
                                          size_t capacity, size_t* out_size);
 
 
+/* ---- outline polygons (they unite triangles with polyclipping, which the runtime does not link) */
+
+/* Outline polygons of what is drawn: computes them and gives their number; read each with
+ * hrt_instance_outline_polygon (valid until the instance next changes). */
+HRT_API hrt_status hrt_instance_outline_polygons(hrt_instance* instance, uint32_t* out_polygon_count);
+HRT_API hrt_status hrt_instance_outline_polygon(const hrt_instance* instance, uint32_t polygon,
+                                                const hrt_point** out_points, size_t* out_count);
+
 #ifdef __cplusplus
 }
 #endif

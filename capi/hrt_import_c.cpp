@@ -1,4 +1,5 @@
-// The C API's importer part (hrt_import.h): exports opened and compiled, files of an export read.
+// The C API's importer part (hrt_import.h): exports opened and compiled, files of an export read,
+// outline polygons (they need polyclipping, which the runtime does not link).
 // Projects are made, and failures reported, through the runtime's part (capi_bridge.hpp).
 #include "hrt/hrt_import.h"
 
@@ -7,12 +8,20 @@
 #include <string>
 
 #include "capi_bridge.hpp"
+#include "hrt/convert.hpp"
 #include "hrt/load.hpp"
 
 namespace {
 
 using hrt::capi::fail;
 using hrt::capi::guarded;
+
+// Sheets of exports: in archives, packed from loose sprites, or PNG files.
+hrt::Result<hrt::image::Image> importedSheetImage(const hrt::Project& project, hrt::Index sheet) {
+  hrt::Result<hrt::SheetPixels> pixels = hrt::loadSheetPixels(project, sheet);
+  if (!pixels) return pixels.error();
+  return hrt::image::Image{pixels->width, pixels->height, std::move(pixels->rgba)};
+}
 
 }  // namespace
 
@@ -23,7 +32,7 @@ hrt_status hrt_import_open(const char* path, const hrt_open_options* options, hr
     HRT_REQUIRE(out, "out_project is null");
     *out = nullptr;
     HRT_REQUIRE(path, "path is null");
-    return hrt::capi::adoptOrFail(hrt::loadProject(path, hrt::capi::loadOptionsOf(options)), out);
+    return hrt::capi::adoptOrFail(hrt::loadProject(path, hrt::capi::loadOptionsOf(options)), out, importedSheetImage);
   });
 }
 
@@ -33,7 +42,7 @@ hrt_status hrt_import_open_memory(const void* data, size_t size, const char* nam
     if (hrt_status s = hrt::capi::checkMemory(data, size, out)) return s;
     const std::span<const std::byte> bytes(static_cast<const std::byte*>(data), size);
     return hrt::capi::adoptOrFail(hrt::loadProject(bytes, hrt::capi::nameOr(name, "<memory>"), hrt::capi::loadOptionsOf(options)),
-                          out);
+                          out, importedSheetImage);
   });
 }
 
@@ -43,7 +52,7 @@ hrt_status hrt_import_open_reader(const hrt_reader* reader, const char* name, co
     if (hrt_status s = hrt::capi::checkReader(reader, out)) return s;
     hrt::capi::CallbackReader bytes(*reader);
     return hrt::capi::adoptOrFail(hrt::loadProject(bytes, hrt::capi::nameOr(name, "<reader>"), hrt::capi::loadOptionsOf(options)),
-                          out);
+                          out, importedSheetImage);
   });
 }
 
@@ -60,6 +69,28 @@ hrt_status hrt_project_read_file(const hrt_project* p, const char* relativePath,
     std::memcpy(buffer, bytes->data(), bytes->size());
     return HRT_OK;
   });
+}
+
+hrt_status hrt_instance_outline_polygons(hrt_instance* in, uint32_t* outCount) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && outCount, "null argument");
+    *outCount = 0;
+    if (hrt_status s = hrt::capi::requirePlaying(in)) return s;
+    std::vector<std::vector<hrt::Vec2>>& polygons = hrt::capi::polygonsOf(in);
+    hrt::capi::clipOf(in).outlinePolygons(polygons);
+    *outCount = static_cast<uint32_t>(polygons.size());
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_outline_polygon(const hrt_instance* in, uint32_t polygon, const hrt_point** outPoints,
+                                        size_t* outCount) {
+  HRT_REQUIRE(in && outPoints && outCount, "null argument");
+  const std::vector<std::vector<hrt::Vec2>>& polygons = hrt::capi::polygonsOf(in);
+  if (polygon >= polygons.size()) return fail(HRT_ERROR_NOT_FOUND, "polygon index out of range");
+  *outPoints = reinterpret_cast<const hrt_point*>(polygons[polygon].data());
+  *outCount = polygons[polygon].size();
+  return HRT_OK;
 }
 
 }  // extern "C"

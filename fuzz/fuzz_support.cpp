@@ -11,7 +11,7 @@
 #include "binary/project_image.hpp"
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 
 namespace hrt::fuzz {
 
@@ -39,13 +39,13 @@ LoadLimits fuzzLimits() {
 // ---- MemorySource ---------------------------------------------------------------------------
 
 void MemorySource::add(std::string_view path, std::string bytes) {
-  std::optional<std::string> rel = io::normalizeRelativePath(path);
+  std::optional<std::string> rel = model::normalizeRelativePath(path);
   if (!rel || rel->empty()) return;
   files_[*rel] = std::move(bytes);
 }
 
 Result<std::string> MemorySource::read(const std::string& relativePath) {
-  std::optional<std::string> rel = io::normalizeRelativePath(relativePath);
+  std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
   if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
   auto it = files_.find(*rel);
   if (it == files_.end()) return makeError(*rel, 0, "file not found in " + description_);
@@ -57,13 +57,13 @@ Result<std::string> MemorySource::read(const std::string& relativePath) {
 }
 
 bool MemorySource::exists(const std::string& relativePath) const {
-  std::optional<std::string> rel = io::normalizeRelativePath(relativePath);
+  std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
   return rel && files_.count(*rel) != 0;
 }
 
 std::vector<std::string> MemorySource::listFiles(const std::string& relativeDir) const {
   std::vector<std::string> out;
-  std::optional<std::string> dir = io::normalizeRelativePath(relativeDir);
+  std::optional<std::string> dir = model::normalizeRelativePath(relativeDir);
   if (!dir) return out;
   const std::string prefix = dir->empty() ? std::string() : *dir + '/';
   for (auto it = files_.lower_bound(prefix); it != files_.end(); ++it) {
@@ -75,7 +75,7 @@ std::vector<std::string> MemorySource::listFiles(const std::string& relativeDir)
 
 std::vector<std::string> MemorySource::listDirs(const std::string& relativeDir) const {
   std::set<std::string> dirs;
-  std::optional<std::string> dir = io::normalizeRelativePath(relativeDir);
+  std::optional<std::string> dir = model::normalizeRelativePath(relativeDir);
   if (!dir) return {};
   const std::string prefix = dir->empty() ? std::string() : *dir + '/';
   for (auto it = files_.lower_bound(prefix); it != files_.end(); ++it) {

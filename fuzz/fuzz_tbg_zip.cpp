@@ -10,7 +10,7 @@
 
 #include "compile/loose_sprites.hpp"
 #include "fuzz_support.hpp"
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 #include "io/zip_source.hpp"
 
 namespace {
@@ -21,13 +21,13 @@ constexpr int kMaxDepth = 16;
 
 void readTree(io::ExportSource& source, const std::string& dir, int depth, size_t& checksum) {
   for (const std::string& file : source.listFiles(dir)) {
-    const std::string path = io::joinPath(dir, file);
+    const std::string path = model::joinPath(dir, file);
     if (!source.exists(path)) __builtin_trap();   // a listed file must exist
     Result<std::string> bytes = source.read(path);
     if (bytes) checksum += bytes->size();
   }
   if (depth >= kMaxDepth) return;
-  for (const std::string& sub : source.listDirs(dir)) readTree(source, io::joinPath(dir, sub), depth + 1, checksum);
+  for (const std::string& sub : source.listDirs(dir)) readTree(source, model::joinPath(dir, sub), depth + 1, checksum);
 }
 
 }  // namespace

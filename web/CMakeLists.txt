@@ -103,9 +103,13 @@ set_target_properties(hrt_web_runtime PROPERTIES OUTPUT_NAME hrt-runtime SUFFIX 
 # The CLI under node: NODERAWFS gives it the real file system, so `hrt pose` reads the demo folder
 # as the native CLI does. Synchronous instantiation: node 18+ has a global fetch, which
 # emscripten 3.1.6 would try on the .wasm file's path.
-file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tools/hrt/*.cpp ${HRT_ROOT}/tools/common/*.cpp)
+file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tools/hrt/*.cpp ${HRT_ROOT}/tools/common/*.cpp
+     ${HRT_ROOT}/tools/report/*.cpp)
+set(HRT_GIT_DESCRIBE "")   # hrt --version under node names no git revision
+configure_file(${HRT_ROOT}/tools/hrt/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/tools/hrt/build_info.hpp @ONLY)
 add_executable(hrt_cli_node ${HRT_CLI_SOURCES})
-target_include_directories(hrt_cli_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tools/common)
+target_include_directories(hrt_cli_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tools ${HRT_ROOT}/tools/common
+                           ${CMAKE_CURRENT_BINARY_DIR}/tools/hrt)
 target_link_libraries(hrt_cli_node PRIVATE hrt_web_capi hrt_web_core)
 target_link_options(hrt_cli_node PRIVATE -fwasm-exceptions -Os -sNODERAWFS=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
                     -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=4194304)
@@ -123,8 +127,9 @@ if(HRT_WEB_TESTS)
   # The test itself calls std::from_chars / std::to_chars for double, which libc++ 13 lacks.
   list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/xml/number_parsing_test\\.cpp$")
   add_executable(hrt_tests_node ${HRT_TEST_SOURCES} ${HRT_ROOT}/fuzz/fuzz_support.cpp
-                 ${HRT_ROOT}/tools/common/allocation_counter.cpp)
-  target_include_directories(hrt_tests_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tests ${HRT_ROOT}/fuzz ${HRT_ROOT}/tools/common)
+                 ${HRT_ROOT}/tools/common/allocation_counter.cpp ${HRT_ROOT}/tools/report/pose_report.cpp)
+  target_include_directories(hrt_tests_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tests ${HRT_ROOT}/fuzz ${HRT_ROOT}/tools
+                             ${HRT_ROOT}/tools/common)
   target_link_libraries(hrt_tests_node PRIVATE hrt_web_capi hrt_web_core ${HRT_WEB_DEPS}/lib/libgtest_main.a
                         ${HRT_WEB_DEPS}/lib/libgtest.a)
   target_compile_definitions(hrt_tests_node PRIVATE HRT_SOURCE_DIR="${HRT_ROOT}" HRT_CLI_PATH="")

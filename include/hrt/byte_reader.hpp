@@ -8,11 +8,12 @@
 #include <cstring>
 #include <span>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 
 namespace hrt {
 
-class ByteReader {
+class HRT_API ByteReader {
  public:
   virtual ~ByteReader() = default;
   // Total bytes. hrt checks it against LoadLimits before reading, and a size larger than what

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
 #include "hrt/project.hpp"
@@ -18,7 +19,7 @@ struct ConvertOptions {
 // Writes `project` (loaded from its origin) to `outPath`. Textures are referenced by the path of
 // the export relative to the output folder, or embedded. The file is written to a temporary name
 // and renamed into place: a failure leaves no partial file and keeps any previous one.
-Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options);
+HRT_API Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options);
 
 // The image of a sheet: its PNG decoded, or a packed sheet assembled from its loose sprites.
 // Premultiplied RGBA8.
@@ -26,6 +27,6 @@ struct SheetPixels {
   int32_t width = 0, height = 0;
   std::vector<uint8_t> rgba;
 };
-Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits = {});
+HRT_API Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits = {});
 
 }  // namespace hrt

@@ -7,13 +7,14 @@
 #include <span>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/render.hpp"
 #include "hrt/thread_pool.hpp"
 
 namespace hrt {
 
-class Crowd {
+class HRT_API Crowd {
  public:
   // `count` copies of `prototype` (configured: resolution, skins), for pools of up to `maxThreads`.
   Crowd(const ClipPose& prototype, const DrawSettings& settings, size_t count, unsigned maxThreads);

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/evaluate.hpp"
 
 namespace hrt {
@@ -17,7 +18,7 @@ struct MeshGrid {
 
 // The reference grid for a w×h sprite at discretization step N: N steps on the shorter side,
 // ⌊N·long/short⌋ on the longer one, at least 1 each.
-MeshGrid meshGrid(int32_t w, int32_t h, int32_t step);
+HRT_API MeshGrid meshGrid(int32_t w, int32_t h, int32_t step);
 
 enum class BoneRegion : uint8_t { Pre, Mid, Post };
 
@@ -31,24 +32,24 @@ struct VertexWeight {
 struct BoneMatrices {
   Affine pre, mid, post;   // DS·RS⁻¹, DS·S(dL/rL, 1)·RS⁻¹, DE·RE⁻¹
 };
-BoneMatrices boneMatrices(const BonePose& bone);
+HRT_API BoneMatrices boneMatrices(const BonePose& bone);
 
 // Grid vertices of a draw in world space, before skinning: row-major from the top-left corner
 // (−w/2, +h/2) of the sprite quad, left to right, then downwards. out.size() == cols·rows.
-void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std::span<Vec2> out);
+HRT_API void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std::span<Vec2> out);
 
 // Weights of the grid vertices of `draw` against the bones of `pose` (both at the same frame).
-void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
+HRT_API void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
                     std::span<VertexWeight> out);
 
 // Skinned positions: (w1·M1 + w2·M2)·v for the grid vertices of `draw` at `pose`'s frame.
-void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
+HRT_API void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
                   std::span<const VertexWeight> weights, std::span<Vec2> out);
 
 // Weights for every (node, sprite) a clip deforms, computed once for one discretization step and
 // one resolution/skin setting, at the first frame that node draws that sprite (§10, keyed per
 // node rather than per sprite so that it never depends on playback history).
-class DeformWeights {
+class HRT_API DeformWeights {
  public:
   DeformWeights(const ClipPose& configured, int32_t step);
   int32_t step() const { return step_; }

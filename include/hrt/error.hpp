@@ -1,6 +1,8 @@
 // Errors and diagnostics shared by every layer: what went wrong, in which file, where.
 #pragma once
 
+#include "hrt/export.hpp"
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -24,7 +26,7 @@ struct Location {
   std::string container;
 };
 
-struct Error {
+struct HRT_API Error {
   Location where;
   std::string message;
 
@@ -36,7 +38,7 @@ struct Error {
 
 enum class Severity : uint8_t { Warning, Error };
 
-struct Diagnostic {
+struct HRT_API Diagnostic {
   Severity severity = Severity::Warning;
   Location where;
   std::string message;

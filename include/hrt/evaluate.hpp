@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/project.hpp"
 
@@ -82,7 +83,7 @@ struct Locator {
 // runtime: every exposure takes part and the first one in file order that covers the frame wins.
 inline constexpr int32_t kAllSkins = -1;
 
-class ClipPose {
+class HRT_API ClipPose {
  public:
   // Sets up buffers for one clip of `project`, which must outlive this object.
   ClipPose(const Project& project, Index clip);
@@ -171,9 +172,9 @@ class ClipPose {
 };
 
 // Curve values (animation.xml), as the reference's curve views compute them.
-float evaluateCurve(const Project& project, Index curve, double frame);
+HRT_API float evaluateCurve(const Project& project, Index curve, double frame);
 // 3D curves (catmull, pivot). For a catmull, `velocity` (a float curve or kNoIndex) gives the
 // fraction of arc length; without it the fraction is (frame − 1)/(lastLockedInTime − 1).
-Vec3 evaluateCurve3(const Project& project, Index curve, double frame, Index velocity = kNoIndex);
+HRT_API Vec3 evaluateCurve3(const Project& project, Index curve, double frame, Index velocity = kNoIndex);
 
 }  // namespace hrt

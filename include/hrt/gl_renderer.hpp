@@ -12,12 +12,13 @@
 #include <memory>
 #include <string>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/render.hpp"
 
 namespace hrt {
 
-class GlRenderer {
+class HRT_API GlRenderer {
  public:
   // Compiles the shaders and creates the buffers in the current context.
   static Result<std::unique_ptr<GlRenderer>> create();
@@ -47,7 +48,7 @@ class GlRenderer {
 };
 
 // An offscreen RGBA8 framebuffer, for screenshots and tests: bind it, clear, draw, read back.
-class GlImageTarget {
+class HRT_API GlImageTarget {
  public:
   GlImageTarget() = default;
   ~GlImageTarget();

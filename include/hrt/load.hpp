@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "hrt/export.hpp"
 #include "hrt/open.hpp"
 
 namespace hrt {
@@ -13,21 +14,21 @@ namespace hrt {
 // Reads and compiles an export. Fails on the first error (file:line and the problem); problems
 // that do not prevent evaluation are returned as warnings.
 // `path` is a folder, a .tbg archive or a compiled .hrt (told apart by content, not by name).
-Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options = {});
+HRT_API Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& options = {});
 
 // The same from the bytes of one file: a .tbg (ZIP) or a .hrt, told apart by their first bytes
 // ("PK" or the .hrt magic), not by `name`, which names the input in messages. The bytes are
 // copied. A .tbg read this way has its sheets' PNGs embedded in the project (there is no file to
 // read them from later), so hrt::loadSheetPixels works; readExportFile does not (no origin).
-Result<LoadedProject> loadProject(std::span<const std::byte> bytes, std::string_view name,
+HRT_API Result<LoadedProject> loadProject(std::span<const std::byte> bytes, std::string_view name,
                                   const LoadOptions& options = {});
 
 // The same through a reader (a .tbg is read whole, up to options.limits.maxTotalBytes).
-Result<LoadedProject> loadProject(ByteReader& reader, std::string_view name, const LoadOptions& options = {});
+HRT_API Result<LoadedProject> loadProject(ByteReader& reader, std::string_view name, const LoadOptions& options = {});
 
 // Checks an export as thoroughly as possible and returns every problem found (errors and
 // warnings), including those loadProject tolerates, and decodes every image.
-Diagnostics validateExport(const std::string& path, const LoadOptions& options = {});
+HRT_API Diagnostics validateExport(const std::string& path, const LoadOptions& options = {});
 
 // The bytes of one file of the export `project` was loaded from, whatever its container: a folder,
 // a .tbg archive, or the export a .hrt file refers to (Project::origin). `relativePath` is relative
@@ -35,7 +36,7 @@ Diagnostics validateExport(const std::string& path, const LoadOptions& options =
 // not leave it: absolute paths and ".." are refused. Each call opens the export anew, so a game
 // reads its sounds once, at load. Errors name the file and say why (not found, no export to read
 // from: a .hrt with embedded textures and no export beside it, too large for `limits`).
-Result<std::string> readExportFile(const Project& project, std::string_view relativePath,
+HRT_API Result<std::string> readExportFile(const Project& project, std::string_view relativePath,
                                    const LoadLimits& limits = {});
 
 }  // namespace hrt

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "hrt/export.hpp"
 #include "hrt/byte_reader.hpp"
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
@@ -33,16 +34,16 @@ struct LoadedProject {
 // evaluated in place. A folder or a .tbg is refused with a message saying it is an export, to be
 // loaded with hrt::loadProject (the importer) or converted with `hrt convert`. Project::origin is
 // the file's folder joined with the texture root recorded at conversion.
-Result<LoadedProject> openCompiledProject(const std::string& path, const LoadOptions& options = {});
+HRT_API Result<LoadedProject> openCompiledProject(const std::string& path, const LoadOptions& options = {});
 
 // The same from bytes in memory, which are copied (they need not outlive the call). `name` names
 // the input in messages. The project has no origin: textures not embedded in the file, and the
 // export's other files (sounds), cannot be read through it; convert with --embed-textures.
-Result<LoadedProject> openCompiledProject(std::span<const std::byte> bytes, std::string_view name,
+HRT_API Result<LoadedProject> openCompiledProject(std::span<const std::byte> bytes, std::string_view name,
                                           const LoadOptions& options = {});
 
 // The same through a reader: reader.size() is checked against options.limits.maxTotalBytes before
 // anything is read, then the bytes are read in pieces into one buffer.
-Result<LoadedProject> openCompiledProject(ByteReader& reader, std::string_view name, const LoadOptions& options = {});
+HRT_API Result<LoadedProject> openCompiledProject(ByteReader& reader, std::string_view name, const LoadOptions& options = {});
 
 }  // namespace hrt

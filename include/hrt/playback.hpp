@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/project.hpp"
@@ -28,7 +29,7 @@ struct DrawingHit {
   PropId prop = kNoIndex;
 };
 
-class ClipInstance {
+class HRT_API ClipInstance {
  public:
   // `project` must outlive the instance.
   explicit ClipInstance(const Project& project);
@@ -174,7 +175,7 @@ class ClipInstance {
 
 // The file of a sound (Project::sounds) on disk: the export folder's audio/<name>, or "" when
 // the export is an archive or compiled file with no folder beside it.
-std::string soundFilePath(const Project& project, Index sound);
+HRT_API std::string soundFilePath(const Project& project, Index sound);
 
 
 }  // namespace hrt

@@ -4,6 +4,8 @@
 // is trivially copyable so the whole model can be written to disk as it is.
 #pragma once
 
+#include "hrt/export.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -296,7 +298,7 @@ class Array {
 // The compiled project. Its arrays are views into one immutable buffer (`storage`), laid out as
 // the compiled .hrt file is, whether the project was compiled from XML or opened from a file.
 // Copies share the buffer.
-struct Project {
+struct HRT_API Project {
   std::string_view strings;   // string table; StringRef points into it
 #define HRT_DECLARE_ARRAY(T, name, id) Array<T> name;
   HRT_PROJECT_ARRAYS(HRT_DECLARE_ARRAY)

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
 
@@ -81,7 +82,7 @@ struct DrawSettings {
 
 // Builds draw data for poses of one clip. Bone weights are computed once, when it is created, from
 // a pose configured like the ones it will be given (same clip, resolution and skins).
-class DrawDataBuilder {
+class HRT_API DrawDataBuilder {
  public:
   DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings);
   // A copy shares nothing and rebuilds its own per-sprite grid cache on first use.
@@ -129,9 +130,9 @@ struct MaskSpec {
   Index matteSprite = kNoIndex;
   Affine matteMatrix;        // matte sprite pixels → world
 };
-void appendSpriteQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
+HRT_API void appendSpriteQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
                       const Color& tint, const MaskSpec& mask, DrawData& out);
-void appendSpriteMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid,
+HRT_API void appendSpriteMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid,
                       std::span<const Vec2> skinnedVertices, std::span<const Vec2> unskinnedVertices,
                       float opacity, const Color& tint, const MaskSpec& mask, DrawData& out);
 
@@ -143,7 +144,7 @@ struct RasterImage {
 
 // Deterministic software rasteriser: bilinear filtering with clamp-to-edge, premultiplied blending
 // (ONE, ONE_MINUS_SRC_ALPHA), matte sampling as reference §11 describes.
-class SoftwareRasterizer {
+class HRT_API SoftwareRasterizer {
  public:
   // Textures by sheet index; null entries draw nothing. Pixels are premultiplied RGBA8.
   void setTexture(Index sheet, const RasterImage* image);
@@ -160,20 +161,20 @@ struct Bounds {
   bool empty() const { return x0 > x1 || y0 > y1; }
   void add(const Bounds& b);
 };
-Bounds boundsOf(const DrawData& data);
+HRT_API Bounds boundsOf(const DrawData& data);
 // The union of the bounds of every whole frame of `clip` (resolution and settings as given).
-Bounds clipBounds(const Project& project, Index clip, std::string_view resolution = {},
+HRT_API Bounds clipBounds(const Project& project, Index clip, std::string_view resolution = {},
                   const DrawSettings& settings = {});
 
 // Collider shapes of a frame (reference §15): the convex hull of every vertex, counter-clockwise;
 // and the outlines of the union of every triangle (outer rings counter-clockwise, holes
 // clockwise), computed in 1/1024 fixed point as the reference does.
-void convexHull(const DrawData& data, std::vector<Vec2>& out);
-void outlinePolygons(const DrawData& data, std::vector<std::vector<Vec2>>& out);
+HRT_API void convexHull(const DrawData& data, std::vector<Vec2>& out);
+HRT_API void outlinePolygons(const DrawData& data, std::vector<std::vector<Vec2>>& out);
 // The front-most item whose triangles contain world point (x, y), or null.
-const DrawnItem* itemAt(const DrawData& data, double x, double y);
+HRT_API const DrawnItem* itemAt(const DrawData& data, double x, double y);
 
 // worldToPixel for a world rectangle (y up) shown in a width × height image.
-Affine viewTransform(double x0, double y0, double x1, double y1, int32_t width, int32_t height);
+HRT_API Affine viewTransform(double x0, double y0, double x1, double y1, int32_t width, int32_t height);
 
 }  // namespace hrt

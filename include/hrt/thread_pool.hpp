@@ -3,6 +3,8 @@
 // allocates nothing.
 #pragma once
 
+#include "hrt/export.hpp"
+
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -12,7 +14,7 @@
 
 namespace hrt {
 
-class ThreadPool {
+class HRT_API ThreadPool {
  public:
   // `threads` ≥ 1 counts the calling thread: ThreadPool(1) starts no thread at all.
   explicit ThreadPool(unsigned threads);

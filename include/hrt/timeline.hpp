@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/project.hpp"
 
@@ -60,7 +61,7 @@ struct Cue {
   uint32_t marker = 0;
 };
 
-class Timeline {
+class HRT_API Timeline {
  public:
   // Starts a clip `clipLength` frames long at `framesPerSecond`. Errors: an empty or inverted
   // range, a frame rate that is not positive and finite.

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "hrt/export.hpp"
 #include "hrt/byte_reader.hpp"
 
 namespace hrt::binary {
@@ -14,7 +15,7 @@ namespace hrt::binary {
 enum class InputKind { Compiled, Archive, Folder, Other };
 
 // Compiled: the .hrt magic; Archive: a ZIP signature (PK\3\4, or PK\5\6 for an empty archive).
-InputKind kindOfBytes(std::span<const std::byte> head);
+HRT_INTERNAL_API InputKind kindOfBytes(std::span<const std::byte> head);
 // The same for a file's first bytes; Folder for a directory; Other when it cannot be read.
 InputKind kindOfPath(const std::string& path);
 

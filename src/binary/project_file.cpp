@@ -13,7 +13,6 @@
 #include "binary/format.hpp"
 #include "binary/input_kind.hpp"
 #include "binary/project_image.hpp"
-#include "io/atomic_write.hpp"
 
 namespace hrt::binary {
 
@@ -37,11 +36,6 @@ FormatVersion projectFileVersion(const std::string& path) {
   }
   ::close(fd);
   return v;
-}
-
-Status writeProjectFile(const Project& project, const std::string& path) {
-  const Image image = imageOf(project);
-  return io::writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));
 }
 
 namespace {

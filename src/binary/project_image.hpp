@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
 #include "hrt/project.hpp"
@@ -19,14 +20,14 @@ struct Image {
 };
 
 // Lays the builder's arrays out as a compiled-file image and returns the Project viewing it.
-Project packProject(const ProjectData& data);
+HRT_INTERNAL_API Project packProject(const ProjectData& data);
 
 // The image a Project views (for writing it to a file).
-Image imageOf(const Project& project);
+HRT_INTERNAL_API Image imageOf(const Project& project);
 
 // Verifies an image from an untrusted source and returns the Project viewing it in place.
 // `file` names the source in errors, which give the byte offset of what is wrong.
-Result<Project> openImage(Image image, const std::string& file, const LoadLimits& limits);
+HRT_INTERNAL_API Result<Project> openImage(Image image, const std::string& file, const LoadLimits& limits);
 
 // Allocates a zeroed buffer of `size` bytes aligned for every model type.
 std::shared_ptr<std::byte> allocateImage(size_t size);

@@ -1,7 +1,7 @@
 #include "binary/verify_model.hpp"
 
 #include "binary/format.hpp"
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 
 #include <cmath>
 #include <optional>
@@ -74,7 +74,7 @@ class Verifier {
       for (Index k = c.sounds.first; k < c.sounds.end(); ++k) {
         const Sound& s = p_.sounds[k];
         if (!str(s.name) || !str(s.path) || !frame(s.time)) fail<Sound>(Section::sounds, k, "sound has an invalid name or time");
-        else if (!io::normalizeRelativePath(p_.str(s.path))) fail<Sound>(Section::sounds, k, "sound's path leads outside the export");
+        else if (!model::normalizeRelativePath(p_.str(s.path))) fail<Sound>(Section::sounds, k, "sound's path leads outside the export");
       }
     }
     for (size_t i = 0; i < p_.anchors.size(); ++i) {

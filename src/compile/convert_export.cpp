@@ -2,11 +2,12 @@
 #include <filesystem>
 
 #include "binary/project_file.hpp"
+#include "io/atomic_write.hpp"
 #include "binary/project_image.hpp"
 #include "compile/embed_sheets.hpp"
 #include "compile/loose_sprites.hpp"
 #include "hrt/convert.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt {
 
@@ -55,7 +56,7 @@ xml::SpriteSheetDoc packedSheetDoc(const Project& p, Index sheetIndex) {
 }
 
 // A packed sheet's image (loose sprites, or a page of a split sheet), copied from its sources.
-Result<io::Image> assembledSheet(const Project& p, Index sheetIndex, io::ExportSource* source,
+Result<image::Image> assembledSheet(const Project& p, Index sheetIndex, io::ExportSource* source,
                                  const LoadLimits& limits) {
   if (!source) return makeError("sprites", 0, "the project has no export to read its sprites from");
   return compile::assemblePackedSheet(*source, packedSheetDoc(p, sheetIndex), limits);
@@ -71,9 +72,9 @@ Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSourc
     return makeError(std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
   }
   if (!sheet.packed) return source->read(std::string(p.str(sheet.filename)));
-  Result<io::Image> image = assembledSheet(p, sheetIndex, source, limits);
+  Result<image::Image> image = assembledSheet(p, sheetIndex, source, limits);
   if (!image) return image.error();
-  return io::encodePng(*image);
+  return image::encodePng(*image);
 }
 
 Result<std::unique_ptr<io::ExportSource>> openOrigin(const Project& p, const LoadLimits& limits) {
@@ -112,7 +113,8 @@ Status writeCompiledProject(const Project& project, const std::string& outPath, 
   const Project packed = binary::packProject(data);
   Result<Project> verified = binary::openImage(binary::imageOf(packed), outPath, options.limits);
   if (!verified) return verified.error();
-  return binary::writeProjectFile(packed, outPath);
+  const binary::Image image = binary::imageOf(packed);
+  return io::writeFileAtomically(outPath, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));
 }
 
 Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
@@ -126,13 +128,13 @@ Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const L
   if (s.packed && s.image.count == 0) {
     // Assembled straight from the loose PNGs: encoding the sheet only to decode it again cost
     // most of a one-frame `hrt render` of a loose-sprite export, and rounded through straight alpha.
-    Result<io::Image> image = assembledSheet(project, sheet, source.get(), limits);
+    Result<image::Image> image = assembledSheet(project, sheet, source.get(), limits);
     if (!image) return image.error();
     return SheetPixels{image->width, image->height, std::move(image->rgba)};
   }
   Result<std::string> png = sheetPng(project, sheet, source.get(), limits);
   if (!png) return png.error();
-  Result<io::Image> image = io::decodePng(*png, std::string(project.str(s.filename)), limits);
+  Result<image::Image> image = image::decodePng(*png, std::string(project.str(s.filename)), limits);
   if (!image) return image.error();
   return SheetPixels{image->width, image->height, std::move(image->rgba)};
 }

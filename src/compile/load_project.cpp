@@ -14,7 +14,7 @@
 #include "compile/texture_pages.hpp"
 #include "hrt/load.hpp"
 #include "io/export_source.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 #include "io/zip_source.hpp"
 #include "xml/readers.hpp"
 
@@ -65,13 +65,13 @@ struct Pipeline {
                                                     "): " + bytes.error().toString()));
         continue;
       }
-      Result<io::ImageSize> size = io::readPngSize(*bytes, sheet.filename);
+      Result<image::ImageSize> size = image::readPngSize(*bytes, sheet.filename);
       if (!size) {
         fail(size.error());
         continue;
       }
       if (thorough) {
-        Result<io::Image> image = io::decodePng(*bytes, sheet.filename, limits);
+        Result<image::Image> image = image::decodePng(*bytes, sheet.filename, limits);
         if (!image) fail(image.error());
       }
       if (stated && (*sheet.width != size->width || *sheet.height != size->height)) {
@@ -102,7 +102,7 @@ struct Pipeline {
         docs.spriteSheets = std::move(loose.value());
         if (thorough) {
           for (const auto& sheet : docs.spriteSheets.sheets) {
-            Result<io::Image> image = compile::assemblePackedSheet(source, sheet, limits);
+            Result<image::Image> image = compile::assemblePackedSheet(source, sheet, limits);
             if (!image) fail(image.error());
           }
         }

@@ -8,7 +8,7 @@
 #include <optional>
 #include <set>
 
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 #include "xml/readers.hpp"
 
 namespace hrt::compile {
@@ -40,7 +40,7 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
                                                  const std::string& pngName,
                                                  const LoadLimits& limits,
                                                  Diagnostics& diagnostics) {
-  const std::string pngPath = io::joinPath(folder, pngName);
+  const std::string pngPath = model::joinPath(folder, pngName);
   const std::string cropPath = pngPath + ".sprite";
   Result<std::string> cropText = source.read(cropPath);
   if (!cropText) return cropText.error();
@@ -52,7 +52,7 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
 
   Result<std::string> png = source.readHead(pngPath, kPngHeadBytes);
   if (!png) return png.error();
-  Result<io::ImageSize> size = io::readPngSize(*png, pngPath);
+  Result<image::ImageSize> size = image::readPngSize(*png, pngPath);
   if (!size) return size.error();
 
   if (sprite.w == 0 && sprite.h == 0) {  // no rect in the crop file: the whole PNG
@@ -173,14 +173,14 @@ Result<xml::SpriteSheetDoc> readResolution(io::ExportSource& source, const std::
     if (endsWith(file, kCropSuffix)) {
       const std::string pngName = file.substr(0, file.size() - std::strlen(".sprite"));
       if (present.count(pngName) == 0) {
-        warn(diagnostics, io::joinPath(folder, file),
+        warn(diagnostics, model::joinPath(folder, file),
              "crop file without its image " + pngName + "; sprite skipped");
       }
       continue;
     }
     if (!endsWith(file, kPngSuffix)) continue;  // other files are not sprites
     if (present.count(file + ".sprite") == 0) {
-      warn(diagnostics, io::joinPath(folder, file),
+      warn(diagnostics, model::joinPath(folder, file),
            "image without a .png.sprite crop file (offset and scale unknown); sprite skipped");
       continue;
     }
@@ -216,7 +216,7 @@ Result<xml::SpriteSheetFile> readLooseSprites(io::ExportSource& source, const Lo
   return out;
 }
 
-Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::SpriteSheetDoc& sheet,
+Result<image::Image> assemblePackedSheet(io::ExportSource& source, const xml::SpriteSheetDoc& sheet,
                                       const LoadLimits& limits) {
   const std::string where = "sprites/" + sheet.name + "/" + sheet.resolution;
   const int32_t width = sheet.width.value_or(0);
@@ -228,13 +228,13 @@ Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sprit
         where, 0,
         "invalid packed sheet size " + std::to_string(width) + "x" + std::to_string(height));
   }
-  io::Image image;
+  image::Image image;
   image.width = width;
   image.height = height;
   image.rgba.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, 0);
   // Pages of a split sheet copy every sprite from one big PNG: decode each source once in a row.
   std::string decodedPath;
-  io::Image decoded;
+  image::Image decoded;
   for (const xml::SpriteDoc& sprite : sheet.sprites) {
     if (sprite.sourceImage.empty() || sprite.w <= 0 || sprite.h <= 0) continue;
     const std::string& file = sprite.file.empty() ? sprite.sourceImage : sprite.file;
@@ -248,12 +248,12 @@ Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sprit
     if (sprite.sourceImage != decodedPath) {
       Result<std::string> bytes = source.read(sprite.sourceImage);
       if (!bytes) return bytes.error();
-      Result<io::Image> png = io::decodePng(*bytes, sprite.sourceImage, limits);
+      Result<image::Image> png = image::decodePng(*bytes, sprite.sourceImage, limits);
       if (!png) return png.error();
       decoded = std::move(*png);
       decodedPath = sprite.sourceImage;
     }
-    const io::Image* png = &decoded;
+    const image::Image* png = &decoded;
     if (sprite.sourceX < 0 || sprite.sourceY < 0 ||
         int64_t{sprite.sourceX} + sprite.w > png->width ||
         int64_t{sprite.sourceY} + sprite.h > png->height) {

@@ -6,7 +6,7 @@
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
 #include "io/export_source.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 #include "xml/documents.hpp"
 
 namespace hrt::compile {
@@ -39,7 +39,7 @@ Result<xml::SpriteSheetFile> readLooseSprites(io::ExportSource& source, const Lo
 
 // Builds the sheet image of a packed SpriteSheetDoc: transparent, with each sprite's
 // (sourceX, sourceY, w, h) region of its sourceImage copied to (x, y). Premultiplied RGBA.
-Result<io::Image> assemblePackedSheet(io::ExportSource& source, const xml::SpriteSheetDoc& sheet,
+Result<image::Image> assemblePackedSheet(io::ExportSource& source, const xml::SpriteSheetDoc& sheet,
                                       const LoadLimits& limits);
 
 }  // namespace hrt::compile

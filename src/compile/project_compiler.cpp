@@ -15,7 +15,7 @@
 #include "compile/skeleton_builder.hpp"
 #include "compile/string_table.hpp"
 #include "compile/to_float.hpp"
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 #include "model/affine.hpp"
 
 namespace hrt::compile {
@@ -364,7 +364,7 @@ class Compiler {
       clip.sounds.first = static_cast<Index>(project_.sounds.size());
       for (const auto& s : doc.sounds) {
         // Like every path an export names, a sound's file stays inside the export.
-        const std::optional<std::string> path = io::normalizeRelativePath("audio/" + s.name);
+        const std::optional<std::string> path = model::normalizeRelativePath("audio/" + s.name);
         if (!path || path->rfind("audio/", 0) != 0) {
           error(docs_.stage.file, s.line, "sound '" + s.name + "' names a file outside the export's audio folder");
           continue;

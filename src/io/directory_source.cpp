@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 
 namespace hrt::io {
 
@@ -32,7 +32,7 @@ class DirectorySource final : public ExportSource {
 
   // The file, or its first `most` bytes.
   Result<std::string> readUpTo(const std::string& relativePath, size_t most) {
-    std::optional<std::string> rel = normalizeRelativePath(relativePath);
+    std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
     if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
     if (rel->empty()) return makeError(relativePath, 0, "not a file name");
     const std::string full = (fs::path(root_) / *rel).string();
@@ -52,7 +52,7 @@ class DirectorySource final : public ExportSource {
   }
 
   bool exists(const std::string& relativePath) const override {
-    std::optional<std::string> rel = normalizeRelativePath(relativePath);
+    std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
     if (!rel || rel->empty()) return false;
     std::error_code ec;
     return fs::is_regular_file(fs::path(root_) / *rel, ec);
@@ -120,7 +120,7 @@ class DirectorySource final : public ExportSource {
 
   std::vector<std::string> list(const std::string& relativeDir, bool wantDirs) const {
     std::vector<std::string> names;
-    std::optional<std::string> rel = normalizeRelativePath(relativeDir);
+    std::optional<std::string> rel = model::normalizeRelativePath(relativeDir);
     if (!rel) return names;
     std::error_code ec;
     fs::directory_iterator it(fs::path(root_) / *rel, ec);

@@ -12,7 +12,7 @@
 #include <map>
 #include <set>
 
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 #include "io/zip_layout.hpp"
 
 namespace hrt::io {
@@ -68,7 +68,7 @@ class ZipSource final : public ExportSource {
 
   // The entry, or its first `most` bytes (inflating no further).
   Result<std::string> readUpTo(const std::string& relativePath, size_t most) {
-    std::optional<std::string> rel = normalizeRelativePath(relativePath);
+    std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
     if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
     auto it = files_.find(*rel);
     if (it == files_.end()) return makeError(*rel, 0, "file not found in " + description_);
@@ -107,7 +107,7 @@ class ZipSource final : public ExportSource {
   }
 
   bool exists(const std::string& relativePath) const override {
-    std::optional<std::string> rel = normalizeRelativePath(relativePath);
+    std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
     return rel && files_.count(*rel) != 0;
   }
 
@@ -172,7 +172,7 @@ class ZipSource final : public ExportSource {
             "cannot read entry " + std::to_string(i) + " (" + zip_strerror(archive_.get()) + ")");
       }
       const std::string raw = rawName;
-      std::optional<std::string> name = normalizeRelativePath(raw);
+      std::optional<std::string> name = model::normalizeRelativePath(raw);
       if (!name) {
         return makeError(description_, 0,
                          "archive entry '" + raw + "' has an absolute path or a '..' component; refused" +
@@ -220,7 +220,7 @@ class ZipSource final : public ExportSource {
   template <class Table>
   static std::vector<std::string> children(const Table& table, const std::string& dir) {
     std::vector<std::string> out;
-    std::optional<std::string> d = normalizeRelativePath(dir);
+    std::optional<std::string> d = model::normalizeRelativePath(dir);
     if (!d) return out;
     const std::string prefix = d->empty() ? std::string() : *d + '/';
     for (auto it = table.lower_bound(prefix); it != table.end(); ++it) {

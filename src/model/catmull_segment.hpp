@@ -2,6 +2,7 @@
 // (tangents, arc lengths) and eval walks, in one place.
 #pragma once
 
+#include "hrt/export.hpp"
 #include "hrt/project.hpp"
 
 namespace hrt::model {
@@ -23,6 +24,6 @@ void catmullSegmentPoint(const CatmullPoint& a, const CatmullPoint& b, double u,
 double catmullStepLength(const double p[3], const double q[3]);
 
 // Length of the segment from a to b, summed over 50 samples in the scaled metric.
-double catmullSegmentLength(const CatmullPoint& a, const CatmullPoint& b);
+HRT_INTERNAL_API double catmullSegmentLength(const CatmullPoint& a, const CatmullPoint& b);
 
 }  // namespace hrt::model

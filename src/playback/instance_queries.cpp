@@ -1,4 +1,5 @@
-// Queries on an instance's current frame: bounds, collider shapes, picking.
+// Queries on an instance's current frame: bounds, collider shapes, picking (outline polygons:
+// render/outline/).
 #include <filesystem>
 
 #include "hrt/playback.hpp"
@@ -9,8 +10,6 @@ namespace hrt {
 Bounds ClipInstance::bounds() { return boundsOf(drawData()); }
 
 void ClipInstance::convexHull(std::vector<Vec2>& out) { hrt::convexHull(drawData(), out); }
-
-void ClipInstance::outlinePolygons(std::vector<std::vector<Vec2>>& out) { hrt::outlinePolygons(drawData(), out); }
 
 bool ClipInstance::drawingAt(double x, double y, DrawingHit& hit) {
   const DrawnItem* item = itemAt(drawData(), x, y);

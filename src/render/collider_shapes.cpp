@@ -1,17 +1,13 @@
-// Shapes of a drawn frame for colliders and picking (reference §15: CalculateConvexHull,
-// CalculatePolygons, which unite the skinned quads with Clipper at ×1024 fixed point).
+// Shapes of a drawn frame for colliders and picking (reference §15: CalculateConvexHull). The
+// outline polygons (CalculatePolygons) need a polygon union: render/outline/, outside the runtime.
 #include <algorithm>
 #include <cmath>
-
-#include <polyclipping/clipper.hpp>
 
 #include "hrt/render.hpp"
 
 namespace hrt {
 
 namespace {
-
-constexpr double kFixedPoint = 1024.0;
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
@@ -52,29 +48,6 @@ void convexHull(const DrawData& data, std::vector<Vec2>& out) {
     out.pop_back();   // the last point starts the other half
   }
   out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n));
-}
-
-void outlinePolygons(const DrawData& data, std::vector<std::vector<Vec2>>& out) {
-  out.clear();
-  ClipperLib::Paths triangles;
-  triangles.reserve(data.indices.size() / 3);
-  for (size_t i = 0; i + 2 < data.indices.size(); i += 3) {
-    ClipperLib::Path t;
-    for (size_t k = 0; k < 3; ++k) {
-      const Vec2 p = vertexAt(data, static_cast<uint32_t>(i + k));
-      t.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * kFixedPoint)),
-                     static_cast<ClipperLib::cInt>(std::llround(p.y * kFixedPoint)));
-    }
-    if (ClipperLib::Area(t) != 0) triangles.push_back(std::move(t));
-  }
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(triangles, ClipperLib::ptSubject, true);
-  ClipperLib::Paths united;
-  clipper.Execute(ClipperLib::ctUnion, united, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  for (const ClipperLib::Path& path : united) {
-    std::vector<Vec2>& ring = out.emplace_back();
-    for (const ClipperLib::IntPoint& p : path) ring.push_back({double(p.X) / kFixedPoint, double(p.Y) / kFixedPoint});
-  }
 }
 
 const DrawnItem* itemAt(const DrawData& data, double x, double y) {

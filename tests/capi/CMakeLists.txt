@@ -1,8 +1,8 @@
-# The C API test: C99, strict warnings, linked against the shared library (what C users load).
+# The C API test: C99, strict warnings, linked against the shared libraries (what C users load).
 add_executable(capi_test capi_test.c)
 set_target_properties(capi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(capi_test PRIVATE -Wall -Wextra -Werror -pedantic)
-target_link_libraries(capi_test PRIVATE hrt_shared m)
+target_link_libraries(capi_test PRIVATE hrt_import m)
 
 # The demo as a .tbg archive and as a compiled .hrt, made at build time.
 set(demo ${PROJECT_SOURCE_DIR}/examples/demo)

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt {
 namespace {
@@ -32,7 +32,7 @@ Extent automaticFrame(const std::string& exportPath, const std::string& clip, co
     ADD_FAILURE() << cmd;
     return e;
   }
-  Result<io::Image> image = io::decodePng(testing::readFile(out), out, {});
+  Result<image::Image> image = image::decodePng(testing::readFile(out), out, {});
   if (!image) {
     ADD_FAILURE() << image.error().toString();
     return e;

@@ -7,7 +7,7 @@
 
 #include "cli/cli_run.hpp"
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 #include "support/mini_export.hpp"
 
 namespace hrt::testing {
@@ -91,7 +91,7 @@ TEST(RenderOptions, AContactSheetSaysWhichFramesItPickedAndLabelsItsCells) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(contains(r.out, "contact sheet of 4 of 6 frames, evenly picked")) << r.out;
   EXPECT_TRUE(contains(r.out, ": 1, 2, 4, 6")) << r.out;
-  Result<io::Image> sheet = io::decodePng(readFile(out), out, LoadLimits{});
+  Result<image::Image> sheet = image::decodePng(readFile(out), out, LoadLimits{});
   ASSERT_TRUE(sheet) << sheet.error().toString();
   // Two rows of a 40-pixel cell over a 27-pixel label (three lines: export, clip, frame).
   EXPECT_EQ(sheet->width, 80);

@@ -11,7 +11,7 @@
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 #include "io/zip_source.hpp"
 #include "xml/readers.hpp"
 
@@ -129,7 +129,7 @@ TEST(FuzzRegressions, EveryTargetsFolderIsReplayed) {
 TEST(FuzzRegressions, PngInputsDecodeOrFailCleanly) {
   for (const auto& e : fs::directory_iterator(kRegressions / "png")) {
     SCOPED_TRACE(e.path().filename().string());
-    Result<io::Image> image = io::decodePng(testing::readFile(e.path()), e.path().filename().string(), {});
+    Result<image::Image> image = image::decodePng(testing::readFile(e.path()), e.path().filename().string(), {});
     if (image) {
       EXPECT_EQ(image->rgba.size(), static_cast<size_t>(image->width) * image->height * 4);
     }

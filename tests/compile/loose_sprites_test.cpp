@@ -4,7 +4,7 @@
 
 #include "io/directory_source.hpp"
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt::compile {
 namespace {
@@ -161,7 +161,7 @@ TEST(LooseSprites, AssemblesTheSheetImage) {
   ASSERT_EQ(image->height, *hd.height);
   std::vector<bool> covered(static_cast<size_t>(image->width * image->height), false);
   for (const xml::SpriteDoc& s : hd.sprites) {
-    auto png = io::decodePng(*source->read(s.sourceImage), s.sourceImage, {});
+    auto png = image::decodePng(*source->read(s.sourceImage), s.sourceImage, {});
     ASSERT_TRUE(png);
     for (int y = 0; y < s.h; ++y) {
       for (int x = 0; x < s.w; ++x) {
@@ -294,7 +294,7 @@ TEST_P(LooseSpritesSample, PacksAndMatchesTheArchivedExport) {
   auto image = assemblePackedSheet(*fromFolder, first, {});
   ASSERT_TRUE(image) << image.error().toString();
   for (const xml::SpriteDoc& s : first.sprites) {
-    auto png = io::decodePng(*fromFolder->read(s.sourceImage), s.sourceImage, {});
+    auto png = image::decodePng(*fromFolder->read(s.sourceImage), s.sourceImage, {});
     ASSERT_TRUE(png);
     const int cx = s.w / 2, cy = s.h / 2;  // spot-check the centre pixel
     const size_t to = (static_cast<size_t>(s.y + cy) * image->width + s.x + cx) * 4;

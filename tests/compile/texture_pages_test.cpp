@@ -8,7 +8,7 @@
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "io/export_source.hpp"
 #include "io/io_test_helpers.hpp"
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 
 namespace hrt::io {
 namespace {
@@ -20,19 +20,19 @@ std::unique_ptr<ExportSource> openOrDie(const std::string& path, const LoadLimit
 }
 
 TEST(IoRelativePath, NormalisesAndRefusesEscapes) {
-  EXPECT_EQ(normalizeRelativePath("a/b.xml"), "a/b.xml");
-  EXPECT_EQ(normalizeRelativePath("./a//b/"), "a/b");
-  EXPECT_EQ(normalizeRelativePath("a\\b"), "a/b");
-  EXPECT_EQ(normalizeRelativePath(""), "");
-  EXPECT_EQ(normalizeRelativePath("."), "");
-  EXPECT_EQ(normalizeRelativePath("a..b/c.."), "a..b/c..");  // only whole '..' components
-  EXPECT_FALSE(normalizeRelativePath("../x"));
-  EXPECT_FALSE(normalizeRelativePath("a/../../x"));
-  EXPECT_FALSE(normalizeRelativePath("a\\..\\x"));
-  EXPECT_FALSE(normalizeRelativePath("/etc/passwd"));
-  EXPECT_FALSE(normalizeRelativePath("\\x"));
-  EXPECT_FALSE(normalizeRelativePath("C:/x"));
-  EXPECT_FALSE(normalizeRelativePath(std::string("a\0b", 3)));
+  EXPECT_EQ(model::normalizeRelativePath("a/b.xml"), "a/b.xml");
+  EXPECT_EQ(model::normalizeRelativePath("./a//b/"), "a/b");
+  EXPECT_EQ(model::normalizeRelativePath("a\\b"), "a/b");
+  EXPECT_EQ(model::normalizeRelativePath(""), "");
+  EXPECT_EQ(model::normalizeRelativePath("."), "");
+  EXPECT_EQ(model::normalizeRelativePath("a..b/c.."), "a..b/c..");  // only whole '..' components
+  EXPECT_FALSE(model::normalizeRelativePath("../x"));
+  EXPECT_FALSE(model::normalizeRelativePath("a/../../x"));
+  EXPECT_FALSE(model::normalizeRelativePath("a\\..\\x"));
+  EXPECT_FALSE(model::normalizeRelativePath("/etc/passwd"));
+  EXPECT_FALSE(model::normalizeRelativePath("\\x"));
+  EXPECT_FALSE(model::normalizeRelativePath("C:/x"));
+  EXPECT_FALSE(model::normalizeRelativePath(std::string("a\0b", 3)));
 }
 
 TEST(IoDirectorySource, ReadsFiles) {

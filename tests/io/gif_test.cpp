@@ -33,6 +33,8 @@
 #endif
 
 namespace hrt::io {
+using image::Image;
+
 namespace {
 
 using Rgba = std::array<uint8_t, 4>;

@@ -15,7 +15,7 @@
 #include <sys/wait.h>
 
 #include "io/io_test_helpers.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt {
 namespace {
@@ -48,8 +48,8 @@ TEST_P(RenderGolden, MatchesTheCommittedImage) {
     GTEST_SKIP() << "golden image rewritten: " << golden;
   }
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing (HRT_UPDATE_GOLDEN=1 creates it)";
-  auto mine = io::decodePng(testing::readFile(out), out, {});
-  auto want = io::decodePng(testing::readFile(golden), golden.string(), {});
+  auto mine = image::decodePng(testing::readFile(out), out, {});
+  auto want = image::decodePng(testing::readFile(golden), golden.string(), {});
   ASSERT_TRUE(mine && want);
   ASSERT_EQ(mine->width, want->width);
   ASSERT_EQ(mine->height, want->height);

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "hrt/limits.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 #include "viewer/viewer_process.hpp"
 
 namespace hrt {
@@ -41,7 +41,7 @@ struct Difference {
   double mismatched = 0;   // fraction of pixels with any channel different
 };
 
-Difference compare(const io::Image& a, const io::Image& b) {
+Difference compare(const image::Image& a, const image::Image& b) {
   Difference d;
   double sum = 0;
   size_t mismatched = 0;
@@ -77,8 +77,8 @@ void expectSameImage(const Case& c, const std::string& name) {
                                                 " --screenshot " + test::quoted(gl) + " --exit");
   ASSERT_EQ(shot.status, 0) << shot.output;
 
-  Result<io::Image> a = io::decodePng(readFile(software), software.string(), LoadLimits{});
-  Result<io::Image> b = io::decodePng(readFile(gl), gl.string(), LoadLimits{});
+  Result<image::Image> a = image::decodePng(readFile(software), software.string(), LoadLimits{});
+  Result<image::Image> b = image::decodePng(readFile(gl), gl.string(), LoadLimits{});
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_EQ(a->width, b->width);
   ASSERT_EQ(a->height, b->height);

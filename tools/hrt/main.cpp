@@ -2,11 +2,16 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "version.hpp"
 
 int main(int argc, char** argv) {
   using namespace hrt::cli;
   CLI::App app{"hrt: Toon Boom Harmony game export runtime tools"};
   app.require_subcommand(1);
+  // The text ends in a newline; CLI11 adds one of its own.
+  std::string version = versionText();
+  version.pop_back();
+  app.set_version_flag("--version", version, "print hrt's version, the .hrt format version and the git revision");
 
   InfoArgs info;
   auto* infoCmd = app.add_subcommand("info", "Summarise an export: clips, skeletons, curves, sheets");

@@ -123,7 +123,7 @@ int writeGif(FrameRenderer& r, const std::vector<double>& frames, double fps, co
   // GIF delays are whole centiseconds, at least 1 (some viewers slow anything under 2 down).
   const long delay = std::clamp(std::lround(100.0 / fps), 1L, 65535L);
   io::GifColours colours;
-  io::Image frame;
+  image::Image frame;
   auto toGifFrame = [&](const RasterImage& img) {
     frame.width = img.width;
     frame.height = img.height;

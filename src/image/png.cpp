@@ -1,4 +1,4 @@
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -7,10 +7,10 @@
 #include <climits>
 #include <cstdint>
 
-#include "io/png_chunks.hpp"
-#include "io/stb_impl.hpp"
+#include "image/png_chunks.hpp"
+#include "image/stb_impl.hpp"
 
-namespace hrt::io {
+namespace hrt::image {
 
 namespace {
 
@@ -146,4 +146,4 @@ Result<std::string> encodePng(const Image& image) {
   return out;
 }
 
-}  // namespace hrt::io
+}  // namespace hrt::image

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace hrt::io {
+namespace hrt::image {
 
 struct PngDamage {
   int64_t offset = -1;   // byte offset of the damaged chunk (or of the end of a truncated file)
@@ -20,4 +20,4 @@ struct PngDamage {
 // quoted then.
 PngDamage locatePngDamage(std::string_view bytes, std::string_view decoderReason);
 
-}  // namespace hrt::io
+}  // namespace hrt::image

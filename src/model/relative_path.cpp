@@ -1,6 +1,6 @@
-#include "io/relative_path.hpp"
+#include "model/relative_path.hpp"
 
-namespace hrt::io {
+namespace hrt::model {
 
 std::optional<std::string> normalizeRelativePath(std::string_view path) {
   if (path.find('\0') != std::string_view::npos) return std::nullopt;
@@ -26,4 +26,4 @@ std::string joinPath(const std::string& folder, const std::string& name) {
   return folder.empty() ? name : folder + '/' + name;
 }
 
-}  // namespace hrt::io
+}  // namespace hrt::model

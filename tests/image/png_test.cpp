@@ -1,4 +1,4 @@
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "io/io_test_helpers.hpp"
 
-namespace hrt::io {
+namespace hrt::image {
 namespace {
 
 using hrt::testing::buildZip;
@@ -191,4 +191,4 @@ TEST(IoPng, DeflateBombIsRefused) {
 }
 
 }  // namespace
-}  // namespace hrt::io
+}  // namespace hrt::image

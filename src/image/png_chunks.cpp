@@ -1,8 +1,8 @@
-#include "io/png_chunks.hpp"
+#include "image/png_chunks.hpp"
 
 #include <array>
 
-namespace hrt::io {
+namespace hrt::image {
 
 namespace {
 
@@ -87,4 +87,4 @@ PngDamage locatePngDamage(std::string_view bytes, std::string_view decoderReason
                          " does not decode (" + why + ")"};
 }
 
-}  // namespace hrt::io
+}  // namespace hrt::image

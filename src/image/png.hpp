@@ -6,10 +6,11 @@
 #include <string_view>
 #include <vector>
 
+#include "hrt/export.hpp"
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
 
-namespace hrt::io {
+namespace hrt::image {
 
 struct ImageSize {
   int32_t width = 0, height = 0;
@@ -25,14 +26,14 @@ struct Image {
 // Reads the size from the IHDR chunk without decoding. Errors (naming `file`) for a missing PNG
 // signature, a truncated header, a first chunk that is not a 13-byte IHDR, and zero or >2^31-1
 // sides.
-Result<ImageSize> readPngSize(std::string_view bytes, const std::string& file);
+HRT_INTERNAL_API Result<ImageSize> readPngSize(std::string_view bytes, const std::string& file);
 
 // Decodes any PNG colour type and bit depth to premultiplied RGBA8. The declared size is checked
 // against limits.maxImageSide before anything is decoded, and the decoder may not allocate much
 // more than the image needs (a zlib bomb in IDAT is an error, not gigabytes).
-Result<Image> decodePng(std::string_view bytes, const std::string& file, const LoadLimits& limits);
+HRT_INTERNAL_API Result<Image> decodePng(std::string_view bytes, const std::string& file, const LoadLimits& limits);
 
 // Encodes a premultiplied image as a straight-alpha RGBA PNG (what viewers and editors expect).
-Result<std::string> encodePng(const Image& image);
+HRT_INTERNAL_API Result<std::string> encodePng(const Image& image);
 
-}  // namespace hrt::io
+}  // namespace hrt::image

@@ -1,0 +1,6 @@
+# render/ (runtime): draw data, the software rasteriser, crowds, bounds, hulls, sheet images.
+# render/outline/ (outline polygons, which need polyclipping) is the importer's; render/gl/ is
+# hrt_gl, built when libepoxy is found (../../CMakeLists.txt).
+target_sources(hrt_runtime_objects PRIVATE bounds.cpp clip_bounds.cpp collider_shapes.cpp crowd.cpp draw_data.cpp
+               sheet_image.cpp software_rasterizer.cpp thread_pool.cpp view_transform.cpp)
+target_sources(hrt_import_objects PRIVATE outline/outline_polygons.cpp)

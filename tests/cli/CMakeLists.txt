@@ -1,0 +1,2 @@
+# tests/cli: the hrt CLI, run as a process.
+target_sources(hrt_tests PRIVATE cli_test.cpp partial_write_cli_test.cpp render_framing_test.cpp render_options_test.cpp render_streaming_test.cpp)

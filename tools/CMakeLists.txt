@@ -1,0 +1,50 @@
+# The tools: the hrt CLI, hrt-viewer, and what they share. They link the libraries statically
+# (hrt_core) and use some of src/'s internals.
+
+# tools/report: JSON (the conformance schema) and text summaries of poses, for `hrt pose`,
+# `hrt render` and the conformance tests.
+add_library(hrt_report STATIC report/pose_report.cpp)
+target_include_directories(hrt_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hrt_report PUBLIC hrt_core)
+target_compile_options(hrt_report PRIVATE ${HRT_WARNINGS})
+
+# tools/common: option parsing and view framing shared by the CLI and hrt-viewer. The counting
+# operator new (allocation_counter.cpp) is linked only into what reports allocations (hrt bench,
+# the tests).
+set(HRT_TOOLS_COMMON_SOURCES common/model_names.cpp common/png_output.cpp common/render_framing.cpp
+    common/text_label.cpp)
+list(TRANSFORM HRT_TOOLS_COMMON_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+
+# `hrt --version` names the git revision the tree was configured from, when it is a git tree.
+find_package(Git QUIET)
+set(HRT_GIT_DESCRIBE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE HRT_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+configure_file(hrt/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/hrt/build_info.hpp @ONLY)
+
+add_executable(hrt hrt/main.cpp hrt/bench_command.cpp hrt/convert_command.cpp hrt/info_command.cpp
+               hrt/output_name.cpp hrt/play_command.cpp hrt/pose_command.cpp hrt/render_command.cpp
+               hrt/validate_command.cpp hrt/version.cpp ${HRT_TOOLS_COMMON_SOURCES} common/allocation_counter.cpp)
+target_include_directories(hrt PRIVATE ${PROJECT_SOURCE_DIR}/src common ${CMAKE_CURRENT_BINARY_DIR}/hrt)
+target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(hrt PRIVATE hrt_report hrt_core)
+target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
+# build/hrt, as scripts and docs name it (and not build/tools/hrt, which is a folder here).
+set_target_properties(hrt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(TARGET hrt_gl AND SDL2_FOUND AND IMGUI_FOUND)
+  add_executable(hrt-viewer viewer/main.cpp viewer/export_watcher.cpp viewer/gl_window.cpp viewer/inspector.cpp
+                 viewer/overlays.cpp viewer/screenshot.cpp viewer/sheet_textures.cpp viewer/sound_player.cpp
+                 viewer/stage.cpp viewer/ui_script.cpp viewer/viewer_app.cpp viewer/viewer_panels.cpp
+                 ${HRT_TOOLS_COMMON_SOURCES})
+  target_include_directories(hrt-viewer PRIVATE ${PROJECT_SOURCE_DIR}/src common)
+  # Third-party headers as SYSTEM includes: their warnings are not ours.
+  target_include_directories(hrt-viewer SYSTEM PRIVATE ${CLI11_INCLUDE_DIR} ${SDL2_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
+  target_link_libraries(hrt-viewer PRIVATE hrt_gl hrt_core ${IMGUI_LINK_LIBRARIES} ${SDL2_LINK_LIBRARIES} ${CMAKE_DL_LIBS})
+  target_compile_options(hrt-viewer PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
+  set_target_properties(hrt-viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+elseif(HRT_BUILD_VIEWER)
+  message(STATUS "hrt: SDL2 or Dear ImGui not found: no hrt-viewer")
+endif()
