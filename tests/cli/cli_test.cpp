@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "binary/format.hpp"
+#include "hrt/hrt.h"
 #include "cli/cli_run.hpp"
 #include "io/io_test_helpers.hpp"
 
@@ -46,6 +48,18 @@ TEST(Cli, InfoValidateAndPoseOnTheDemoExport) {
   EXPECT_EQ(pose.status, 0);
   EXPECT_EQ(pose.out.rfind("{\"export\":\"demo\",\"clip\":\"Hop_Idle\",\"kind\":\"stage\"", 0), 0u) << pose.out.substr(0, 200);
   EXPECT_NE(pose.out.find("{\"frame\":3,"), std::string::npos);
+}
+
+TEST(Cli, VersionNamesTheLibraryAndTheFormat) {
+  CliRun version = hrt("--version");
+  EXPECT_EQ(version.status, 0);
+  const std::string expected = "hrt " + std::to_string(HRT_VERSION_MAJOR) + "." + std::to_string(HRT_VERSION_MINOR) +
+                               "." + std::to_string(HRT_VERSION_PATCH) + "\n.hrt format " +
+                               std::to_string(binary::kMajorVersion) + "." + std::to_string(binary::kMinorVersion) + "\n";
+  EXPECT_EQ(version.out.rfind(expected, 0), 0u) << version.out;
+  // Then at most the git revision, on a line of its own.
+  const std::string rest = version.out.substr(std::min(expected.size(), version.out.size()));
+  EXPECT_TRUE(rest.empty() || (rest.rfind("git ", 0) == 0 && rest.find('\n') == rest.size() - 1)) << rest;
 }
 
 TEST(Cli, PlayPrintsEventsAtTheirTimes) {
