@@ -19,7 +19,15 @@
 extern "C" {
 #endif
 
-#include "hrt/export.hpp" /* HRT_API: what the shared libraries export */
+/* HRT_API: what the shared libraries export. The same definition as <hrt/export.hpp>'s, repeated
+ * so that hrt.h stands alone (FFI generators and engine plugins copy it by itself). */
+#ifndef HRT_API
+#if defined(_WIN32)
+#define HRT_API
+#else
+#define HRT_API __attribute__((visibility("default")))
+#endif
+#endif
 
 #define HRT_VERSION_MAJOR 0
 #define HRT_VERSION_MINOR 1

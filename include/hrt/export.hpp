@@ -1,4 +1,4 @@
-// What the shared libraries export (C and C++: hrt.h includes it too). They are built with hidden visibility
+// What the shared libraries export (capi/hrt.h repeats the definition, to stand alone). They are built with hidden visibility
 // (-fvisibility=hidden -fvisibility-inlines-hidden): only declarations marked HRT_API are
 // exported, so libhrt_runtime.so and libhrt_import.so export hrt's API and nothing of what they
 // are built from (stb_image, pugixml, libzip, the layers' insides). docs/packaging.md.
