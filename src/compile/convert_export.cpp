@@ -4,10 +4,12 @@
 #include <string>
 
 #include "binary/project_file.hpp"
+#include "io/atomic_write.hpp"
 #include "binary/project_image.hpp"
+#include "compile/embed_sheets.hpp"
 #include "compile/loose_sprites.hpp"
 #include "hrt/convert.hpp"
-#include "io/png.hpp"
+#include "image/png.hpp"
 
 namespace hrt {
 
@@ -56,7 +58,7 @@ xml::SpriteSheetDoc packedSheetDoc(const Project& p, Index sheetIndex) {
 }
 
 // A packed sheet's image (loose sprites, or a page of a split sheet), copied from its sources.
-Result<io::Image> assembledSheet(const Project& p, Index sheetIndex, io::ExportSource* source,
+Result<image::Image> assembledSheet(const Project& p, Index sheetIndex, io::ExportSource* source,
                                  const LoadLimits& limits) {
   if (!source) return makeError("sprites", 0, "the project has no export to read its sprites from");
   return compile::assemblePackedSheet(*source, packedSheetDoc(p, sheetIndex), limits);
@@ -72,15 +74,30 @@ Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSourc
     return makeError(std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
   }
   if (!sheet.packed) return source->read(std::string(p.str(sheet.filename)));
-  Result<io::Image> image = assembledSheet(p, sheetIndex, source, limits);
+  Result<image::Image> image = assembledSheet(p, sheetIndex, source, limits);
   if (!image) return image.error();
-  return io::encodePng(*image);
+  return image::encodePng(*image);
 }
 
 Result<std::unique_ptr<io::ExportSource>> openOrigin(const Project& p, const LoadLimits& limits) {
   if (p.origin.empty()) return std::unique_ptr<io::ExportSource>();
   return io::openExport(p.origin, limits);
 }
+
+}  // namespace
+
+Status embedSheetImages(ProjectData& data, const Project& project, io::ExportSource* source, const LoadLimits& limits) {
+  data.imageBytes.clear();
+  for (Index s = 0; s < data.sheets.size(); ++s) {
+    Result<std::string> png = sheetPng(project, s, source, limits);
+    if (!png) return png.error();
+    data.sheets[s].image = {static_cast<Index>(data.imageBytes.size()), static_cast<uint32_t>(png->size())};
+    data.imageBytes.insert(data.imageBytes.end(), png->begin(), png->end());
+  }
+  return {};
+}
+
+namespace {
 
 Status writeProject(const Project& project, const std::string& outPath, const ConvertOptions& options) {
   ProjectData data = binary::unpackProject(project);
@@ -95,18 +112,13 @@ Status writeProject(const Project& project, const std::string& outPath, const Co
   if (options.embedTextures) {
     Result<std::unique_ptr<io::ExportSource>> source = openOrigin(project, options.limits);
     if (!source) return source.error();
-    data.imageBytes.clear();
-    for (Index s = 0; s < data.sheets.size(); ++s) {
-      Result<std::string> png = sheetPng(project, s, source->get(), options.limits);
-      if (!png) return png.error();
-      data.sheets[s].image = {static_cast<Index>(data.imageBytes.size()), static_cast<uint32_t>(png->size())};
-      data.imageBytes.insert(data.imageBytes.end(), png->begin(), png->end());
-    }
+    if (Status s = embedSheetImages(data, project, source->get(), options.limits); !s) return s;
   }
   const Project packed = binary::packProject(data);
   Result<Project> verified = binary::openImage(binary::imageOf(packed), outPath, options.limits);
   if (!verified) return verified.error();
-  return binary::writeProjectFile(packed, outPath);
+  const binary::Image image = binary::imageOf(packed);
+  return io::writeFileAtomically(outPath, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));
 }
 
 Result<SheetPixels> sheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
@@ -120,13 +132,13 @@ Result<SheetPixels> sheetPixels(const Project& project, Index sheet, const LoadL
   if (s.packed && s.image.count == 0) {
     // Assembled straight from the loose PNGs: encoding the sheet only to decode it again cost
     // most of a one-frame `hrt render` of a loose-sprite export, and rounded through straight alpha.
-    Result<io::Image> image = assembledSheet(project, sheet, source.get(), limits);
+    Result<image::Image> image = assembledSheet(project, sheet, source.get(), limits);
     if (!image) return image.error();
     return SheetPixels{image->width, image->height, std::move(image->rgba)};
   }
   Result<std::string> png = sheetPng(project, sheet, source.get(), limits);
   if (!png) return png.error();
-  Result<io::Image> image = io::decodePng(*png, std::string(project.str(s.filename)), limits);
+  Result<image::Image> image = image::decodePng(*png, std::string(project.str(s.filename)), limits);
   if (!image) return image.error();
   return SheetPixels{image->width, image->height, std::move(image->rgba)};
 }

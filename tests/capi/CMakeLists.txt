@@ -1,8 +1,8 @@
-# The C API test: C99, strict warnings, linked against the shared library (what C users load).
+# The C API test: C99, strict warnings, linked against the shared libraries (what C users load).
 add_executable(capi_test capi_test.c)
 set_target_properties(capi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(capi_test PRIVATE -Wall -Wextra -Werror -pedantic)
-target_link_libraries(capi_test PRIVATE hrt_shared m)
+target_link_libraries(capi_test PRIVATE hrt_import m)
 
 # The demo as a .tbg archive and as a compiled .hrt, made at build time.
 set(demo ${PROJECT_SOURCE_DIR}/examples/demo)
@@ -17,7 +17,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/demo.hrt
 add_custom_target(capi_test_data ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/demo.tbg ${CMAKE_CURRENT_BINARY_DIR}/demo.hrt)
 add_dependencies(capi_test capi_test_data)
 
-foreach(case IN ITEMS errors project_folder project_tbg project_hrt events playback draw pages props queries skins instances)
+foreach(case IN ITEMS errors project_folder project_tbg project_hrt events playback draw pages props queries skins instances memory reader)
   add_test(NAME capi.${case}
            COMMAND capi_test ${case} ${demo} ${CMAKE_CURRENT_BINARY_DIR}/demo.tbg ${CMAKE_CURRENT_BINARY_DIR}/demo.hrt)
   set_tests_properties(capi.${case} PROPERTIES TIMEOUT 120)

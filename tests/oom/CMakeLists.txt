@@ -1,7 +1,8 @@
 # Out of memory is an error: loadProject of the demo (folder, .tbg, .hrt), and decoding its sheets
-# (PNG; the loose-sprite demo's packed sheets), with the k-th allocation failing, for every k. A program of its own, because it replaces operator new and pugixml's
-# allocator (hrt_tests keeps the counting operator new of the allocation tests); it runs in the
-# ASan tree too, where a leak or a crash on the way out fails it.
+# (PNG; the loose-sprite demo's packed sheets), with the k-th allocation failing, for every k. A
+# program of its own, because it replaces operator new and pugixml's allocator (hrt_tests keeps the
+# counting operator new of the allocation tests); it runs in the ASan tree too, where a leak or a
+# crash on the way out fails it.
 add_executable(oom_test oom_test.cpp)
 target_include_directories(oom_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(oom_test PRIVATE hrt_core PkgConfig::PUGIXML)
