@@ -8,9 +8,9 @@
 # <stamp> names the emscripten version and the source package versions, so a new toolchain or a
 # new Debian point release builds a new prefix and an old one is never half-reused. Emscripten's
 # "ports" would download their sources from elsewhere; this machine reaches Debian's archive only,
-# so the sources come through `apt-get source` with a private APT configuration (its own sources
-# list, state and cache under the prefix) whose deb-src lines are derived from the machine's
-# existing /etc/apt sources: no other host is named anywhere.
+# so the sources come through `apt-get source` with a private APT configuration under the prefix
+# (scripts/apt-source.sh) whose deb-src lines are derived from the machine's existing /etc/apt
+# sources: no other host is named anywhere.
 #
 # Header-only libraries (stb, CLI11, nlohmann-json) are copied from the Debian -dev packages
 # install-deps.sh installs: they contain no compiled code, so the host's headers are the sources.
@@ -46,28 +46,11 @@ if [[ -f $prefix/.complete ]]; then
 fi
 # An interrupted build resumes: each step below is skipped when what it installs is there.
 log "building into $prefix ($stamp_text)"
-mkdir -p "$prefix"/{apt/lists/partial,apt/cache/archives/partial,apt/sources.list.d,src,build}
+mkdir -p "$prefix"/{src,build}
 
-# deb-src lines derived from the machine's sources: deb822 files get Types: deb-src, one-line
-# files have their "deb " lines turned into "deb-src ".
-for f in /etc/apt/sources.list.d/*.sources; do
-  [[ -f $f ]] || continue
-  sed -E 's/^Types:.*/Types: deb-src/' "$f" > "$prefix/apt/sources.list.d/$(basename "$f")"
-done
-for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
-  [[ -f $f ]] || continue
-  grep -E '^[[:space:]]*deb[[:space:]]' "$f" | sed -E 's/^[[:space:]]*deb[[:space:]]/deb-src /' \
-    > "$prefix/apt/sources.list.d/$(basename "$f" .list)-src.list" || true
-done
-apt_opts=(-o "Dir::Etc::SourceList=/dev/null" -o "Dir::Etc::SourceParts=$prefix/apt/sources.list.d"
-          -o "Dir::State=$prefix/apt" -o "Dir::State::Lists=$prefix/apt/lists"
-          -o "Dir::State::status=/var/lib/dpkg/status" -o "Dir::Cache=$prefix/apt/cache"
-          -o "Debug::NoLocking=1" -o "APT::Sandbox::User=$(id -un)")
 srcdir() { find "$prefix/src" -maxdepth 1 -mindepth 1 -type d -name "$1-*" | head -1; }
 if [[ ! -f $prefix/src/.fetched ]]; then
-  log "apt-get update (private deb-src lists) and apt-get source ${sources[*]}"
-  apt-get "${apt_opts[@]}" -q update >&2
-  (cd "$prefix/src" && apt-get "${apt_opts[@]}" -q source --only-source "${sources[@]}" >&2)
+  ./scripts/apt-source.sh "$prefix/apt" "$prefix/src" "${sources[@]}"
   touch "$prefix/src/.fetched"
 fi
 [[ -n $(srcdir zlib) && -n $(srcdir libzip) && -n $(srcdir pugixml) && -n $(srcdir libpolyclipping) ]] ||
