@@ -1,0 +1,25 @@
+# The native library of the Godot addon (docs/godot.md): libhrt_godot.so, one shared object with
+# hrt's static library (built PIC in the main tree) inside it. Configured by scripts/build-godot.sh:
+#   -DGODOT_HEADERS=<scripts/godot-deps.sh's include folder>
+#   -DHRT_BUILD_DIR=<a configured and built main tree (libhrt.a, include/hrt/hrt.h)>
+cmake_minimum_required(VERSION 3.20)
+project(hrt_godot CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT GODOT_HEADERS OR NOT HRT_BUILD_DIR)
+  message(FATAL_ERROR "set GODOT_HEADERS and HRT_BUILD_DIR (scripts/build-godot.sh does)")
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HRT_DEPS REQUIRED IMPORTED_TARGET pugixml libzip polyclipping)
+find_package(Threads REQUIRED)
+
+file(GLOB HRT_GODOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(hrt_godot SHARED ${HRT_GODOT_SOURCES})
+# The GDNative headers are the engine's: not held to hrt's warning flags.
+target_include_directories(hrt_godot SYSTEM PRIVATE ${GODOT_HEADERS})
+target_include_directories(hrt_godot PRIVATE ${HRT_BUILD_DIR}/include)
+target_compile_options(hrt_godot PRIVATE -Wall -Wextra -Werror)
+# Only the GDNative entry points leave the library; hrt's own symbols stay inside it.
+set_target_properties(hrt_godot PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(hrt_godot PRIVATE ${HRT_BUILD_DIR}/libhrt.a PkgConfig::HRT_DEPS Threads::Threads
+                      -Wl,--exclude-libs,ALL -Wl,--as-needed)

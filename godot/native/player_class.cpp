@@ -1,0 +1,396 @@
+// HrtPlayer: one playing character (an hrt_instance) over an HrtProject. Coordinates it hands out
+// are the engine's: x right, y down, rotation clockwise (hrt's world is y up, counter-clockwise).
+#include <cmath>
+#include <new>
+#include <string>
+
+#include "classes.hpp"
+#include "draw_segments.hpp"
+
+namespace hrtgd {
+namespace {
+
+constexpr const char* kClass = "HrtPlayer";
+
+struct PlayerData {
+  static constexpr uint32_t kTag = 0x48725079;   // "HrPy"; ProjectData has another
+  uint32_t tag = kTag;
+  hrt_instance* instance = nullptr;
+  Segments segments;   // reused by draw()
+};
+
+PlayerData* self(void* user) { return static_cast<PlayerData*>(user); }
+
+void* create(godot_object*, void*) { return new (std::nothrow) PlayerData; }
+void destroy(godot_object*, void*, void* user) {
+  PlayerData* p = self(user);
+  if (p && p->instance) hrt_instance_destroy(p->instance);
+  delete p;
+}
+
+godot_variant ok() { return Var("").release(); }
+godot_variant err(const char* what) { return Var(std::string(what)).release(); }
+godot_variant status(hrt_status st) { return st == HRT_OK ? ok() : err(hrt_last_error()); }
+const char* kNoSetup = "HrtPlayer: no project (call setup first)";
+
+std::string arg(int argc, godot_variant** argv, int i) { return i < argc ? toUtf8(argv[i]) : std::string(); }
+double num(int argc, godot_variant** argv, int i, double fallback) {
+  return i < argc ? toNumber(argv[i], fallback) : fallback;
+}
+
+// Play options from a Dictionary {mode, passes, reverse, first_frame, last_frame, speed,
+// frame_rate, whole_frames}; absent keys keep hrt's defaults (the C API checks the values).
+hrt_play_options options(const godot_variant* dict) {
+  hrt_play_options o;
+  hrt_play_options_default(&o);
+  o.mode = static_cast<int32_t>(dictNumber(dict, "mode", o.mode));
+  const double passes = dictNumber(dict, "passes", o.passes);
+  o.passes = passes >= 0 && passes < 4294967295.0 ? static_cast<uint32_t>(passes) : 0xFFFFFFFFu;
+  o.reverse = dictNumber(dict, "reverse", 0) != 0;
+  o.first_frame = dictNumber(dict, "first_frame", o.first_frame);
+  o.last_frame = dictNumber(dict, "last_frame", o.last_frame);
+  o.speed = dictNumber(dict, "speed", o.speed);
+  o.frame_rate = dictNumber(dict, "frame_rate", o.frame_rate);
+  o.whole_frames = dictNumber(dict, "whole_frames", 0) != 0;
+  return o;
+}
+
+// setup(project: HrtProject) -> String
+godot_variant setup(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  hrt_project* project = argc > 0 ? projectOf(argv[0]) : nullptr;
+  if (!project) return err("HrtPlayer.setup: the argument is not an open HrtProject");
+  hrt_instance* instance = nullptr;
+  if (hrt_instance_create(project, &instance) != HRT_OK) return err(hrt_last_error());
+  if (p->instance) hrt_instance_destroy(p->instance);
+  p->instance = instance;
+  return ok();
+}
+
+#define NEED_INSTANCE(p) \
+  if (!(p)->instance) return err(kNoSetup)
+
+godot_variant play(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  const hrt_play_options o = options(argc > 1 ? argv[1] : nullptr);
+  return status(hrt_instance_play(p->instance, arg(argc, argv, 0).c_str(), &o));
+}
+
+godot_variant queue(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  const hrt_play_options o = options(argc > 1 ? argv[1] : nullptr);
+  return status(hrt_instance_queue(p->instance, arg(argc, argv, 0).c_str(), &o));
+}
+
+godot_variant clearQueue(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_clear_queue(p->instance));
+}
+
+// crossfade(clip, seconds, options)
+godot_variant crossfade(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  const hrt_play_options o = options(argc > 2 ? argv[2] : nullptr);
+  return status(hrt_instance_crossfade(p->instance, arg(argc, argv, 0).c_str(), num(argc, argv, 1, NAN), &o));
+}
+
+godot_variant seek(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_seek(p->instance, num(argc, argv, 0, NAN)));
+}
+
+godot_variant setSpeed(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_set_speed(p->instance, num(argc, argv, 0, NAN)));
+}
+
+godot_variant setPaused(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_set_paused(p->instance, num(argc, argv, 0, 0) != 0));
+}
+
+godot_variant setDefaultFrameRate(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_set_default_frame_rate(p->instance, num(argc, argv, 0, NAN)));
+}
+
+// add_marker(clip, frame, id)
+godot_variant addMarker(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  const double id = num(argc, argv, 2, -1);
+  if (!(id >= 0 && id < 4294967295.0)) return err("HrtPlayer.add_marker: the id must be 0 … 4294967294");
+  return status(hrt_instance_add_marker(p->instance, arg(argc, argv, 0).c_str(), num(argc, argv, 1, NAN),
+                                        static_cast<uint32_t>(id)));
+}
+
+godot_variant clearMarkers(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_clear_markers(p->instance));
+}
+
+const char* eventName(int32_t type) {
+  switch (type) {
+    case HRT_EVENT_CLIP_STARTED: return "started";
+    case HRT_EVENT_CLIP_LOOPED: return "looped";
+    case HRT_EVENT_CLIP_ENDED: return "ended";
+    case HRT_EVENT_SOUND: return "sound";
+    case HRT_EVENT_MARKER: return "marker";
+    default: return "unknown";
+  }
+}
+
+// update(seconds) -> Array of {type, clip, frame, seconds_ago, prop, marker, sound, sound_offset}
+// in the order they happened; an error gives [{type: "error", message}].
+godot_variant update(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  List out;
+  const hrt_event* events = nullptr;
+  size_t n = 0;
+  if (!p->instance || hrt_instance_update(p->instance, num(argc, argv, 0, NAN), &events, &n) != HRT_OK) {
+    Dict d;
+    d.set("type", "error").set("message", p->instance ? hrt_last_error() : kNoSetup);
+    out.append(d.take());
+    return out.take().release();
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const hrt_event& e = events[i];
+    Dict d;
+    d.set("type", eventName(e.type))
+        .set("clip", e.clip_name)
+        .set("frame", e.frame)
+        .set("seconds_ago", e.seconds_ago)
+        .set("prop", e.prop == HRT_NO_INDEX ? -1 : static_cast<int64_t>(e.prop))
+        .set("marker", e.marker)
+        .set("sound", e.sound_name ? e.sound_name : "")
+        .set("sound_offset", e.sound_offset);
+    out.append(d.take());
+  }
+  return out.take().release();
+}
+
+// draw() -> Array of one Dictionary per batch, back to front: {sheet, mask, matte_sheet,
+// matte_rect (Rect2 of UVs), matte_u, matte_v (Vector3 rows of the matte map), matte_fit_error,
+// indices, points, uvs, colors}. Empty before play.
+godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  List out;
+  hrt_draw_data data{};
+  if (!p->instance || hrt_instance_draw_data(p->instance, &data) != HRT_OK) return out.take().release();
+  splitBatches(data, p->segments);
+  for (const Segment& s : p->segments.segments) {
+    godot_pool_int_array indices;
+    godot_pool_vector2_array points, uvs;
+    godot_pool_color_array colors;
+    api->godot_pool_int_array_new(&indices);
+    api->godot_pool_vector2_array_new(&points);
+    api->godot_pool_vector2_array_new(&uvs);
+    api->godot_pool_color_array_new(&colors);
+    api->godot_pool_int_array_resize(&indices, static_cast<godot_int>(s.indexCount));
+    api->godot_pool_vector2_array_resize(&points, static_cast<godot_int>(s.vertexCount));
+    api->godot_pool_vector2_array_resize(&uvs, static_cast<godot_int>(s.vertexCount));
+    api->godot_pool_color_array_resize(&colors, static_cast<godot_int>(s.vertexCount));
+    {
+      godot_pool_int_array_write_access* wi = api->godot_pool_int_array_write(&indices);
+      godot_int* ip = api->godot_pool_int_array_write_access_ptr(wi);
+      for (uint32_t i = 0; i < s.indexCount; ++i) ip[i] = static_cast<godot_int>(p->segments.indices[s.firstIndex + i]);
+      api->godot_pool_int_array_write_access_destroy(wi);
+      godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&points);
+      godot_pool_vector2_array_write_access* wu = api->godot_pool_vector2_array_write(&uvs);
+      godot_pool_color_array_write_access* wc = api->godot_pool_color_array_write(&colors);
+      godot_vector2* pp = api->godot_pool_vector2_array_write_access_ptr(wp);
+      godot_vector2* up = api->godot_pool_vector2_array_write_access_ptr(wu);
+      godot_color* cp = api->godot_pool_color_array_write_access_ptr(wc);
+      for (uint32_t i = 0; i < s.vertexCount; ++i) {
+        const SegmentVertex& v = p->segments.vertices[s.firstVertex + i];
+        api->godot_vector2_new(&pp[i], v.x, v.y);
+        api->godot_vector2_new(&up[i], v.u, v.v);
+        api->godot_color_new_rgba(&cp[i], v.r / 255.0f, v.g / 255.0f, v.b / 255.0f, v.a / 255.0f);
+      }
+      api->godot_pool_vector2_array_write_access_destroy(wp);
+      api->godot_pool_vector2_array_write_access_destroy(wu);
+      api->godot_pool_color_array_write_access_destroy(wc);
+    }
+    godot_vector3 mu, mv;
+    api->godot_vector3_new(&mu, static_cast<godot_real>(s.matteMap[0]), static_cast<godot_real>(s.matteMap[1]),
+                           static_cast<godot_real>(s.matteMap[2]));
+    api->godot_vector3_new(&mv, static_cast<godot_real>(s.matteMap[3]), static_cast<godot_real>(s.matteMap[4]),
+                           static_cast<godot_real>(s.matteMap[5]));
+    Dict d;
+    d.set("sheet", s.sheet)
+        .set("mask", static_cast<int>(s.mask))
+        .set("matte_sheet", s.matteSheet)
+        .set("matte_rect", rect(s.matteRect[0], s.matteRect[1], s.matteRect[2] - s.matteRect[0],
+                                s.matteRect[3] - s.matteRect[1]))
+        .set("matte_u", mu)
+        .set("matte_v", mv)
+        .set("matte_fit_error", s.matteFitError)
+        .set("indices", std::move(indices))
+        .set("points", std::move(points))
+        .set("uvs", std::move(uvs))
+        .set("colors", std::move(colors));
+    out.append(d.take());
+  }
+  return out.take().release();
+}
+
+godot_variant frame(godot_object*, void*, void* user, int, godot_variant**) {
+  double f = 0;
+  if (self(user)->instance) hrt_instance_frame(self(user)->instance, &f);
+  return Var(f).release();
+}
+
+godot_variant clip(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  uint32_t c = HRT_NO_INDEX;
+  hrt_project* project = nullptr;
+  hrt_clip_info info{};
+  if (p->instance && hrt_instance_clip(p->instance, &c) == HRT_OK && c != HRT_NO_INDEX &&
+      hrt_instance_project(p->instance, &project) == HRT_OK && hrt_project_clip_info(project, c, &info) == HRT_OK)
+    return Var(info.name).release();
+  return Var("").release();
+}
+
+godot_variant playing(godot_object*, void*, void* user, int, godot_variant**) {
+  int32_t v = 0;
+  if (self(user)->instance) hrt_instance_playing(self(user)->instance, &v);
+  return Var(v != 0).release();
+}
+
+godot_variant crossfading(godot_object*, void*, void* user, int, godot_variant**) {
+  int32_t v = 0;
+  if (self(user)->instance) hrt_instance_crossfading(self(user)->instance, &v);
+  return Var(v != 0).release();
+}
+
+// locator(node) -> Transform2D in engine coordinates, or null when the clip has no such node.
+// hrt's y-up matrix R(θ)·S becomes F·R(θ)·S·F = R(−θ)·S with F = diag(1, −1).
+godot_variant locator(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  hrt_locator l{};
+  if (!p->instance || hrt_instance_locator(p->instance, arg(argc, argv, 0).c_str(), &l) != HRT_OK)
+    return Var().release();
+  const double t = l.rotation_degrees * M_PI / 180.0;
+  const godot_vector2 x = vec2(std::cos(t) * l.scale_x, -std::sin(t) * l.scale_x);
+  const godot_vector2 y = vec2(std::sin(t) * l.scale_y, std::cos(t) * l.scale_y);
+  const godot_vector2 o = vec2(l.x, -l.y);
+  godot_transform2d m;
+  api->godot_transform2d_new_axis_origin(&m, &x, &y, &o);
+  return Var(m).release();
+}
+
+godot_variant anchors(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  List out;
+  uint32_t n = 0;
+  if (p->instance) hrt_instance_anchor_count(p->instance, &n);
+  for (uint32_t i = 0; i < n; ++i) {
+    hrt_anchor_info a{};
+    if (hrt_instance_anchor(p->instance, i, &a) != HRT_OK) continue;
+    Dict d;
+    d.set("node", a.node).set("play", a.play);
+    out.append(d.take());
+  }
+  return out.take().release();
+}
+
+// bounds() -> Rect2 of what the current frame draws (engine coordinates); empty when nothing.
+godot_variant bounds(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  hrt_bounds b{};
+  if (!p->instance || hrt_instance_bounds(p->instance, &b) != HRT_OK || b.empty) return Var(rect(0, 0, 0, 0)).release();
+  return Var(rect(b.x0, -b.y1, b.x1 - b.x0, b.y1 - b.y0)).release();
+}
+
+godot_variant setResolution(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_set_resolution(p->instance, arg(argc, argv, 0).c_str()));
+}
+
+// set_skin(group, skin)
+godot_variant setSkin(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  return status(hrt_instance_set_skin(p->instance, arg(argc, argv, 0).c_str(), arg(argc, argv, 1).c_str()));
+}
+
+// attach_prop(props_clip, prop, anchor_node, parent_play = "") -> int prop id, −1 on error
+// (last_error() of the HrtPlayer is not kept: the script reads hrt's message from the result of
+// the next call; the id alone is what attach needs to give).
+godot_variant attachProp(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  if (!p->instance) return Var(-1).release();
+  const std::string play = arg(argc, argv, 3);
+  uint32_t id = 0;
+  if (hrt_instance_attach_prop(p->instance, arg(argc, argv, 0).c_str(), arg(argc, argv, 1).c_str(),
+                               arg(argc, argv, 2).c_str(), play.empty() ? nullptr : play.c_str(), &id) != HRT_OK)
+    return Var(-1).release();
+  return Var(id).release();
+}
+
+godot_variant playProp(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  const double id = num(argc, argv, 0, -1);
+  if (!(id >= 0 && id < 4294967295.0)) return err("HrtPlayer.play_prop: no such prop id");
+  const hrt_play_options o = options(argc > 1 ? argv[1] : nullptr);
+  return status(hrt_instance_play_prop(p->instance, static_cast<uint32_t>(id), &o));
+}
+
+godot_variant detachProp(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  NEED_INSTANCE(p);
+  const double id = num(argc, argv, 0, -1);
+  if (!(id >= 0 && id < 4294967295.0)) return err("HrtPlayer.detach_prop: no such prop id");
+  return status(hrt_instance_detach_prop(p->instance, static_cast<uint32_t>(id)));
+}
+
+godot_variant lastError(godot_object*, void*, void*, int, godot_variant**) { return Var(hrt_last_error()).release(); }
+
+// meta(name, node = "") -> String ("" when absent)
+godot_variant meta(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  const std::string node = arg(argc, argv, 1);
+  const char* v = "";
+  if (p->instance) hrt_instance_meta_value(p->instance, arg(argc, argv, 0).c_str(), node.empty() ? nullptr : node.c_str(), &v);
+  return Var(v ? v : "").release();
+}
+
+}  // namespace
+
+void registerPlayerClass(void* handle) {
+  godot_instance_create_func c{};
+  c.create_func = create;
+  godot_instance_destroy_func d{};
+  d.destroy_func = destroy;
+  nativescript->godot_nativescript_register_class(handle, kClass, "Reference", c, d);
+  const struct { const char* name; Method m; } methods[] = {
+      {"setup", setup},           {"play", play},
+      {"queue", queue},           {"clear_queue", clearQueue},
+      {"crossfade", crossfade},   {"seek", seek},
+      {"set_speed", setSpeed},    {"set_paused", setPaused},
+      {"set_default_frame_rate", setDefaultFrameRate},
+      {"add_marker", addMarker},  {"clear_markers", clearMarkers},
+      {"update", update},         {"draw", draw},
+      {"frame", frame},           {"clip", clip},
+      {"playing", playing},       {"crossfading", crossfading},
+      {"locator", locator},       {"anchors", anchors},
+      {"bounds", bounds},         {"set_resolution", setResolution},
+      {"set_skin", setSkin},      {"attach_prop", attachProp},
+      {"play_prop", playProp},    {"detach_prop", detachProp},
+      {"last_error", lastError},  {"meta", meta},
+  };
+  for (const auto& m : methods) registerMethod(handle, kClass, m.name, m.m);
+}
+
+}  // namespace hrtgd

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Builds the Godot 3 addon (docs/godot.md) from a fresh machine:
+#   1. scripts/godot-deps.sh: Godot 3 packages, GDNative headers (cached outside the clone);
+#   2. hrt's static library in the Release tree build/ (scripts/build.sh release hrt_core hrt);
+#   3. godot/native into build-godot/: libhrt_godot.so, hrt linked in, copied (stripped) to
+#      godot/addons/hrt/bin/x11/ (not committed);
+#   4. the example project examples/godot/ gets a copy of the addon and the demo exports
+#      (exports/demo.tbg zipped from examples/demo, exports/demo.hrt converted from it with the
+#      textures embedded, exports/demo_loose.tbg): none of these copies is committed.
+# HRT_JOBS sets the parallelism (default 2). Prints the library's path on its last line.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root=$PWD
+jobs=${HRT_JOBS:-2}
+log() { echo "build-godot: $*" >&2; }
+
+headers=$(./scripts/godot-deps.sh | tail -1)
+./scripts/build.sh release hrt_core hrt >&2
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S godot/native -B build-godot -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
+  -DGODOT_HEADERS="$headers" -DHRT_BUILD_DIR="$root/build" >&2
+cmake --build build-godot --parallel "$jobs" >&2
+bin=godot/addons/hrt/bin/x11
+mkdir -p "$bin"
+strip --strip-unneeded -o "$bin/libhrt_godot.so.tmp" build-godot/libhrt_godot.so
+mv "$bin/libhrt_godot.so.tmp" "$bin/libhrt_godot.so"
+
+# Copies of the addon and exports for a Godot project folder (examples/godot, the test project).
+stage_project() {   # stage_project PROJECT_DIR
+  local dir=$1
+  rm -rf "$dir/addons/hrt"
+  mkdir -p "$dir/addons" "$dir/exports"
+  cp -r godot/addons/hrt "$dir/addons/hrt"
+  rm -f "$dir/exports/demo.tbg"
+  (cd examples/demo && zip -q -X -r "$root/$dir/exports/demo.tbg" .)
+  build/hrt convert examples/demo --embed-textures -o "$dir/exports/demo.hrt" >&2
+  cp examples/demo_loose.tbg "$dir/exports/demo_loose.tbg"
+}
+stage_project examples/godot
+[[ -d tests/godot/project ]] && stage_project tests/godot/project
+log "addon: $root/$bin/libhrt_godot.so ($(stat -c %s "$bin/libhrt_godot.so") bytes)"
+echo "$root/$bin/libhrt_godot.so"
