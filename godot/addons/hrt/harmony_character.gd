@@ -1,0 +1,460 @@
+tool
+extends Node2D
+class_name HarmonyCharacter
+# A Toon Boom Harmony character played by hrt (docs/godot.md). Loads a .hrt or .tbg export
+# (shared with every other character of the same path), plays its clips with hrt's timing and
+# events, and draws each frame through the VisualServer canvas: one triangle array per batch
+# with the sheet texture, a canvas shader for cutter and inverse-cutter mattes, vertices skinned by
+# hrt (bone deformation). Anchors of the clip are child Node2Ds (named after the anchor node) that
+# follow their locators every frame; put props or any other node under them.
+#
+# Units: one export unit is one pixel; y points down as everywhere in Godot 2D.
+
+signal clip_started(clip, prop)   # prop: -1 for the character's own clips, else the prop id
+signal clip_looped(clip, prop)
+signal clip_ended(clip, prop)
+# A sound of the clip starts: its file name, a Godot AudioStream of it (null when the export
+# holds no such file, e.g. a .hrt), its bytes, the seconds into the file to start at.
+signal sound(name, stream, bytes, offset, clip)
+signal marker(id, clip, frame)
+
+enum LoopMode { ONCE, LOOP, PING_PONG, STATIC }
+
+const HrtPlayer = preload("res://addons/hrt/hrt_player.gdns")
+const HarmonyExportScript = preload("res://addons/hrt/harmony_export.gd")
+const PlainShader = preload("res://addons/hrt/harmony_plain.shader")
+const MatteShader = preload("res://addons/hrt/harmony_matte.shader")
+
+# The export: a res:// .hrt or .tbg file (imported or not), or an imported HarmonyExport.
+export(String, FILE, "*.hrt,*.tbg") var export_path = "" setget set_export_path
+export(Resource) var export_resource = null setget set_export_resource
+export(String) var clip = "" setget set_clip
+export(String) var resolution = "" setget set_resolution
+# Skin group name -> skin name ("" shows every skin of the group).
+export(Dictionary) var skins = {} setget set_skins
+export(bool) var playing = true setget set_playing
+export(float) var speed = 1.0 setget set_speed
+export(LoopMode) var loop_mode = LoopMode.LOOP setget set_loop_mode
+export(int, 0, 1000000) var passes = 0 setget set_passes   # LOOP, PING_PONG: 0 = forever
+export(float) var frame = 1.0 setget set_frame, get_frame
+export(bool) var whole_frames = false setget set_whole_frames
+# Plays in the editor too (the character is previewed as it moves).
+export(bool) var preview_in_editor = true
+
+var last_error = ""   # the message of the last failure (also pushed to Godot's error log)
+
+var _export = null    # HarmonyExport
+var _player = null    # HrtPlayer
+var _items = []       # canvas item RIDs, children of this node's item, in draw order
+var _plain_material = null
+var _matte_materials = []
+var _anchor_clip = null
+var _anchors = []
+var _clip_rect = Rect2()
+
+
+func _ready():
+	_ensure_loaded()
+
+
+func _process(delta):
+	if Engine.editor_hint and not preview_in_editor:
+		return
+	advance(delta)
+
+
+func _notification(what):
+	if what == NOTIFICATION_PREDELETE:
+		for item in _items:
+			VisualServer.free_rid(item)
+		_items.clear()
+
+
+# Advances the character by `seconds` (scaled by `speed` inside hrt), emits the events of the step
+# in the order they happened, and redraws. _process calls it; call it yourself after
+# set_process(false) to drive the character with your own clock.
+func advance(seconds):
+	if not _ensure_loaded():
+		return
+	if playing:
+		for e in _player.update(seconds):
+			_emit(e)
+	_redraw()
+
+
+# Starts `clip_name` now (the queue is cleared). `options` may hold mode, passes, reverse,
+# first_frame, last_frame, speed, frame_rate, whole_frames; absent keys come from the properties.
+func play(clip_name = "", options = {}):
+	if clip_name != "":
+		clip = clip_name
+	if not _ensure_loaded():
+		return false
+	return _check(_player.play(clip, _options(options)))
+
+
+# Plays `clip_name` once the current clip and everything queued before it have ended.
+func queue(clip_name, options = {}):
+	return _ensure_loaded() and _check(_player.queue(clip_name, _options(options)))
+
+
+func clear_queue():
+	return _ensure_loaded() and _check(_player.clear_queue())
+
+
+# Blends from what plays now to `clip_name` over `seconds`.
+func crossfade(clip_name, seconds, options = {}):
+	if not _ensure_loaded():
+		return false
+	var ok = _check(_player.crossfade(clip_name, seconds, _options(options)))
+	if ok:
+		clip = clip_name
+	return ok
+
+
+# Jumps to `to_frame` of the current pass (no events fire) and redraws.
+func seek(to_frame):
+	if not _ensure_loaded():
+		return false
+	var ok = _check(_player.seek(to_frame))
+	_redraw()
+	return ok
+
+
+# A marker event (signal `marker`) with `id` whenever the playhead reaches `at_frame` of `clip_name`.
+func add_marker(clip_name, at_frame, id):
+	return _ensure_loaded() and _check(_player.add_marker(clip_name, at_frame, id))
+
+
+func clear_markers():
+	return _ensure_loaded() and _check(_player.clear_markers())
+
+
+# Attaches prop `prop` of props clip `props_clip` to anchor `anchor_node`; hrt draws it under the
+# anchor's drawing. Returns the prop id (for play_prop, detach_prop), -1 on failure.
+func attach_prop(props_clip, prop, anchor_node, parent_play = ""):
+	if not _ensure_loaded():
+		return -1
+	var id = _player.attach_prop(props_clip, prop, anchor_node, parent_play)
+	if id < 0:
+		_fail(_player.last_error())
+	return id
+
+
+func play_prop(id, options = {}):
+	return _ensure_loaded() and _check(_player.play_prop(id, _options(options)))
+
+
+func detach_prop(id):
+	return _ensure_loaded() and _check(_player.detach_prop(id))
+
+
+# The world transform of node `node_name` at the current frame (this node's coordinates), or null.
+func locator(node_name):
+	return _player.locator(node_name) if _ensure_loaded() else null
+
+
+# What the current frame draws, in this node's coordinates.
+func get_bounds():
+	return _player.bounds() if _ensure_loaded() else Rect2()
+
+
+# Metadata of the current clip (of `node_name` when given), "" when absent.
+func meta(name, node_name = ""):
+	return _player.meta(name, node_name) if _ensure_loaded() else ""
+
+
+func current_clip():
+	return _player.clip() if _ensure_loaded() else ""
+
+
+func is_clip_playing():
+	return _player.playing() if _ensure_loaded() else false
+
+
+func is_crossfading():
+	return _player.crossfading() if _ensure_loaded() else false
+
+
+func get_export():
+	_ensure_loaded()
+	return _export
+
+
+# The native player, for what this node does not wrap (HrtPlayer's methods, docs/godot.md).
+func get_player():
+	_ensure_loaded()
+	return _player
+
+
+# The name of the child Node2D that follows anchor `node_name` (characters Godot forbids in node
+# names become "_").
+static func anchor_child_name(node_name):
+	var out = node_name
+	for c in [".", ":", "@", "/", "\"", "%"]:
+		out = out.replace(c, "_")
+	return out
+
+
+# ---- properties ----------------------------------------------------------------------------
+
+func set_export_path(value):
+	export_path = value
+	_reload()
+
+
+func set_export_resource(value):
+	export_resource = value
+	_reload()
+
+
+func set_clip(value):
+	clip = value
+	if _player:
+		_check(_player.play(clip, _options({})))
+		_redraw()
+
+
+func set_resolution(value):
+	resolution = value
+	if _player:
+		_check(_player.set_resolution(resolution))
+		_redraw()
+
+
+func set_skins(value):
+	skins = value
+	if _player:
+		_apply_skins()
+		_redraw()
+
+
+func set_playing(value):
+	playing = value
+
+
+func set_speed(value):
+	speed = value
+	if _player:
+		_check(_player.set_speed(speed))
+
+
+func set_loop_mode(value):
+	loop_mode = value
+	if _player:
+		set_clip(clip)
+
+
+func set_passes(value):
+	passes = value
+	if _player:
+		set_clip(clip)
+
+
+func set_whole_frames(value):
+	whole_frames = value
+	if _player:
+		set_clip(clip)
+
+
+func set_frame(value):
+	frame = value
+	if _player:
+		seek(value)
+
+
+func get_frame():
+	if _player and not Engine.editor_hint:
+		return _player.frame()
+	return frame
+
+
+# ---- inside --------------------------------------------------------------------------------
+
+func _reload():
+	_player = null
+	_export = null
+	_anchor_clip = null
+	for item in _items:
+		VisualServer.canvas_item_clear(item)
+	if is_inside_tree():
+		_ensure_loaded()
+
+
+func _ensure_loaded():
+	if _player:
+		return true
+	var ex = export_resource
+	if ex == null and export_path != "":
+		ex = HarmonyExportScript.load_path(export_path)
+		if ex == null:
+			return _fail("cannot read " + export_path)
+	if ex == null:
+		return false
+	if ex.project() == null:
+		return _fail(ex.error())
+	var p = HrtPlayer.new()
+	if not _check(p.setup(ex.project())):
+		return false
+	_export = ex
+	_player = p
+	if resolution != "":
+		_check(_player.set_resolution(resolution))
+	_apply_skins()
+	if clip == "":
+		var names = _export.clip_names()
+		if names.empty():
+			return _fail("the export has no stage clip")
+		clip = names[0]
+	if _check(_player.play(clip, _options({}))) and frame != 1.0:
+		_check(_player.seek(frame))
+	_redraw()
+	return true
+
+
+func _apply_skins():
+	for group in skins:
+		_check(_player.set_skin(group, skins[group]))
+
+
+func _options(extra):
+	var o = {"mode": loop_mode, "passes": passes, "speed": speed, "whole_frames": whole_frames}
+	for k in extra:
+		o[k] = extra[k]
+	return o
+
+
+func _check(err):
+	if err == "":
+		return true
+	return _fail(err)
+
+
+func _fail(message):
+	last_error = message
+	push_error("HarmonyCharacter %s: %s" % [name, message])
+	return false
+
+
+func _emit(e):
+	match e.type:
+		"started":
+			emit_signal("clip_started", e.clip, e.prop)
+		"looped":
+			emit_signal("clip_looped", e.clip, e.prop)
+		"ended":
+			emit_signal("clip_ended", e.clip, e.prop)
+		"sound":
+			emit_signal("sound", e.sound, _export.sound_stream(e.sound), _export.sound_bytes(e.sound),
+					e.sound_offset, e.clip)
+		"marker":
+			emit_signal("marker", e.marker, e.clip, e.frame)
+		"error":
+			_fail(e.message)
+
+
+func _item(index):
+	while _items.size() <= index:
+		var item = VisualServer.canvas_item_create()
+		VisualServer.canvas_item_set_parent(item, get_canvas_item())
+		VisualServer.canvas_item_set_draw_index(item, _items.size())
+		_items.append(item)
+	return _items[index]
+
+
+func _matte_material(index):
+	while _matte_materials.size() <= index:
+		var m = ShaderMaterial.new()
+		m.shader = MatteShader
+		_matte_materials.append(m)
+	return _matte_materials[index]
+
+
+func _redraw():
+	for item in _items:
+		VisualServer.canvas_item_clear(item)
+	if _player == null:
+		return
+	if _plain_material == null:
+		_plain_material = ShaderMaterial.new()
+		_plain_material.shader = PlainShader
+	var current = _player.clip()
+	if current != _anchor_clip:
+		_anchor_clip = current
+		_anchors = _player.anchors()
+		_clip_rect = _export.project().clip_bounds(current, resolution)
+	# Consecutive unmasked batches share one canvas item; each masked batch has its own (its
+	# material holds its matte).
+	var used = 0
+	var mattes = 0
+	var plain_open = false
+	for s in _player.draw():
+		var tex = _export.texture(s.sheet)
+		if tex == null:
+			continue
+		var item
+		if s.mask == 0:
+			if not plain_open:
+				item = _item(used)
+				used += 1
+				VisualServer.canvas_item_set_material(item, _plain_material.get_rid())
+				plain_open = true
+			else:
+				item = _items[used - 1]
+		else:
+			plain_open = false
+			item = _item(used)
+			used += 1
+			var m = _matte_material(mattes)
+			mattes += 1
+			_set_matte(m, s)
+			VisualServer.canvas_item_set_material(item, m.get_rid())
+		VisualServer.canvas_item_add_triangle_array(item, s.indices, s.points, s.colors, s.uvs,
+				PoolIntArray(), PoolRealArray(), tex.get_rid())
+	for i in range(used):
+		VisualServer.canvas_item_set_custom_rect(_items[i], true, _clip_rect)
+	_update_anchors()
+
+
+func _set_matte(m, s):
+	var matte = _export.texture(s.matte_sheet)
+	var cutter = s.mask == 1
+	# With no matte texture the matte alpha is 0: a cutter cuts nothing, an inverse cutter hides all.
+	m.set_shader_param("matte", matte)
+	m.set_shader_param("matte_add", 1.0 if cutter else 0.0)
+	m.set_shader_param("matte_mult", (-1.0 if cutter else 1.0) if matte else 0.0)
+	m.set_shader_param("matte_u", s.matte_u)
+	m.set_shader_param("matte_v", s.matte_v)
+	var r = s.matte_rect
+	var w = float(matte.get_width()) if matte else 1.0
+	var h = float(matte.get_height()) if matte else 1.0
+	# Clamped to texel centres, so a sample never bleeds in texels outside the rect (a rect
+	# narrower than a texel clamps to its middle).
+	var u0 = r.position.x + 0.5 / w
+	var u1 = r.end.x - 0.5 / w
+	var v0 = r.position.y + 0.5 / h
+	var v1 = r.end.y - 0.5 / h
+	if u0 > u1:
+		u0 = (r.position.x + r.end.x) * 0.5
+		u1 = u0
+	if v0 > v1:
+		v0 = (r.position.y + r.end.y) * 0.5
+		v1 = v0
+	m.set_shader_param("matte_clamp", Plane(u0, v0, u1, v1))
+
+
+# Anchor children follow their locators: an existing child of the anchor's name is used (props
+# placed under it in the scene), else one is made (not saved with the scene).
+func _update_anchors():
+	for a in _anchors:
+		var child_name = anchor_child_name(a.node)
+		var n = get_node_or_null(child_name)
+		if n == null:
+			n = Node2D.new()
+			n.name = child_name
+			add_child(n)
+		var t = _player.locator(a.node)
+		if t == null:
+			n.visible = false
+		else:
+			n.visible = true
+			n.transform = t

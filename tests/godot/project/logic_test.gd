@@ -1,0 +1,211 @@
+extends Node
+# The addon against hrt's own evaluation (godot3-server, no display): signals of a played and
+# queued clip against `hrt play --json`, anchor transforms and locators against `hrt pose`, for the
+# sheet demo as .tbg and .hrt and the loose-sprite demo .tbg; crossfades; one export shared by
+# many characters; bad input. The oracle files are written by tests/godot/run.sh into res://oracle/.
+
+const HarmonyCharacter = preload("res://addons/hrt/harmony_character.gd")
+const EXPORTS = ["demo.tbg", "demo.hrt", "demo_loose.tbg"]
+const STEP = 1.0 / 60.0
+const STEPS = 150
+const EPS = 1e-4
+
+var t
+var _log = []
+var _step = 0
+
+
+func run(main, _args):
+	t = main
+	yield(get_tree(), "idle_frame")
+	for e in EXPORTS:
+		_check_events(e)
+		_check_transforms(e)
+	_check_crossfade()
+	_check_shared()
+	_check_bad_input()
+
+
+func _character(file):
+	var c = HarmonyCharacter.new()
+	c.export_path = "res://exports/" + file
+	c.set_process(false)
+	add_child(c)
+	return c
+
+
+func _record(c):
+	_log = []
+	c.connect("clip_started", self, "_on_clip", ["started"])
+	c.connect("clip_looped", self, "_on_clip", ["looped"])
+	c.connect("clip_ended", self, "_on_clip", ["ended"])
+	c.connect("sound", self, "_on_sound")
+	c.connect("marker", self, "_on_marker")
+
+
+func _on_clip(clip, prop, kind):
+	_log.append({"event": kind, "clip": clip, "prop": prop, "step": _step})
+
+
+func _on_sound(sound_name, stream, bytes, offset, clip):
+	_log.append({"event": "sound", "clip": clip, "name": sound_name, "stream": stream, "bytes": bytes.size(),
+			"offset": offset, "step": _step})
+
+
+func _on_marker(id, clip, at_frame):
+	_log.append({"event": "marker", "clip": clip, "id": id, "frame": at_frame, "step": _step})
+
+
+# Hop_Walk twice, then the queued Hop_Wave, a marker at frame 3, 150 updates of 1/60 s: the same
+# run as `hrt play --clip Hop_Walk --passes 2 --then Hop_Wave --marker 3 --seconds 2.5 --rate 60`.
+func _check_events(file):
+	var want = t.read_json("res://oracle/play_%s.json" % file)
+	if want == null:
+		return
+	var c = _character(file)
+	_record(c)
+	t.check(c.play("Hop_Walk", {"passes": 2}), file + ": play Hop_Walk", c.last_error)
+	t.check(c.queue("Hop_Wave"), file + ": queue Hop_Wave", c.last_error)
+	t.check(c.add_marker("Hop_Walk", 3, 3), file + ": marker", c.last_error)
+	for k in range(1, STEPS + 1):
+		_step = k
+		c.advance(STEP)
+	var events = want.events
+	t.check(_log.size() == events.size(), "%s: %d signals, as hrt play's %d events" % [file, _log.size(), events.size()],
+			str(_log))
+	for i in range(min(_log.size(), events.size())):
+		var got = _log[i]
+		var w = events[i]
+		var what = "%s: signal %d (%s %s at %.4f s)" % [file, i, w.event, w.clip, w.time]
+		var ok = got.event == w.event and got.clip == w.clip
+		# Emitted in the update whose interval holds the event's time.
+		ok = ok and w.time >= (got.step - 1) * STEP - 1e-9 and w.time <= got.step * STEP + 1e-9
+		if w.event == "marker":
+			ok = ok and w.detail == "marker %d" % got.id and abs(got.frame - w.frame) < 1e-9
+		if w.event == "sound":
+			ok = ok and w.detail.get_file() == got.name and got.offset == 0.0
+			# A .tbg holds the sound file: its bytes and an AudioStreamSample come with the signal.
+			if file.ends_with(".tbg"):
+				ok = ok and got.bytes > 0 and got.stream is AudioStreamSample
+		t.check(ok, what, str(got))
+	t.check(c.current_clip() == want.final_clip and abs(c.frame - want.final_frame) < 1e-6,
+			"%s: ends on %s frame %f" % [file, want.final_clip, want.final_frame], "%s %f" % [c.current_clip(), c.frame])
+	c.queue_free()
+
+
+func _expected(l):
+	var a = deg2rad(l.rotationDeg)
+	var sx = l.scale[0]
+	var sy = l.scale[1]
+	return Transform2D(Vector2(cos(a) * sx, -sin(a) * sx), Vector2(sin(a) * sy, cos(a) * sy),
+			Vector2(l.position[0], -l.position[1]))
+
+
+func _near(a, b):
+	return (a.x - b.x).length() < EPS and (a.y - b.y).length() < EPS and (a.origin - b.origin).length() < EPS
+
+
+func _check_transforms(file):
+	var want = t.read_json("res://oracle/pose_%s.json" % file)
+	if want == null:
+		return
+	var c = _character(file)
+	c.position = Vector2(300, 200)
+	c.rotation_degrees = 30
+	c.scale = Vector2(0.5, 0.5)
+	c.play("Hop_Walk")
+	for f in want.frames:
+		t.check(c.seek(f.frame), "%s: seek %s" % [file, f.frame], c.last_error)
+		var bad = []
+		for node_name in f.locators:
+			var got = c.locator(node_name)
+			if got == null or not _near(got, _expected(f.locators[node_name])):
+				bad.append(node_name)
+		t.check(bad.empty() and f.locators.size() > 10, "%s: frame %s: %d locators as hrt pose" % [file, f.frame,
+				f.locators.size()], str(bad))
+		var hand = c.get_node_or_null("Hop_Hand_R")
+		var want_hand = _expected(f.locators["Hop_Hand_R"])
+		t.check(hand != null and _near(hand.transform, want_hand) and _near(hand.global_transform, c.global_transform * want_hand),
+				"%s: frame %s: anchor child Hop_Hand_R follows its locator" % [file, f.frame],
+				str(hand.transform if hand else null))
+		# The demo's mouth cutter and belly inverse cutter: two masked batches whose matte map is affine.
+		var masked = 0
+		var fit = 0.0
+		for s in c.get_player().draw():
+			if s.mask != 0:
+				masked += 1
+				fit = max(fit, s.matte_fit_error)
+		t.check(masked == 2 and fit < 1e-5, "%s: frame %s: 2 masked batches, matte map error %s" % [file, f.frame, str(fit)])
+		var b = c.get_bounds()
+		t.check(b.size.x > 100 and b.size.y > 100, "%s: frame %s: bounds %s" % [file, f.frame, b])
+	c.queue_free()
+
+
+func _check_crossfade():
+	var c = _character("demo.tbg")
+	_record(c)
+	c.play("Hop_Idle")
+	for k in range(12):
+		_step = k + 1
+		c.advance(STEP)
+	t.check(c.crossfade("Hop_Walk", 0.5), "crossfade Hop_Idle -> Hop_Walk", c.last_error)
+	_step = 13
+	c.advance(STEP)
+	t.check(c.is_crossfading() and c.current_clip() == "Hop_Walk", "crossfading after one update")
+	for k in range(40):
+		_step = 14 + k
+		c.advance(STEP)
+	t.check(not c.is_crossfading() and c.current_clip() == "Hop_Walk", "crossfade over after 0.5 s")
+	var started = []
+	for e in _log:
+		if e.event == "started":
+			started.append("%s@%d" % [e.clip, e.step])
+	t.check(started == ["Hop_Idle@1", "Hop_Walk@13"], "clip_started once per clip, in order", str(started))
+	c.queue_free()
+
+
+func _check_shared():
+	var cs = []
+	for i in range(3):
+		cs.append(_character("demo.tbg"))
+	cs[0].play("Hop_Walk")
+	cs[1].play("Hop_Wave")
+	for c in cs:
+		c.advance(0.1)
+	t.check(cs[0].get_export() == cs[1].get_export() and cs[1].get_export() == cs[2].get_export() and
+			cs[0].get_export().project() == cs[2].get_export().project(), "three characters share one loaded export")
+	t.check(cs[0].get_export().texture(0) == cs[2].get_export().texture(0), "and its textures")
+	t.check(cs[0].current_clip() == "Hop_Walk" and cs[1].current_clip() == "Hop_Wave", "each plays its own clip")
+	for c in cs:
+		c.queue_free()
+
+
+func _check_bad_input():
+	var c = _character("no_such_file.tbg")
+	t.check(not c.play("Hop_Walk") and c.last_error.find("no_such_file.tbg") >= 0, "a missing export: an error naming it",
+			c.last_error)
+	c.queue_free()
+	var f = File.new()
+	f.open("user://garbage.tbg", File.WRITE)
+	f.store_string("not a zip archive")
+	f.close()
+	c = HarmonyCharacter.new()
+	c.export_path = "user://garbage.tbg"
+	c.set_process(false)
+	add_child(c)
+	t.check(not c.play("Hop_Walk") and c.last_error.find("garbage.tbg") >= 0, "a corrupt .tbg: an error naming it",
+			c.last_error)
+	c.queue_free()
+	c = _character("demo.hrt")
+	t.check(not c.play("No_Such_Clip") and c.last_error.find("No_Such_Clip") >= 0, "an unknown clip: an error naming it",
+			c.last_error)
+	t.check(c.play("Hop_Walk"), "then a good clip plays", c.last_error)
+	t.check(not c.crossfade("Hop_Wave", NAN), "crossfade over NaN seconds is refused", c.last_error)
+	t.check(not c.seek(INF), "seek to +inf is refused", c.last_error)
+	c.resolution = "no_such_resolution"
+	t.check(c.last_error.find("no_such_resolution") >= 0, "an unknown resolution: an error naming it", c.last_error)
+	t.check(c.locator("No_Such_Node") == null, "an unknown locator is null")
+	t.check(c.attach_prop("Hop_Props", "No_Such_Prop", "Hop_Hand_R") == -1, "an unknown prop: -1")
+	var id = c.attach_prop("Hop_Props", "Hop_Balloon", "Hop_Hand_R")
+	t.check(id >= 0, "a prop attaches to the anchor", c.last_error)
+	c.queue_free()
