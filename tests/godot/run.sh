@@ -57,6 +57,9 @@ run_suite() {   # run_suite NAME COMMAND...
 }
 
 run_suite logic godot3-server --path "$project" -- --hrt-suite=logic
+rm -f "$project"/out/*.png
+run_suite render xvfb-run -a -s "-screen 0 1024x768x24" godot3 --video-driver GLES2 --path "$project" -- \
+  --hrt-suite=render --hrt-golden="$root/tests/golden" --hrt-out="$root/$project/out"
 
 echo "godot: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]
