@@ -178,9 +178,10 @@ godot_variant update(godot_object*, void*, void* user, int argc, godot_variant**
   return out.take().release();
 }
 
-// draw() -> Array of one Dictionary per batch, back to front: {sheet, mask, matte_sheet,
-// matte_rect (Rect2 of UVs), matte_u, matte_v (Vector3 rows of the matte map), matte_fit_error,
-// indices, points, uvs, colors}. Empty before play.
+// draw() -> Array of one Array per batch, back to front (an Array, not a Dictionary: this runs for
+// every character every frame): [sheet, mask, matte_sheet, matte_rect (Rect2 of UVs), matte_u,
+// matte_v (Vector3 rows of the matte map), matte_fit_error, indices, points, uvs, colors]
+// (HarmonyCharacter's BATCH_* constants). Empty before play.
 godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
   PlayerData* p = self(user);
   List out;
@@ -225,20 +226,19 @@ godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
                            static_cast<godot_real>(s.matteMap[2]));
     api->godot_vector3_new(&mv, static_cast<godot_real>(s.matteMap[3]), static_cast<godot_real>(s.matteMap[4]),
                            static_cast<godot_real>(s.matteMap[5]));
-    Dict d;
-    d.set("sheet", s.sheet)
-        .set("mask", static_cast<int>(s.mask))
-        .set("matte_sheet", s.matteSheet)
-        .set("matte_rect", rect(s.matteRect[0], s.matteRect[1], s.matteRect[2] - s.matteRect[0],
-                                s.matteRect[3] - s.matteRect[1]))
-        .set("matte_u", mu)
-        .set("matte_v", mv)
-        .set("matte_fit_error", s.matteFitError)
-        .set("indices", std::move(indices))
-        .set("points", std::move(points))
-        .set("uvs", std::move(uvs))
-        .set("colors", std::move(colors));
-    out.append(d.take());
+    List b;
+    b.append(Var(s.sheet));
+    b.append(Var(static_cast<int>(s.mask)));
+    b.append(Var(s.matteSheet));
+    b.append(Var(rect(s.matteRect[0], s.matteRect[1], s.matteRect[2] - s.matteRect[0], s.matteRect[3] - s.matteRect[1])));
+    b.append(Var(mu));
+    b.append(Var(mv));
+    b.append(Var(s.matteFitError));
+    b.append(Var(std::move(indices)));
+    b.append(Var(std::move(points)));
+    b.append(Var(std::move(uvs)));
+    b.append(Var(std::move(colors)));
+    out.append(b.take());
   }
   return out.take().release();
 }

@@ -60,6 +60,7 @@ run_suite logic godot3-server --path "$project" -- --hrt-suite=logic
 rm -f "$project"/out/*.png
 run_suite render xvfb-run -a -s "-screen 0 1024x768x24" godot3 --video-driver GLES2 --path "$project" -- \
   --hrt-suite=render --hrt-golden="$root/tests/golden" --hrt-out="$root/$project/out"
+run_suite bench godot3-server --path "$project" -- --hrt-suite=bench
 
 echo "godot: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

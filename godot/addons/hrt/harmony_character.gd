@@ -19,6 +19,9 @@ signal sound(name, stream, bytes, offset, clip)
 signal marker(id, clip, frame)
 
 enum LoopMode { ONCE, LOOP, PING_PONG, STATIC }
+# The fields of one batch of HrtPlayer.draw().
+enum { BATCH_SHEET, BATCH_MASK, BATCH_MATTE_SHEET, BATCH_MATTE_RECT, BATCH_MATTE_U, BATCH_MATTE_V,
+		BATCH_MATTE_FIT_ERROR, BATCH_INDICES, BATCH_POINTS, BATCH_UVS, BATCH_COLORS }
 
 const HrtPlayer = preload("res://addons/hrt/hrt_player.gdns")
 const HarmonyExportScript = preload("res://addons/hrt/harmony_export.gd")
@@ -51,6 +54,7 @@ var _matte_materials = []
 var _anchor_clip = null
 var _anchors = []
 var _clip_rect = Rect2()
+var _textures = []    # sheet index -> ImageTexture (the export's, looked up once)
 
 
 func _ready():
@@ -273,6 +277,10 @@ func get_frame():
 func _reload():
 	_player = null
 	_export = null
+	_textures = []
+	for m in _matte_materials:
+		if m.has_meta("hrt_matte"):
+			m.remove_meta("hrt_matte")
 	_anchor_clip = null
 	for item in _items:
 		VisualServer.canvas_item_clear(item)
@@ -357,6 +365,7 @@ func _item(index):
 		var item = VisualServer.canvas_item_create()
 		VisualServer.canvas_item_set_parent(item, get_canvas_item())
 		VisualServer.canvas_item_set_draw_index(item, _items.size())
+		VisualServer.canvas_item_set_custom_rect(item, true, _clip_rect)
 		_items.append(item)
 	return _items[index]
 
@@ -382,17 +391,19 @@ func _redraw():
 		_anchor_clip = current
 		_anchors = _player.anchors()
 		_clip_rect = _export.project().clip_bounds(current, resolution)
+		for item in _items:
+			VisualServer.canvas_item_set_custom_rect(item, true, _clip_rect)
 	# Consecutive unmasked batches share one canvas item; each masked batch has its own (its
 	# material holds its matte).
 	var used = 0
 	var mattes = 0
 	var plain_open = false
 	for s in _player.draw():
-		var tex = _export.texture(s.sheet)
+		var tex = _texture(s[BATCH_SHEET])
 		if tex == null:
 			continue
 		var item
-		if s.mask == 0:
+		if s[BATCH_MASK] == 0:
 			if not plain_open:
 				item = _item(used)
 				used += 1
@@ -408,23 +419,34 @@ func _redraw():
 			mattes += 1
 			_set_matte(m, s)
 			VisualServer.canvas_item_set_material(item, m.get_rid())
-		VisualServer.canvas_item_add_triangle_array(item, s.indices, s.points, s.colors, s.uvs,
-				PoolIntArray(), PoolRealArray(), tex.get_rid())
-	for i in range(used):
-		VisualServer.canvas_item_set_custom_rect(_items[i], true, _clip_rect)
+		VisualServer.canvas_item_add_triangle_array(item, s[BATCH_INDICES], s[BATCH_POINTS], s[BATCH_COLORS],
+				s[BATCH_UVS], PoolIntArray(), PoolRealArray(), tex.get_rid())
 	_update_anchors()
 
 
+func _texture(sheet):
+	while _textures.size() <= sheet:
+		_textures.append(null)
+	if _textures[sheet] == null:
+		_textures[sheet] = _export.texture(sheet)
+	return _textures[sheet]
+
+
 func _set_matte(m, s):
-	var matte = _export.texture(s.matte_sheet)
-	var cutter = s.mask == 1
+	# The matte map moves with the matte every frame; the rest changes only with the batch's matte.
+	m.set_shader_param("matte_u", s[BATCH_MATTE_U])
+	m.set_shader_param("matte_v", s[BATCH_MATTE_V])
+	var key = "%d %d %s" % [s[BATCH_MASK], s[BATCH_MATTE_SHEET], s[BATCH_MATTE_RECT]]
+	if m.has_meta("hrt_matte") and m.get_meta("hrt_matte") == key:
+		return
+	m.set_meta("hrt_matte", key)
+	var matte = _texture(s[BATCH_MATTE_SHEET])
+	var cutter = s[BATCH_MASK] == 1
 	# With no matte texture the matte alpha is 0: a cutter cuts nothing, an inverse cutter hides all.
 	m.set_shader_param("matte", matte)
 	m.set_shader_param("matte_add", 1.0 if cutter else 0.0)
 	m.set_shader_param("matte_mult", (-1.0 if cutter else 1.0) if matte else 0.0)
-	m.set_shader_param("matte_u", s.matte_u)
-	m.set_shader_param("matte_v", s.matte_v)
-	var r = s.matte_rect
+	var r = s[BATCH_MATTE_RECT]
 	var w = float(matte.get_width()) if matte else 1.0
 	var h = float(matte.get_height()) if matte else 1.0
 	# Clamped to texel centres, so a sample never bleeds in texels outside the rect (a rect

@@ -132,9 +132,9 @@ func _check_transforms(file):
 		var masked = 0
 		var fit = 0.0
 		for s in c.get_player().draw():
-			if s.mask != 0:
+			if s[HarmonyCharacter.BATCH_MASK] != 0:
 				masked += 1
-				fit = max(fit, s.matte_fit_error)
+				fit = max(fit, s[HarmonyCharacter.BATCH_MATTE_FIT_ERROR])
 		t.check(masked == 2 and fit < 1e-5, "%s: frame %s: 2 masked batches, matte map error %s" % [file, f.frame, str(fit)])
 		var b = c.get_bounds()
 		t.check(b.size.x > 100 and b.size.y > 100, "%s: frame %s: bounds %s" % [file, f.frame, b])
