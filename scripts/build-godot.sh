@@ -7,6 +7,8 @@
 #   4. the example project examples/godot/ gets a copy of the addon and the demo exports
 #      (exports/demo.tbg zipped from examples/demo, exports/demo.hrt converted from it with the
 #      textures embedded, exports/demo_loose.tbg): none of these copies is committed.
+# `scripts/build-godot.sh --stage DIR` stages the addon and the exports into project folder DIR
+# instead of examples/godot (tests/godot/run.sh does so for its copy of the test project).
 # HRT_JOBS sets the parallelism (default 2). Prints the library's path on its last line.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -33,11 +35,15 @@ stage_project() {   # stage_project PROJECT_DIR
   mkdir -p "$dir/addons" "$dir/exports"
   cp -r godot/addons/hrt "$dir/addons/hrt"
   rm -f "$dir/exports/demo.tbg"
-  (cd examples/demo && zip -q -X -r "$root/$dir/exports/demo.tbg" .)
+  (cd examples/demo && zip -q -X -r "$(cd "$root" && realpath "$dir")/exports/demo.tbg" .)
   build/hrt convert examples/demo --embed-textures -o "$dir/exports/demo.hrt" >&2
   cp examples/demo_loose.tbg "$dir/exports/demo_loose.tbg"
 }
-stage_project examples/godot
-[[ -d tests/godot/project ]] && stage_project tests/godot/project
+if [[ ${1:-} == --stage ]]; then
+  [[ -n ${2:-} && -f $2/project.godot ]] || { log "--stage needs a Godot project folder"; exit 2; }
+  stage_project "$2"
+else
+  stage_project examples/godot
+fi
 log "addon: $root/$bin/libhrt_godot.so ($(stat -c %s "$bin/libhrt_godot.so") bytes)"
 echo "$root/$bin/libhrt_godot.so"

@@ -12,8 +12,14 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 root=$PWD
+# A fresh copy of the test project each run: the editor rewrites project.godot and imports into
+# .import/, none of which belongs in the source tree.
+project=build-godot/test-project
+rm -rf "$project"
+mkdir -p "$project"
+cp -r tests/godot/project/. "$project/"
 build_log=$(mktemp)
-if ! ./scripts/build-godot.sh >"$build_log" 2>&1; then
+if ! ./scripts/build-godot.sh --stage "$project" >"$build_log" 2>&1; then
   tail -n 40 "$build_log"
   echo "godot: building the addon failed"
   echo "godot: 0 passed, 1 failed"
@@ -21,17 +27,18 @@ if ! ./scripts/build-godot.sh >"$build_log" 2>&1; then
 fi
 grep '^build-godot: addon' "$build_log" | sed 's/^build-godot:/godot: measured/'
 rm -f "$build_log"
-project=tests/godot/project
 hrt=build/hrt
+passed=0
+failed=0
 mkdir -p "$project/oracle" "$project/out"
+# Not part of the project as the editor sees it (no imports of the rendered PNGs).
+touch "$project/oracle/.gdignore" "$project/out/.gdignore"
 for e in demo.tbg demo.hrt demo_loose.tbg; do
   "$hrt" play "$project/exports/$e" --clip Hop_Walk --passes 2 --then Hop_Wave --marker 3 --seconds 2.5 \
     --rate 60 --json > "$project/oracle/play_$e.json"
   "$hrt" pose "$project/exports/$e" --clip Hop_Walk --frames 1,5,9.5 > "$project/oracle/pose_$e.json"
 done
 
-passed=0
-failed=0
 run_suite() {   # run_suite NAME COMMAND...
   local name=$1 log
   shift
@@ -56,7 +63,35 @@ run_suite() {   # run_suite NAME COMMAND...
   rm -f "$log"
 }
 
-run_suite logic godot3-server --path "$project" -- --hrt-suite=logic
+# The editor, headless under Xvfb, loads the addon and imports the exports with its import plugin;
+# a broken .tbg must fail its import with hrt's message, and nothing else may fail.
+printf 'not a zip archive' > "$project/exports/broken.tbg"
+editor_log=$(mktemp)
+status=0
+timeout 300 xvfb-run -a -s "-screen 0 1024x768x24" godot3 --editor --quit --path "$project" >"$editor_log" 2>&1 ||
+  status=$?
+imported=0
+for e in demo.tbg demo.hrt demo_loose.tbg; do
+  ls "$project"/.import/"$e"-*.res >/dev/null 2>&1 && imported=$((imported + 1))
+done
+broken_ok=0
+grep -q 'hrt import: broken.tbg: .*not a ZIP archive' "$editor_log" && ! ls "$project"/.import/broken.tbg-*.res >/dev/null 2>&1 &&
+  broken_ok=1
+other_errors=$(grep -E '^SCRIPT ERROR|hrt import:' "$editor_log" | grep -vc 'broken.tbg' || true)
+rm -f "$project/exports/broken.tbg" "$project/exports/broken.tbg.import"
+if [[ $status -eq 0 && $imported -eq 3 && $broken_ok -eq 1 && $other_errors -eq 0 ]]; then
+  echo "godot: editor: 1 passed, 0 failed (3 exports imported as HarmonyExport resources, a broken one refused)"
+  passed=$((passed + 1))
+else
+  echo "godot: editor: the headless editor run failed (status $status, $imported of 3 exports imported," \
+    "broken export refused: $broken_ok, other errors: $other_errors):"
+  grep -v ALSA "$editor_log" | tail -n 30
+  echo "godot: editor: 0 passed, 1 failed"
+  failed=$((failed + 1))
+fi
+rm -f "$editor_log"
+
+run_suite logic godot3-server --path "$project" -- --hrt-suite=logic --hrt-imported
 rm -f "$project"/out/*.png
 run_suite render xvfb-run -a -s "-screen 0 1024x768x24" godot3 --video-driver GLES2 --path "$project" -- \
   --hrt-suite=render --hrt-golden="$root/tests/golden" --hrt-out="$root/$project/out"

@@ -15,15 +15,36 @@ var _log = []
 var _step = 0
 
 
-func run(main, _args):
+func run(main, args):
 	t = main
 	yield(get_tree(), "idle_frame")
+	if args.has("imported"):
+		_check_imported()
 	for e in EXPORTS:
 		_check_events(e)
 		_check_transforms(e)
 	_check_crossfade()
 	_check_shared()
 	_check_bad_input()
+
+
+# After the editor's import (tests/godot/run.sh runs it first): the exports load as HarmonyExport
+# resources, and a character plays one given as a resource.
+func _check_imported():
+	for file in EXPORTS:
+		var path = "res://exports/" + file
+		var res = ResourceLoader.load(path) if ResourceLoader.exists(path) else null
+		t.check(res != null and res.get_script() == preload("res://addons/hrt/harmony_export.gd") and
+				res.data.size() > 1000 and res.source_name == file, "%s imported as a HarmonyExport" % file)
+		if res == null:
+			continue
+		var c = HarmonyCharacter.new()
+		c.export_resource = res
+		c.set_process(false)
+		add_child(c)
+		t.check(c.play("Hop_Wave") and c.get_player().draw().size() > 0, "%s: the imported resource plays" % file,
+				c.last_error)
+		c.queue_free()
 
 
 func _character(file):
