@@ -364,7 +364,9 @@ func _item(index):
 	while _items.size() <= index:
 		var item = VisualServer.canvas_item_create()
 		VisualServer.canvas_item_set_parent(item, get_canvas_item())
-		VisualServer.canvas_item_set_draw_index(item, _items.size())
+		# Below every child node (anchor children, props placed under them): those draw over the
+		# character, as children do in Godot.
+		VisualServer.canvas_item_set_draw_index(item, -1000000 + _items.size())
 		VisualServer.canvas_item_set_custom_rect(item, true, _clip_rect)
 		_items.append(item)
 	return _items[index]
