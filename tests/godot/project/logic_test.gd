@@ -227,6 +227,20 @@ func _check_bad_input():
 	t.check(c.last_error.find("no_such_resolution") >= 0, "an unknown resolution: an error naming it", c.last_error)
 	t.check(c.locator("No_Such_Node") == null, "an unknown locator is null")
 	t.check(c.attach_prop("Hop_Props", "No_Such_Prop", "Hop_Hand_R") == -1, "an unknown prop: -1")
+	c.advance(0)
+	var vertices = _vertex_count(c)
+	var bounds = c.get_bounds()
 	var id = c.attach_prop("Hop_Props", "Hop_Balloon", "Hop_Hand_R")
 	t.check(id >= 0, "a prop attaches to the anchor", c.last_error)
+	c.advance(0)
+	t.check(_vertex_count(c) > vertices and c.get_bounds().size.y > bounds.size.y,
+			"the prop is drawn with the character (more vertices, larger bounds)",
+			"%d -> %d vertices, %s -> %s" % [vertices, _vertex_count(c), bounds, c.get_bounds()])
 	c.queue_free()
+
+
+func _vertex_count(c):
+	var n = 0
+	for s in c.get_player().draw():
+		n += s[HarmonyCharacter.BATCH_POINTS].size()
+	return n
