@@ -12,7 +12,11 @@
 #      replaying its regression inputs; a crash fails the run and prints the reproducer's path;
 #   5. the web stage (tests/web/run.sh, docs/web.md): the WebAssembly build, its unit tests under
 #      node, `hrt pose` native against wasm, the JavaScript API, and the player page in headless
-#      chromium. Its dependency build is cached outside the clone (scripts/web-deps.sh).
+#      chromium. Its dependency build is cached outside the clone (scripts/web-deps.sh);
+#   6. the Godot stage (tests/godot/run.sh, docs/godot.md): the Godot 3 GDNative addon built from
+#      Debian's godot3 source headers (cached outside the clone, scripts/godot-deps.sh), the
+#      headless editor's import, the logic suite under godot3-server against `hrt play` and
+#      `hrt pose`, GLES2 frames under Xvfb against the golden images, and 100 characters' frame cost.
 # Tests that need ../shared (real exports, reference conformance data) skip themselves, with a
 # message, when it is absent.
 #
@@ -21,6 +25,7 @@
 #   HRT_SKIP_TSAN=1       skip stage 3
 #   HRT_SKIP_FUZZ=1       skip stage 4
 #   HRT_SKIP_WEB=1        skip stage 5
+#   HRT_SKIP_GODOT=1      skip stage 6
 #   HRT_FUZZ_SECONDS=N    fuzzing time per target (default 20; scripts/fuzz.sh for long runs)
 #   HRT_JOBS=N            build and test parallelism (default 2)
 set -euo pipefail
@@ -131,6 +136,18 @@ else
   web_ran=1
 fi
 
+if [[ "${HRT_SKIP_GODOT:-0}" == 1 ]]; then
+  section "Godot SKIPPED (HRT_SKIP_GODOT=1)"
+  godot_ran=0
+else
+  section "Godot (build-godot/, tests/godot/run.sh)"
+  if ! env -u ASAN_OPTIONS -u UBSAN_OPTIONS -u TSAN_OPTIONS HRT_JOBS="$jobs" ./tests/godot/run.sh 2>&1 |
+       tee "$logdir/godot.log"; then
+    fail "Godot tests"
+  fi
+  godot_ran=1
+fi
+
 section "Summary"
 if [[ $asan_ran == 1 ]]; then
   echo "ASan+UBSan: $(grep -E '^[0-9]+% tests passed' "$logdir/asan.log")"
@@ -152,6 +169,11 @@ if [[ $web_ran == 1 ]]; then
   echo "Web: $(grep -E '^web: [0-9]+ passed, [0-9]+ failed' "$logdir/web.log" | tail -1 | sed 's/^web: //')"
 else
   echo "Web: skipped (HRT_SKIP_WEB=1)"
+fi
+if [[ $godot_ran == 1 ]]; then
+  echo "Godot: $(grep -E '^godot: [0-9]+ passed, [0-9]+ failed' "$logdir/godot.log" | tail -1 | sed 's/^godot: //')"
+else
+  echo "Godot: skipped (HRT_SKIP_GODOT=1)"
 fi
 echo "Release:"
 print_summary "$logdir/release.log"
