@@ -23,6 +23,7 @@ func run(main, args):
 	for e in EXPORTS:
 		_check_events(e)
 		_check_transforms(e)
+	_check_properties()
 	_check_crossfade()
 	_check_shared()
 	_check_bad_input()
@@ -159,6 +160,46 @@ func _check_transforms(file):
 		t.check(masked == 2 and fit < 1e-5, "%s: frame %s: 2 masked batches, matte map error %s" % [file, f.frame, str(fit)])
 		var b = c.get_bounds()
 		t.check(b.size.x > 100 and b.size.y > 100, "%s: frame %s: bounds %s" % [file, f.frame, b])
+	c.queue_free()
+
+
+# The node's properties: speed, playing, loop mode, frame, resolution, skins; metadata.
+func _check_properties():
+	var c = _character("demo.tbg")
+	c.play("Hop_Walk")
+	c.advance(0.1)
+	var f1 = c.frame
+	c.speed = 2.0
+	c.advance(0.1)
+	t.check(abs((c.frame - f1) - 2.0 * (f1 - 1.0)) < 1e-6, "speed 2 plays twice as fast", "%f then %f" % [f1, c.frame])
+	c.playing = false
+	var f2 = c.frame
+	c.advance(0.5)
+	t.check(c.frame == f2, "playing = false holds the frame")
+	c.playing = true
+	c.speed = 1.0
+	c.frame = 7.0
+	t.check(abs(c.frame - 7.0) < 1e-9, "setting frame seeks", c.frame)
+	_record(c)
+	c.loop_mode = HarmonyCharacter.LoopMode.ONCE
+	c.clip = "Hop_Wave"
+	for k in range(120):
+		_step = k + 1
+		c.advance(STEP)
+	var kinds = []
+	for e in _log:
+		kinds.append(e.event + " " + e.clip)
+	t.check(kinds == ["started Hop_Wave", "ended Hop_Wave"] and not c.is_clip_playing(),
+			"loop mode ONCE: started and ended once each, then stopped", str(kinds))
+	t.check(c.meta("greeting", "Hop_Hand_L") == "Hi!" and c.meta("loop") == "false", "clip metadata")
+	var sheets = c.get_export().sheets()
+	c.resolution = "sd"
+	var uses_sd = true
+	for s in c.get_player().draw():
+		uses_sd = uses_sd and sheets[s[HarmonyCharacter.BATCH_SHEET]].resolution == "sd"
+	t.check(uses_sd and c.last_error == "", "resolution sd draws from the sd sheet", c.last_error)
+	c.skins = {"No_Such_Group": "x"}
+	t.check(c.last_error.find("No_Such_Group") >= 0, "an unknown skin group: an error naming it", c.last_error)
 	c.queue_free()
 
 
