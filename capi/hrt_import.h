@@ -35,6 +35,15 @@ HRT_API hrt_status hrt_import_open_reader(const hrt_reader* reader, const char* 
 HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char* relative_path, uint8_t* buffer,
                                          size_t capacity, size_t* out_size);
 
+/* One file of a .tbg archive held in memory (e.g. the bytes given to hrt_import_open_memory, read
+ * from an engine's pak file): a sound's "audio/<name>", which hrt_project_read_file cannot give for
+ * a project opened from memory (it has no export beside it). `name` (may be null) names the
+ * archive in messages. The size protocol and the path rules are hrt_project_read_file's; bytes
+ * that are not a ZIP archive give HRT_ERROR_LOAD. */
+HRT_API hrt_status hrt_import_read_archive_file(const void* data, size_t size, const char* name,
+                                                const char* relative_path, uint8_t* buffer, size_t capacity,
+                                                size_t* out_size);
+
 
 #ifdef __cplusplus
 }

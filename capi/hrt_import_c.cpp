@@ -14,6 +14,15 @@ namespace {
 using hrt::capi::fail;
 using hrt::capi::guarded;
 
+// A file's bytes into the caller's buffer: *outSize always, the bytes when they fit.
+hrt_status copyOut(const hrt::Result<std::string>& bytes, uint8_t* buffer, size_t capacity, size_t* outSize) {
+  if (!bytes) return fail(HRT_ERROR_LOAD, bytes.error());
+  *outSize = bytes->size();
+  if (!buffer || capacity < bytes->size()) return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than the file");
+  std::memcpy(buffer, bytes->data(), bytes->size());
+  return HRT_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -51,14 +60,18 @@ hrt_status hrt_project_read_file(const hrt_project* p, const char* relativePath,
                                  size_t* outSize) {
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(p && relativePath && outSize, "null argument");
-    hrt::Result<std::string> bytes = hrt::readExportFile(hrt::capi::modelOf(p), relativePath);
-    if (!bytes) return fail(HRT_ERROR_LOAD, bytes.error());
-    *outSize = bytes->size();
-    if (!buffer || capacity < bytes->size()) {
-      return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than the file");
-    }
-    std::memcpy(buffer, bytes->data(), bytes->size());
-    return HRT_OK;
+    return copyOut(hrt::readExportFile(hrt::capi::modelOf(p), relativePath), buffer, capacity, outSize);
+  });
+}
+
+hrt_status hrt_import_read_archive_file(const void* data, size_t size, const char* name, const char* relativePath,
+                                        uint8_t* buffer, size_t capacity, size_t* outSize) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(relativePath && outSize, "null argument");
+    HRT_REQUIRE(data || size == 0, "data is null");
+    const std::span<const std::byte> bytes(static_cast<const std::byte*>(data), size);
+    return copyOut(hrt::readArchiveFile(bytes, hrt::capi::nameOr(name, "<memory>"), relativePath), buffer, capacity,
+                   outSize);
   });
 }
 

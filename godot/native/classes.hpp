@@ -20,7 +20,9 @@ struct ProjectData {
   static constexpr uint32_t kTag = 0x48725072;   // "HrPr"
   uint32_t tag = kTag;
   hrt_project* project = nullptr;
-  std::string error;   // of the last failing call (last_error())
+  std::string name;      // the export's file name, for messages
+  std::string archive;   // a .tbg's bytes, for its sounds (read_file); empty for a .hrt
+  std::string error;     // of the last failing call (last_error())
 };
 
 void registerProjectClass(void* handle);

@@ -1,7 +1,6 @@
 // HrtProject: one loaded export, opened from bytes the script read through Godot's File API (so
 // res:// inside a .pck works), shared by the characters that play it.
-#include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <new>
 #include <string>
@@ -49,6 +48,9 @@ godot_variant open(godot_object*, void*, void* user, int argc, godot_variant** a
   if (!openProjectBytes(bytes, name, static_cast<uint32_t>(side), &project, &error)) return fail(p, error);
   if (p->project) hrt_project_release(p->project);
   p->project = project;
+  p->name = name;
+  const bool compiled = name.size() >= 4 && name.compare(name.size() - 4, 4, ".hrt") == 0;
+  p->archive = compiled ? std::string() : bytes;
   p->error.clear();
   return Var("").release();
 }
@@ -161,25 +163,26 @@ godot_variant sheetPixels(godot_object*, void*, void* user, int argc, godot_vari
   return Var(std::move(a)).release();
 }
 
-// read_file(relative_path: String) -> PoolByteArray (a file of the export, e.g. "audio/hop.wav")
+// read_file(relative_path: String) -> PoolByteArray: a file of the export, e.g. "audio/hop.wav".
+// A .tbg's files come from its bytes (the project, opened from memory, has no export beside it);
+// a .hrt holds no files besides its own: empty, with last_error() saying why.
 godot_variant readFile(godot_object*, void*, void* user, int argc, godot_variant** argv) {
   ProjectData* p = self(user);
   godot_pool_byte_array a;
   api->godot_pool_byte_array_new(&a);
   const std::string rel = argc > 0 ? toUtf8(argv[0]) : std::string();
   if (!hasProject(p)) return Var(std::move(a)).release();
-  size_t size = 0;
-  hrt_status st = hrt_project_read_file(p->project, rel.c_str(), nullptr, 0, &size);
-  if (st == HRT_ERROR_BUFFER_TOO_SMALL && size > 0 && size < (size_t{1} << 31)) {
-    api->godot_pool_byte_array_resize(&a, static_cast<godot_int>(size));
-    godot_pool_byte_array_write_access* wa = api->godot_pool_byte_array_write(&a);
-    st = hrt_project_read_file(p->project, rel.c_str(), api->godot_pool_byte_array_write_access_ptr(wa), size, &size);
-    api->godot_pool_byte_array_write_access_destroy(wa);
+  if (p->archive.empty()) {
+    p->error = p->name + ": a compiled .hrt holds no export files (" + rel + "); ship the .tbg for its sounds";
+    return Var(std::move(a)).release();
   }
-  if (st != HRT_OK) {
-    p->error = hrt_last_error();
-    api->godot_pool_byte_array_resize(&a, 0);
-  }
+  std::string bytes;
+  if (!readArchiveFile(p->archive, p->name, rel, &bytes, &p->error) || bytes.size() >= (size_t{1} << 31))
+    return Var(std::move(a)).release();
+  api->godot_pool_byte_array_resize(&a, static_cast<godot_int>(bytes.size()));
+  godot_pool_byte_array_write_access* wa = api->godot_pool_byte_array_write(&a);
+  std::memcpy(api->godot_pool_byte_array_write_access_ptr(wa), bytes.data(), bytes.size());
+  api->godot_pool_byte_array_write_access_destroy(wa);
   return Var(std::move(a)).release();
 }
 

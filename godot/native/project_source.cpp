@@ -1,38 +1,36 @@
 #include "project_source.hpp"
 
-#include <cstdio>
-#include <cstdlib>
-#include <string>
-#include <unistd.h>
+#include <hrt/hrt_import.h>
 
 namespace hrtgd {
 
-// INTERIM until the C API's hrt_project_open_memory lands (branch split): the bytes go through a
-// private temporary file that lives as long as the process (a .tbg is read again for sounds).
 bool openProjectBytes(const std::string& bytes, const std::string& name, uint32_t maxTextureSide,
                       hrt_project** out, std::string* error) {
-  const auto dot = name.rfind('.');
-  const std::string ext = dot == std::string::npos ? std::string() : name.substr(dot);
-  if (ext != ".hrt" && ext != ".tbg") {
-    *error = name + ": not a .hrt or .tbg export";
-    return false;
-  }
-  const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/hrt-godot-XXXXXX";
-  if (!mkdtemp(pattern.data())) {
-    *error = name + ": cannot make a temporary folder";
-    return false;
-  }
-  const std::string path = pattern + "/export" + ext;
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fclose(f) != 0) {
-    *error = name + ": cannot write a temporary copy";
-    return false;
-  }
   hrt_open_options options{};
   options.max_texture_side = maxTextureSide;
-  if (hrt_project_open_with(path.c_str(), &options, out) != HRT_OK) {
-    *error = name + ": " + hrt_last_error();
+  const bool compiled = name.size() >= 4 && name.compare(name.size() - 4, 4, ".hrt") == 0;
+  const hrt_status st = compiled ? hrt_project_open_memory(bytes.data(), bytes.size(), name.c_str(), &options, out)
+                                 : hrt_import_open_memory(bytes.data(), bytes.size(), name.c_str(), &options, out);
+  if (st != HRT_OK) {
+    *error = hrt_last_error();
+    return false;
+  }
+  return true;
+}
+
+bool readArchiveFile(const std::string& bytes, const std::string& name, const std::string& relativePath,
+                     std::string* out, std::string* error) {
+  size_t size = 0;
+  hrt_status st = hrt_import_read_archive_file(bytes.data(), bytes.size(), name.c_str(), relativePath.c_str(), nullptr,
+                                               0, &size);
+  if (st == HRT_ERROR_BUFFER_TOO_SMALL) {
+    out->resize(size);
+    st = hrt_import_read_archive_file(bytes.data(), bytes.size(), name.c_str(), relativePath.c_str(),
+                                      reinterpret_cast<uint8_t*>(out->data()), out->size(), &size);
+  }
+  if (st != HRT_OK) {
+    *error = hrt_last_error();
+    out->clear();
     return false;
   }
   return true;

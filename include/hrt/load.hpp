@@ -2,7 +2,9 @@
 // Compiled .hrt files open here too; a game that ships only those needs hrt/open.hpp alone.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -37,5 +39,11 @@ Diagnostics validateExport(const std::string& path, const LoadOptions& options =
 // from: a .hrt with embedded textures and no export beside it, too large for `limits`).
 Result<std::string> readExportFile(const Project& project, std::string_view relativePath,
                                    const LoadLimits& limits = {});
+
+// The bytes of one file of a .tbg archive held in memory (`archive`, called `name` in messages),
+// with readExportFile's rules: what a project loaded from those bytes cannot read, having no
+// export beside it (a sound of a .tbg that an engine read from its pak file).
+Result<std::string> readArchiveFile(std::span<const std::byte> archive, std::string_view name,
+                                    std::string_view relativePath, const LoadLimits& limits = {});
 
 }  // namespace hrt

@@ -2,6 +2,7 @@
 // loading (so folders and archives alike, and paths confined to the export).
 #include "hrt/load.hpp"
 #include "io/export_source.hpp"
+#include "io/zip_source.hpp"
 
 namespace hrt {
 
@@ -13,6 +14,17 @@ Result<std::string> readExportFile(const Project& project, std::string_view rela
   Result<std::unique_ptr<io::ExportSource>> source = io::openExport(project.origin, limits);
   if (!source) return source.error();
   return (*source)->read(path);
+}
+
+Result<std::string> readArchiveFile(std::span<const std::byte> archive, std::string_view name,
+                                    std::string_view relativePath, const LoadLimits& limits) {
+  if (archive.size() > limits.maxTotalBytes) {
+    return makeError(std::string(name), 0, "the archive is larger than the load limit");
+  }
+  Result<std::unique_ptr<io::ExportSource>> source = io::openZipMemory(
+      std::string(reinterpret_cast<const char*>(archive.data()), archive.size()), std::string(name), limits);
+  if (!source) return source.error();
+  return (*source)->read(std::string(relativePath));
 }
 
 }  // namespace hrt

@@ -75,7 +75,7 @@ for e in demo.tbg demo.hrt demo_loose.tbg; do
   ls "$project"/.import/"$e"-*.res >/dev/null 2>&1 && imported=$((imported + 1))
 done
 broken_ok=0
-grep -q 'hrt import: broken.tbg: .*not a ZIP archive' "$editor_log" && ! ls "$project"/.import/broken.tbg-*.res >/dev/null 2>&1 &&
+grep -qE 'hrt import: broken.tbg: .*ZIP' "$editor_log" && ! ls "$project"/.import/broken.tbg-*.res >/dev/null 2>&1 &&
   broken_ok=1
 other_errors=$(grep -E '^SCRIPT ERROR|hrt import:' "$editor_log" | grep -vc 'broken.tbg' || true)
 rm -f "$project/exports/broken.tbg" "$project/exports/broken.tbg.import"

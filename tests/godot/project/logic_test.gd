@@ -23,6 +23,7 @@ func run(main, args):
 	for e in EXPORTS:
 		_check_events(e)
 		_check_transforms(e)
+	_check_pck()
 	_check_properties()
 	_check_crossfade()
 	_check_shared()
@@ -50,7 +51,7 @@ func _check_imported():
 
 func _character(file):
 	var c = HarmonyCharacter.new()
-	c.export_path = "res://exports/" + file
+	c.export_path = file if file.find("://") >= 0 else "res://exports/" + file
 	c.set_process(false)
 	add_child(c)
 	return c
@@ -161,6 +162,24 @@ func _check_transforms(file):
 		var b = c.get_bounds()
 		t.check(b.size.x > 100 and b.size.y > 100, "%s: frame %s: bounds %s" % [file, f.frame, b])
 	c.queue_free()
+
+
+# An export inside a .pck (as an exported game has them): packed with PCKPacker under a path that
+# exists nowhere else, mounted, and read through Godot's File API.
+func _check_pck():
+	var packer = PCKPacker.new()
+	packer.pck_start("user://hrt_test.pck")
+	for file in ["demo.tbg", "demo.hrt"]:
+		packer.add_file("res://packed_only/" + file, ProjectSettings.globalize_path("res://exports/" + file))
+	packer.flush(false)
+	t.check(ProjectSettings.load_resource_pack("user://hrt_test.pck"), "mount a .pck")
+	for file in ["demo.tbg", "demo.hrt"]:
+		var c = _character("res://packed_only/" + file)
+		t.check(c.play("Hop_Walk") and c.get_player().draw().size() > 0, "%s from inside a .pck plays" % file,
+				c.last_error)
+		if file.ends_with(".tbg"):
+			t.check(c.get_export().sound_bytes("hop.wav").size() > 1000, "and its sound is read from the .pck's bytes")
+		c.queue_free()
 
 
 # The node's properties: speed, playing, loop mode, frame, resolution, skins; metadata.
