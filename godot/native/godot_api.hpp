@@ -12,6 +12,10 @@
 
 namespace hrtgd {
 
+// The layouts player_class.cpp writes pool arrays with (Godot 3 with real_t = float).
+static_assert(sizeof(godot_vector2) == 2 * sizeof(float), "Vector2 is two floats");
+static_assert(sizeof(godot_color) == 4 * sizeof(float), "Color is four floats");
+
 extern const godot_gdnative_core_api_struct* api;
 extern const godot_gdnative_ext_nativescript_api_struct* nativescript;
 

@@ -208,14 +208,21 @@ godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
       godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&points);
       godot_pool_vector2_array_write_access* wu = api->godot_pool_vector2_array_write(&uvs);
       godot_pool_color_array_write_access* wc = api->godot_pool_color_array_write(&colors);
-      godot_vector2* pp = api->godot_pool_vector2_array_write_access_ptr(wp);
-      godot_vector2* up = api->godot_pool_vector2_array_write_access_ptr(wu);
-      godot_color* cp = api->godot_pool_color_array_write_access_ptr(wc);
+      // Vector2 is two floats and Color four (Godot 3's real_t is float; static_asserts in
+      // godot_api.hpp): written directly, not through an API call per value.
+      auto* pp = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wp));
+      auto* up = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wu));
+      auto* cp = reinterpret_cast<float*>(api->godot_pool_color_array_write_access_ptr(wc));
       for (uint32_t i = 0; i < s.vertexCount; ++i) {
         const SegmentVertex& v = p->segments.vertices[s.firstVertex + i];
-        api->godot_vector2_new(&pp[i], v.x, v.y);
-        api->godot_vector2_new(&up[i], v.u, v.v);
-        api->godot_color_new_rgba(&cp[i], v.r / 255.0f, v.g / 255.0f, v.b / 255.0f, v.a / 255.0f);
+        pp[2 * i] = v.x;
+        pp[2 * i + 1] = v.y;
+        up[2 * i] = v.u;
+        up[2 * i + 1] = v.v;
+        cp[4 * i] = v.r / 255.0f;
+        cp[4 * i + 1] = v.g / 255.0f;
+        cp[4 * i + 2] = v.b / 255.0f;
+        cp[4 * i + 3] = v.a / 255.0f;
       }
       api->godot_pool_vector2_array_write_access_destroy(wp);
       api->godot_pool_vector2_array_write_access_destroy(wu);
