@@ -39,21 +39,36 @@ double num(int argc, godot_variant** argv, int i, double fallback) {
 }
 
 // Play options from a Dictionary {mode, passes, reverse, first_frame, last_frame, speed,
-// frame_rate, whole_frames}; absent keys keep hrt's defaults (the C API checks the values).
-hrt_play_options options(const godot_variant* dict) {
-  hrt_play_options o;
-  hrt_play_options_default(&o);
-  o.mode = static_cast<int32_t>(dictNumber(dict, "mode", o.mode));
-  const double passes = dictNumber(dict, "passes", o.passes);
-  o.passes = passes >= 0 && passes < 4294967295.0 ? static_cast<uint32_t>(passes) : 0xFFFFFFFFu;
-  o.reverse = dictNumber(dict, "reverse", 0) != 0;
-  o.first_frame = dictNumber(dict, "first_frame", o.first_frame);
-  o.last_frame = dictNumber(dict, "last_frame", o.last_frame);
-  o.speed = dictNumber(dict, "speed", o.speed);
-  o.frame_rate = dictNumber(dict, "frame_rate", o.frame_rate);
-  o.whole_frames = dictNumber(dict, "whole_frames", 0) != 0;
-  return o;
+// frame_rate, whole_frames}; absent keys keep hrt's defaults. Integers that do not fit (NaN, ±inf,
+// negative passes) are refused here; the C API checks the rest (NaN frames, speeds …).
+bool options(const godot_variant* dict, hrt_play_options* o, std::string* error) {
+  hrt_play_options_default(o);
+  const double mode = dictNumber(dict, "mode", o->mode);
+  const double passes = dictNumber(dict, "passes", o->passes);
+  if (!(mode >= 0 && mode <= 3 && mode == static_cast<int32_t>(mode))) {
+    *error = "play options: mode must be 0 (once), 1 (loop), 2 (ping-pong) or 3 (static)";
+    return false;
+  }
+  if (!(passes >= 0 && passes <= 4294967295.0)) {
+    *error = "play options: passes must be 0 (forever) … 4294967295";
+    return false;
+  }
+  o->mode = static_cast<int32_t>(mode);
+  o->passes = static_cast<uint32_t>(passes);
+  o->reverse = dictNumber(dict, "reverse", 0) != 0;
+  o->first_frame = dictNumber(dict, "first_frame", o->first_frame);
+  o->last_frame = dictNumber(dict, "last_frame", o->last_frame);
+  o->speed = dictNumber(dict, "speed", o->speed);
+  o->frame_rate = dictNumber(dict, "frame_rate", o->frame_rate);
+  o->whole_frames = dictNumber(dict, "whole_frames", 0) != 0;
+  return true;
 }
+
+// Reads the options argument `i` into `o`, or returns from the method with the error.
+#define READ_OPTIONS(o, i)                                           \
+  hrt_play_options o;                                                \
+  if (std::string e; !options(argc > (i) ? argv[(i)] : nullptr, &o, &e)) \
+  return Var(e).release()
 
 // setup(project: HrtProject) -> String
 godot_variant setup(godot_object*, void*, void* user, int argc, godot_variant** argv) {
@@ -73,14 +88,14 @@ godot_variant setup(godot_object*, void*, void* user, int argc, godot_variant** 
 godot_variant play(godot_object*, void*, void* user, int argc, godot_variant** argv) {
   PlayerData* p = self(user);
   NEED_INSTANCE(p);
-  const hrt_play_options o = options(argc > 1 ? argv[1] : nullptr);
+  READ_OPTIONS(o, 1);
   return status(hrt_instance_play(p->instance, arg(argc, argv, 0).c_str(), &o));
 }
 
 godot_variant queue(godot_object*, void*, void* user, int argc, godot_variant** argv) {
   PlayerData* p = self(user);
   NEED_INSTANCE(p);
-  const hrt_play_options o = options(argc > 1 ? argv[1] : nullptr);
+  READ_OPTIONS(o, 1);
   return status(hrt_instance_queue(p->instance, arg(argc, argv, 0).c_str(), &o));
 }
 
@@ -94,7 +109,7 @@ godot_variant clearQueue(godot_object*, void*, void* user, int, godot_variant**)
 godot_variant crossfade(godot_object*, void*, void* user, int argc, godot_variant** argv) {
   PlayerData* p = self(user);
   NEED_INSTANCE(p);
-  const hrt_play_options o = options(argc > 2 ? argv[2] : nullptr);
+  READ_OPTIONS(o, 2);
   return status(hrt_instance_crossfade(p->instance, arg(argc, argv, 0).c_str(), num(argc, argv, 1, NAN), &o));
 }
 
@@ -350,7 +365,7 @@ godot_variant playProp(godot_object*, void*, void* user, int argc, godot_variant
   NEED_INSTANCE(p);
   const double id = num(argc, argv, 0, -1);
   if (!(id >= 0 && id < 4294967295.0)) return err("HrtPlayer.play_prop: no such prop id");
-  const hrt_play_options o = options(argc > 1 ? argv[1] : nullptr);
+  READ_OPTIONS(o, 1);
   return status(hrt_instance_play_prop(p->instance, static_cast<uint32_t>(id), &o));
 }
 

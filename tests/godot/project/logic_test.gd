@@ -28,6 +28,7 @@ func run(main, args):
 	_check_crossfade()
 	_check_shared()
 	_check_bad_input()
+	_check_native_hostile()
 
 
 # After the editor's import (tests/godot/run.sh runs it first): the exports load as HarmonyExport
@@ -282,6 +283,11 @@ func _check_bad_input():
 			c.last_error)
 	t.check(c.play("Hop_Walk"), "then a good clip plays", c.last_error)
 	t.check(not c.crossfade("Hop_Wave", NAN), "crossfade over NaN seconds is refused", c.last_error)
+	for bad in [{"mode": NAN}, {"mode": 7}, {"mode": 1.5}, {"passes": -1}, {"passes": INF}, {"speed": NAN},
+			{"speed": INF}, {"first_frame": NAN}, {"frame_rate": -INF}]:
+		t.check(not c.play("Hop_Walk", bad) and c.last_error != "", "play options %s are refused" % str(bad),
+				c.last_error)
+	t.check(c.play("Hop_Walk"), "and good ones play again", c.last_error)
 	t.check(not c.seek(INF), "seek to +inf is refused", c.last_error)
 	c.resolution = "no_such_resolution"
 	t.check(c.last_error.find("no_such_resolution") >= 0, "an unknown resolution: an error naming it", c.last_error)
@@ -304,3 +310,45 @@ func _vertex_count(c):
 	for s in c.get_player().draw():
 		n += s[HarmonyCharacter.BATCH_POINTS].size()
 	return n
+
+
+# The native classes take hostile arguments without crashing: wrong types, NaN, ±inf, huge and
+# negative indices, calls before setup, paths leaving the export.
+func _check_native_hostile():
+	var P = load("res://addons/hrt/hrt_project.gdns")
+	var Q = load("res://addons/hrt/hrt_player.gdns")
+	var p = P.new()
+	t.check(p.open("not bytes", 3, NAN) != "", "HrtProject.open with wrong types: an error")
+	t.check(p.open(PoolByteArray(), "x.tbg", -1) != "", "HrtProject.open with a negative side: an error")
+	t.check(p.open(PoolByteArray(), "empty.hrt", 0).find("empty.hrt") >= 0, "HrtProject.open of no bytes names them")
+	t.check(p.clips() == [] and p.sheets() == [] and p.sheet_pixels(0).size() == 0 and not p.is_open(),
+			"an unopened HrtProject gives nothing")
+	var f = File.new()
+	f.open("res://exports/demo.tbg", File.READ)
+	var bytes = f.get_buffer(f.get_len())
+	f.close()
+	t.check(p.open(bytes, "demo.tbg", 0) == "", "HrtProject.open of the demo", p.last_error())
+	for i in [-1, 2, 1e20, NAN, INF, "0", null]:
+		t.check(p.sheet_pixels(i).size() == 0, "sheet_pixels(%s) is empty" % str(i))
+	for rel in ["../stage.xml", "/etc/passwd", "", "audio/none.wav", 7]:
+		t.check(p.read_file(rel).size() == 0 and p.last_error() != "", "read_file(%s) is refused" % str(rel))
+	t.check(p.clip_bounds("No_Such_Clip", "").size == Vector2(), "clip_bounds of an unknown clip is empty")
+	var q = Q.new()
+	t.check(q.play("Hop_Walk", {}) != "" and q.update(0.1)[0].type == "error" and q.draw() == [] and q.locator("x") == null,
+			"an HrtPlayer before setup refuses")
+	t.check(q.setup(q) != "" and q.setup(null) != "" and q.setup(Node) != "", "setup with what is no HrtProject: an error")
+	t.check(q.setup(p) == "" and q.play("Hop_Walk", {}) == "", "setup and play", q.last_error())
+	for x in [NAN, INF, -INF, -1.0]:
+		var ev = q.update(x)
+		t.check(ev.size() == 1 and ev[0].type == "error", "update(%s) is an error event" % str(x), str(ev))
+	# A huge finite step is time like any other (hrt wraps the looping clip).
+	var huge = q.update(1e300)
+	t.check(huge.size() >= 1 and huge[0].type != "error" and q.frame() >= 1.0 and q.frame() <= 17.0,
+			"update(1e300) plays on", str(q.frame()))
+	t.check(q.add_marker("Hop_Walk", 3, -5) != "" and q.add_marker("Hop_Walk", NAN, 1) != "" and
+			q.add_marker("Nope", 3, 1) != "", "bad markers are refused")
+	t.check(q.play_prop(1e20, {}) != "" and q.detach_prop(-3) != "" and q.attach_prop(1, 2, 3, 4) == -1,
+			"bad prop calls are refused")
+	t.check(q.set_speed(NAN) != "" and q.seek(-INF) != "" and q.set_default_frame_rate(0) != "",
+			"bad speed, seek and frame rate are refused")
+	t.check(q.update(0.1).size() >= 0 and q.draw().size() > 0, "and the player still plays")
