@@ -1,10 +1,13 @@
 // HrtPlayer: one playing character (an hrt_instance) over an HrtProject. Coordinates it hands out
 // are the engine's: x right, y down, rotation clockwise (hrt's world is y up, counter-clockwise).
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <new>
 #include <string>
 
 #include "classes.hpp"
+#include "canvas_calls.hpp"
 #include "draw_segments.hpp"
 
 namespace hrtgd {
@@ -12,11 +15,29 @@ namespace {
 
 constexpr const char* kClass = "HrtPlayer";
 
+// One batch's arrays for the VisualServer, kept from frame to frame (the engine copies them).
+struct BatchArrays {
+  godot_pool_int_array indices;
+  godot_pool_vector2_array points, uvs;
+  godot_pool_color_array colors;
+};
+
+// What a matte material was last given, so its constant parameters are set only on change.
+struct MatteState {
+  int mask = -1;
+  uint32_t sheet = HRT_NO_INDEX;
+  float rect[4] = {0, 0, 0, 0};
+  int64_t texture = -1;
+};
+
 struct PlayerData {
   static constexpr uint32_t kTag = 0x48725079;   // "HrPy"; ProjectData has another
   uint32_t tag = kTag;
   hrt_instance* instance = nullptr;
-  Segments segments;   // reused by draw()
+  Segments segments;                // reused by draw() and render()
+  std::vector<BatchArrays> arrays;  // render()'s, one per batch slot
+  std::vector<MatteState> mattes;   // render()'s, one per matte material
+  std::vector<uint32_t> missing;    // render()'s: sheets without a texture yet
 };
 
 PlayerData* self(void* user) { return static_cast<PlayerData*>(user); }
@@ -24,8 +45,56 @@ PlayerData* self(void* user) { return static_cast<PlayerData*>(user); }
 void* create(godot_object*, void*) { return new (std::nothrow) PlayerData; }
 void destroy(godot_object*, void*, void* user) {
   PlayerData* p = self(user);
-  if (p && p->instance) hrt_instance_destroy(p->instance);
+  if (!p) return;
+  if (p->instance) hrt_instance_destroy(p->instance);
+  for (BatchArrays& a : p->arrays) {
+    api->godot_pool_int_array_destroy(&a.indices);
+    api->godot_pool_vector2_array_destroy(&a.points);
+    api->godot_pool_vector2_array_destroy(&a.uvs);
+    api->godot_pool_color_array_destroy(&a.colors);
+  }
   delete p;
+}
+
+// Writes segment `s` into the four arrays (resized to it). Vector2 is two floats and Color four
+// (Godot 3's real_t is float; static_asserts in godot_api.hpp): written directly, not through
+// an API call per value.
+void writeSegment(const Segments& all, const Segment& s, BatchArrays& a) {
+  api->godot_pool_int_array_resize(&a.indices, static_cast<godot_int>(s.indexCount));
+  api->godot_pool_vector2_array_resize(&a.points, static_cast<godot_int>(s.vertexCount));
+  api->godot_pool_vector2_array_resize(&a.uvs, static_cast<godot_int>(s.vertexCount));
+  api->godot_pool_color_array_resize(&a.colors, static_cast<godot_int>(s.vertexCount));
+  godot_pool_int_array_write_access* wi = api->godot_pool_int_array_write(&a.indices);
+  godot_int* ip = api->godot_pool_int_array_write_access_ptr(wi);
+  for (uint32_t i = 0; i < s.indexCount; ++i) ip[i] = static_cast<godot_int>(all.indices[s.firstIndex + i]);
+  api->godot_pool_int_array_write_access_destroy(wi);
+  godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&a.points);
+  godot_pool_vector2_array_write_access* wu = api->godot_pool_vector2_array_write(&a.uvs);
+  godot_pool_color_array_write_access* wc = api->godot_pool_color_array_write(&a.colors);
+  auto* pp = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wp));
+  auto* up = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wu));
+  auto* cp = reinterpret_cast<float*>(api->godot_pool_color_array_write_access_ptr(wc));
+  for (uint32_t i = 0; i < s.vertexCount; ++i) {
+    const SegmentVertex& v = all.vertices[s.firstVertex + i];
+    pp[2 * i] = v.x;
+    pp[2 * i + 1] = v.y;
+    up[2 * i] = v.u;
+    up[2 * i + 1] = v.v;
+    cp[4 * i] = v.r / 255.0f;
+    cp[4 * i + 1] = v.g / 255.0f;
+    cp[4 * i + 2] = v.b / 255.0f;
+    cp[4 * i + 3] = v.a / 255.0f;
+  }
+  api->godot_pool_vector2_array_write_access_destroy(wp);
+  api->godot_pool_vector2_array_write_access_destroy(wu);
+  api->godot_pool_color_array_write_access_destroy(wc);
+}
+
+void newArrays(BatchArrays& a) {
+  api->godot_pool_int_array_new(&a.indices);
+  api->godot_pool_vector2_array_new(&a.points);
+  api->godot_pool_vector2_array_new(&a.uvs);
+  api->godot_pool_color_array_new(&a.colors);
 }
 
 godot_variant ok() { return Var("").release(); }
@@ -204,45 +273,9 @@ godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
   if (!p->instance || hrt_instance_draw_data(p->instance, &data) != HRT_OK) return out.take().release();
   splitBatches(data, p->segments);
   for (const Segment& s : p->segments.segments) {
-    godot_pool_int_array indices;
-    godot_pool_vector2_array points, uvs;
-    godot_pool_color_array colors;
-    api->godot_pool_int_array_new(&indices);
-    api->godot_pool_vector2_array_new(&points);
-    api->godot_pool_vector2_array_new(&uvs);
-    api->godot_pool_color_array_new(&colors);
-    api->godot_pool_int_array_resize(&indices, static_cast<godot_int>(s.indexCount));
-    api->godot_pool_vector2_array_resize(&points, static_cast<godot_int>(s.vertexCount));
-    api->godot_pool_vector2_array_resize(&uvs, static_cast<godot_int>(s.vertexCount));
-    api->godot_pool_color_array_resize(&colors, static_cast<godot_int>(s.vertexCount));
-    {
-      godot_pool_int_array_write_access* wi = api->godot_pool_int_array_write(&indices);
-      godot_int* ip = api->godot_pool_int_array_write_access_ptr(wi);
-      for (uint32_t i = 0; i < s.indexCount; ++i) ip[i] = static_cast<godot_int>(p->segments.indices[s.firstIndex + i]);
-      api->godot_pool_int_array_write_access_destroy(wi);
-      godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&points);
-      godot_pool_vector2_array_write_access* wu = api->godot_pool_vector2_array_write(&uvs);
-      godot_pool_color_array_write_access* wc = api->godot_pool_color_array_write(&colors);
-      // Vector2 is two floats and Color four (Godot 3's real_t is float; static_asserts in
-      // godot_api.hpp): written directly, not through an API call per value.
-      auto* pp = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wp));
-      auto* up = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wu));
-      auto* cp = reinterpret_cast<float*>(api->godot_pool_color_array_write_access_ptr(wc));
-      for (uint32_t i = 0; i < s.vertexCount; ++i) {
-        const SegmentVertex& v = p->segments.vertices[s.firstVertex + i];
-        pp[2 * i] = v.x;
-        pp[2 * i + 1] = v.y;
-        up[2 * i] = v.u;
-        up[2 * i + 1] = v.v;
-        cp[4 * i] = v.r / 255.0f;
-        cp[4 * i + 1] = v.g / 255.0f;
-        cp[4 * i + 2] = v.b / 255.0f;
-        cp[4 * i + 3] = v.a / 255.0f;
-      }
-      api->godot_pool_vector2_array_write_access_destroy(wp);
-      api->godot_pool_vector2_array_write_access_destroy(wu);
-      api->godot_pool_color_array_write_access_destroy(wc);
-    }
+    BatchArrays a;
+    newArrays(a);
+    writeSegment(p->segments, s, a);
     godot_vector3 mu, mv;
     api->godot_vector3_new(&mu, static_cast<godot_real>(s.matteMap[0]), static_cast<godot_real>(s.matteMap[1]),
                            static_cast<godot_real>(s.matteMap[2]));
@@ -256,13 +289,166 @@ godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
     b.append(Var(mu));
     b.append(Var(mv));
     b.append(Var(s.matteFitError));
-    b.append(Var(std::move(indices)));
-    b.append(Var(std::move(points)));
-    b.append(Var(std::move(uvs)));
-    b.append(Var(std::move(colors)));
+    b.append(Var(std::move(a.indices)));
+    b.append(Var(std::move(a.points)));
+    b.append(Var(std::move(a.uvs)));
+    b.append(Var(std::move(a.colors)));
     out.append(b.take());
   }
   return out.take().release();
+}
+
+// The RID in element `i` of Array `a`: true and *out for an RID (which may be the empty one),
+// false for anything else or past the end.
+bool ridAt(const godot_array& a, uint32_t i, godot_rid* out) {
+  if (i >= static_cast<uint32_t>(api->godot_array_size(&a))) return false;
+  godot_variant v = api->godot_array_get(&a, static_cast<godot_int>(i));
+  const bool isRid = api->godot_variant_get_type(&v) == GODOT_VARIANT_TYPE_RID;
+  if (isRid) *out = api->godot_variant_as_rid(&v);
+  api->godot_variant_destroy(&v);
+  return isRid;
+}
+
+godot_array arrayArg(int argc, godot_variant** argv, int i) {
+  if (i < argc && api->godot_variant_get_type(argv[i]) == GODOT_VARIANT_TYPE_ARRAY) return api->godot_variant_as_array(argv[i]);
+  godot_array empty;
+  api->godot_array_new(&empty);
+  return empty;
+}
+
+void setMatteParams(CanvasCalls& vs, const godot_rid& material, const Segment& s, const godot_rid& matte,
+                    hrt_project* project, MatteState& last) {
+  {
+    godot_vector3 mu, mv;
+    api->godot_vector3_new(&mu, static_cast<godot_real>(s.matteMap[0]), static_cast<godot_real>(s.matteMap[1]),
+                           static_cast<godot_real>(s.matteMap[2]));
+    api->godot_vector3_new(&mv, static_cast<godot_real>(s.matteMap[3]), static_cast<godot_real>(s.matteMap[4]),
+                           static_cast<godot_real>(s.matteMap[5]));
+    Var u(mu), v(mv);
+    vs.setParam(material, "matte_u", *u.get());
+    vs.setParam(material, "matte_v", *v.get());
+  }
+  const int64_t texture = api->godot_rid_get_id(&matte);
+  if (last.mask == s.mask && last.sheet == s.matteSheet && last.texture == texture &&
+      std::equal(s.matteRect, s.matteRect + 4, last.rect))
+    return;
+  last.mask = s.mask;
+  last.sheet = s.matteSheet;
+  last.texture = texture;
+  std::copy(s.matteRect, s.matteRect + 4, last.rect);
+  const bool cutter = s.mask == HRT_MASK_CUTTER;
+  hrt_sheet_info info{};
+  const bool hasMatte = texture != 0 && hrt_project_sheet_info(project, s.matteSheet, &info) == HRT_OK &&
+                        info.width > 0 && info.height > 0;
+  // With no matte texture the matte alpha is 0: a cutter cuts nothing, an inverse cutter hides all.
+  Var tex(matte), add(cutter ? 1.0 : 0.0), mult(hasMatte ? (cutter ? -1.0 : 1.0) : 0.0);
+  vs.setParam(material, "matte", *tex.get());
+  vs.setParam(material, "matte_add", *add.get());
+  vs.setParam(material, "matte_mult", *mult.get());
+  // Clamped to texel centres, so a sample never bleeds in texels outside the rect (a rect
+  // narrower than a texel clamps to its middle).
+  const double w = hasMatte ? info.width : 1, h = hasMatte ? info.height : 1;
+  double u0 = s.matteRect[0] + 0.5 / w, u1 = s.matteRect[2] - 0.5 / w;
+  double v0 = s.matteRect[1] + 0.5 / h, v1 = s.matteRect[3] - 0.5 / h;
+  if (u0 > u1) u0 = u1 = (s.matteRect[0] + s.matteRect[2]) * 0.5;
+  if (v0 > v1) v0 = v1 = (s.matteRect[1] + s.matteRect[3]) * 0.5;
+  godot_plane clampRect;
+  api->godot_plane_new_with_reals(&clampRect, static_cast<godot_real>(u0), static_cast<godot_real>(v0),
+                                  static_cast<godot_real>(u1), static_cast<godot_real>(v1));
+  godot_variant c;
+  api->godot_variant_new_plane(&c, &clampRect);
+  vs.setParam(material, "matte_clamp", c);
+  api->godot_variant_destroy(&c);
+}
+
+// render(items: Array of RID, textures: Array (sheet index -> RID), plain_material: RID,
+// matte_materials: Array of RID) -> PoolIntArray [items needed, matte materials needed,
+// sheets whose texture is missing …]. Draws the current frame into the canvas items: consecutive
+// unmasked batches share an item, each masked batch has its own with a matte material. When the
+// arrays given are too short, or a sheet's texture is not an RID yet, it draws nothing and says
+// what it needs: the caller adds it and calls again. An empty RID as a texture skips its batches.
+godot_variant render(godot_object*, void*, void* user, int argc, godot_variant** argv) {
+  PlayerData* p = self(user);
+  godot_pool_int_array result;
+  api->godot_pool_int_array_new(&result);
+  CanvasCalls& vs = canvasCalls();
+  hrt_draw_data data{};
+  hrt_project* project = nullptr;
+  if (!p->instance || !vs.ready() || hrt_instance_draw_data(p->instance, &data) != HRT_OK ||
+      hrt_instance_project(p->instance, &project) != HRT_OK) {
+    api->godot_pool_int_array_append(&result, 0);
+    api->godot_pool_int_array_append(&result, 0);
+    return Var(std::move(result)).release();
+  }
+  godot_array items = arrayArg(argc, argv, 0), textures = arrayArg(argc, argv, 1), mattes = arrayArg(argc, argv, 3);
+  godot_rid plain{};
+  const bool hasPlain = argc > 2 && api->godot_variant_get_type(argv[2]) == GODOT_VARIANT_TYPE_RID;
+  if (hasPlain) plain = api->godot_variant_as_rid(argv[2]);
+  splitBatches(data, p->segments);
+  // Plan: how many items and matte materials, and which textures are missing.
+  uint32_t itemsNeeded = 0, mattesNeeded = 0;
+  bool plainOpen = false;
+  std::vector<uint32_t>& missing = p->missing;
+  missing.clear();
+  godot_rid rid;
+  for (const Segment& s : p->segments.segments) {
+    if (s.mask == HRT_MASK_NONE) {
+      itemsNeeded += plainOpen ? 0 : 1;
+      plainOpen = true;
+    } else {
+      plainOpen = false;
+      ++itemsNeeded;
+      ++mattesNeeded;
+    }
+    for (uint32_t sheet : {s.sheet, s.mask != HRT_MASK_NONE ? s.matteSheet : s.sheet}) {
+      if (!ridAt(textures, sheet, &rid) && std::find(missing.begin(), missing.end(), sheet) == missing.end())
+        missing.push_back(sheet);
+    }
+  }
+  const uint32_t itemCount = static_cast<uint32_t>(api->godot_array_size(&items));
+  const uint32_t matteCount = static_cast<uint32_t>(api->godot_array_size(&mattes));
+  api->godot_pool_int_array_append(&result, itemsNeeded);
+  api->godot_pool_int_array_append(&result, mattesNeeded);
+  for (uint32_t sheet : missing) api->godot_pool_int_array_append(&result, static_cast<godot_int>(sheet));
+  if (missing.empty() && itemsNeeded <= itemCount && mattesNeeded <= matteCount && hasPlain) {
+    while (p->arrays.size() < p->segments.segments.size()) {
+      p->arrays.emplace_back();
+      newArrays(p->arrays.back());
+    }
+    if (p->mattes.size() < matteCount) p->mattes.resize(matteCount);
+    for (uint32_t i = 0; i < itemCount; ++i) {
+      if (ridAt(items, i, &rid)) vs.clear(rid);
+    }
+    uint32_t item = 0, matte = 0;
+    plainOpen = false;
+    godot_rid itemRid{}, texture{}, matteTexture{}, material{};
+    for (size_t i = 0; i < p->segments.segments.size(); ++i) {
+      const Segment& s = p->segments.segments[i];
+      if (s.mask == HRT_MASK_NONE) {
+        if (!plainOpen) {
+          ridAt(items, item++, &itemRid);
+          vs.setMaterial(itemRid, plain);
+          plainOpen = true;
+        }
+      } else {
+        plainOpen = false;
+        ridAt(items, item++, &itemRid);
+        ridAt(mattes, matte, &material);
+        ridAt(textures, s.matteSheet, &matteTexture);
+        setMatteParams(vs, material, s, matteTexture, project, p->mattes[matte++]);
+        vs.setMaterial(itemRid, material);
+      }
+      ridAt(textures, s.sheet, &texture);
+      if (api->godot_rid_get_id(&texture) == 0) continue;
+      writeSegment(p->segments, s, p->arrays[i]);
+      vs.addTriangles(itemRid, p->arrays[i].indices, p->arrays[i].points, p->arrays[i].colors, p->arrays[i].uvs,
+                      texture);
+    }
+  }
+  api->godot_array_destroy(&items);
+  api->godot_array_destroy(&textures);
+  api->godot_array_destroy(&mattes);
+  return Var(std::move(result)).release();
 }
 
 godot_variant frame(godot_object*, void*, void* user, int, godot_variant**) {
@@ -404,6 +590,7 @@ void registerPlayerClass(void* handle) {
       {"set_default_frame_rate", setDefaultFrameRate},
       {"add_marker", addMarker},  {"clear_markers", clearMarkers},
       {"update", update},         {"draw", draw},
+      {"render", render},
       {"frame", frame},           {"clip", clip},
       {"playing", playing},       {"crossfading", crossfading},
       {"locator", locator},       {"anchors", anchors},

@@ -49,12 +49,13 @@ var last_error = ""   # the message of the last failure (also pushed to Godot's 
 var _export = null    # HarmonyExport
 var _player = null    # HrtPlayer
 var _items = []       # canvas item RIDs, children of this node's item, in draw order
-var _plain_material = null
+var _plain_material = RID()   # VisualServer materials (HrtPlayer.render sets their parameters)
 var _matte_materials = []
 var _anchor_clip = null
 var _anchors = []
 var _clip_rect = Rect2()
-var _textures = []    # sheet index -> ImageTexture (the export's, looked up once)
+var _textures = []    # the export's textures this node draws with (kept for their RIDs)
+var _texture_rids = [] # sheet index -> texture RID, null until a frame needs the sheet
 
 
 func _ready():
@@ -69,9 +70,12 @@ func _process(delta):
 
 func _notification(what):
 	if what == NOTIFICATION_PREDELETE:
-		for item in _items:
-			VisualServer.free_rid(item)
+		for rid in _items + _matte_materials:
+			VisualServer.free_rid(rid)
+		if _plain_material.get_id() != 0:
+			VisualServer.free_rid(_plain_material)
 		_items.clear()
+		_matte_materials.clear()
 
 
 # Advances the character by `seconds` (scaled by `speed` inside hrt), emits the events of the step
@@ -278,9 +282,7 @@ func _reload():
 	_player = null
 	_export = null
 	_textures = []
-	for m in _matte_materials:
-		if m.has_meta("hrt_matte"):
-			m.remove_meta("hrt_matte")
+	_texture_rids = []
 	_anchor_clip = null
 	for item in _items:
 		VisualServer.canvas_item_clear(item)
@@ -360,34 +362,9 @@ func _emit(e):
 			_fail(e.message)
 
 
-func _item(index):
-	while _items.size() <= index:
-		var item = VisualServer.canvas_item_create()
-		VisualServer.canvas_item_set_parent(item, get_canvas_item())
-		# Below every child node (anchor children, props placed under them): those draw over the
-		# character, as children do in Godot.
-		VisualServer.canvas_item_set_draw_index(item, -1000000 + _items.size())
-		VisualServer.canvas_item_set_custom_rect(item, true, _clip_rect)
-		_items.append(item)
-	return _items[index]
-
-
-func _matte_material(index):
-	while _matte_materials.size() <= index:
-		var m = ShaderMaterial.new()
-		m.shader = MatteShader
-		_matte_materials.append(m)
-	return _matte_materials[index]
-
-
 func _redraw():
-	for item in _items:
-		VisualServer.canvas_item_clear(item)
 	if _player == null:
 		return
-	if _plain_material == null:
-		_plain_material = ShaderMaterial.new()
-		_plain_material.shader = PlainShader
 	var current = _player.clip()
 	if current != _anchor_clip:
 		_anchor_clip = current
@@ -395,75 +372,36 @@ func _redraw():
 		_clip_rect = _export.project().clip_bounds(current, resolution)
 		for item in _items:
 			VisualServer.canvas_item_set_custom_rect(item, true, _clip_rect)
-	# Consecutive unmasked batches share one canvas item; each masked batch has its own (its
-	# material holds its matte).
-	var used = 0
-	var mattes = 0
-	var plain_open = false
-	for s in _player.draw():
-		var tex = _texture(s[BATCH_SHEET])
-		if tex == null:
-			continue
-		var item
-		if s[BATCH_MASK] == 0:
-			if not plain_open:
-				item = _item(used)
-				used += 1
-				VisualServer.canvas_item_set_material(item, _plain_material.get_rid())
-				plain_open = true
-			else:
-				item = _items[used - 1]
-		else:
-			plain_open = false
-			item = _item(used)
-			used += 1
-			var m = _matte_material(mattes)
-			mattes += 1
-			_set_matte(m, s)
-			VisualServer.canvas_item_set_material(item, m.get_rid())
-		VisualServer.canvas_item_add_triangle_array(item, s[BATCH_INDICES], s[BATCH_POINTS], s[BATCH_COLORS],
-				s[BATCH_UVS], PoolIntArray(), PoolRealArray(), tex.get_rid())
+	if _plain_material.get_id() == 0:
+		_plain_material = VisualServer.material_create()
+		VisualServer.material_set_shader(_plain_material, PlainShader.get_rid())
+	# The native player draws (VisualServer calls from C++) and says what it lacks: more canvas
+	# items or matte materials, or textures of sheets not drawn before. A few rounds at most, on
+	# the first frame and when a clip shows new sheets.
+	for _round in range(8):
+		var need = _player.render(_items, _texture_rids, _plain_material, _matte_materials)
+		if need.size() == 2 and need[0] <= _items.size() and need[1] <= _matte_materials.size():
+			break
+		while _items.size() < need[0]:
+			var item = VisualServer.canvas_item_create()
+			VisualServer.canvas_item_set_parent(item, get_canvas_item())
+			# Below every child node (anchor children, props placed under them): those draw over
+			# the character, as children do in Godot.
+			VisualServer.canvas_item_set_draw_index(item, -1000000 + _items.size())
+			VisualServer.canvas_item_set_custom_rect(item, true, _clip_rect)
+			_items.append(item)
+		while _matte_materials.size() < need[1]:
+			var m = VisualServer.material_create()
+			VisualServer.material_set_shader(m, MatteShader.get_rid())
+			_matte_materials.append(m)
+		for i in range(2, need.size()):
+			var sheet = need[i]
+			while _texture_rids.size() <= sheet:
+				_texture_rids.append(null)
+			var tex = _export.texture(sheet)
+			_textures.append(tex)   # kept: its RID lives as long as the texture
+			_texture_rids[sheet] = tex.get_rid() if tex else RID()
 	_update_anchors()
-
-
-func _texture(sheet):
-	while _textures.size() <= sheet:
-		_textures.append(null)
-	if _textures[sheet] == null:
-		_textures[sheet] = _export.texture(sheet)
-	return _textures[sheet]
-
-
-func _set_matte(m, s):
-	# The matte map moves with the matte every frame; the rest changes only with the batch's matte.
-	m.set_shader_param("matte_u", s[BATCH_MATTE_U])
-	m.set_shader_param("matte_v", s[BATCH_MATTE_V])
-	var key = "%d %d %s" % [s[BATCH_MASK], s[BATCH_MATTE_SHEET], s[BATCH_MATTE_RECT]]
-	if m.has_meta("hrt_matte") and m.get_meta("hrt_matte") == key:
-		return
-	m.set_meta("hrt_matte", key)
-	var matte = _texture(s[BATCH_MATTE_SHEET])
-	var cutter = s[BATCH_MASK] == 1
-	# With no matte texture the matte alpha is 0: a cutter cuts nothing, an inverse cutter hides all.
-	m.set_shader_param("matte", matte)
-	m.set_shader_param("matte_add", 1.0 if cutter else 0.0)
-	m.set_shader_param("matte_mult", (-1.0 if cutter else 1.0) if matte else 0.0)
-	var r = s[BATCH_MATTE_RECT]
-	var w = float(matte.get_width()) if matte else 1.0
-	var h = float(matte.get_height()) if matte else 1.0
-	# Clamped to texel centres, so a sample never bleeds in texels outside the rect (a rect
-	# narrower than a texel clamps to its middle).
-	var u0 = r.position.x + 0.5 / w
-	var u1 = r.end.x - 0.5 / w
-	var v0 = r.position.y + 0.5 / h
-	var v1 = r.end.y - 0.5 / h
-	if u0 > u1:
-		u0 = (r.position.x + r.end.x) * 0.5
-		u1 = u0
-	if v0 > v1:
-		v0 = (r.position.y + r.end.y) * 0.5
-		v1 = v0
-	m.set_shader_param("matte_clamp", Plane(u0, v0, u1, v1))
 
 
 # Anchor children follow their locators: an existing child of the anchor's name is used (props

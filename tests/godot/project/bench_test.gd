@@ -1,7 +1,7 @@
 extends Node
-# The frame cost of 100 characters in one scene (godot3-server: the VisualServer is the dummy one,
-# so this is the CPU side: hrt's update and draw data, the arrays handed to Godot, the canvas calls
-# of the GDScript node). All 100 share one export. Prints the mean and the slowest frame.
+# The frame cost of 100 characters in one scene (godot3-server: the VisualServer's rasterizer is
+# the dummy one, so this is the CPU side: hrt's update and draw data, the arrays handed to Godot,
+# the canvas calls). All 100 share one export. Prints the mean and the slowest frame.
 
 const HarmonyCharacter = preload("res://addons/hrt/harmony_character.gd")
 const COUNT = 100
@@ -43,26 +43,24 @@ func run(main, _args):
 		slowest = max(slowest, us)
 		if k % 60 == 0:
 			yield(get_tree(), "idle_frame")
-	# The parts: hrt's update alone, then with the draw arrays built (no canvas calls).
-	var players = []
-	for c in cs:
-		players.append(c.get_player())
+	# The parts: hrt's update alone, then the drawing (HrtPlayer.render's draw data and
+	# VisualServer calls, the anchors).
 	var update_us = 0
-	var arrays_us = 0
+	var draw_us = 0
 	for k in range(60):
 		var start = OS.get_ticks_usec()
-		for p in players:
-			p.update(step)
+		for c in cs:
+			c.get_player().update(step)
 		var mid = OS.get_ticks_usec()
-		for p in players:
-			p.draw()
-		arrays_us += OS.get_ticks_usec() - mid
+		for c in cs:
+			c._redraw()
+		draw_us += OS.get_ticks_usec() - mid
 		update_us += mid - start
-	print("godot: measured of which hrt update %.2f ms, draw arrays %.2f ms per frame of %d characters" %
-			[update_us / 60000.0, arrays_us / 60000.0, COUNT])
+	print("godot: measured of which hrt update %.2f ms, drawing %.2f ms per frame of %d characters" %
+			[update_us / 60000.0, draw_us / 60000.0, COUNT])
 	var drawn = 0
 	for c in cs:
-		if c.get_player().draw().size() > 0:
+		if c.get_player().draw().size() > 0 and c._items.size() > 0:
 			drawn += 1
 	t.check(drawn == COUNT, "all %d characters draw" % COUNT, drawn)
 	print("godot: measured %d characters, one scene, headless: %.2f ms per frame (mean of %d), slowest %.2f ms" %
