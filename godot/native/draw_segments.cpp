@@ -46,8 +46,6 @@ void fitMatteMap(const hrt_vertex* v, uint32_t first, uint32_t n, Segment& s) {
 }  // namespace
 
 void splitBatches(const hrt_draw_data& data, Segments& out) {
-  out.vertices.clear();
-  out.indices.clear();
   out.segments.clear();
   for (uint32_t bi = 0; bi < data.batch_count; ++bi) {
     const hrt_batch& b = data.batches[bi];
@@ -60,15 +58,10 @@ void splitBatches(const hrt_draw_data& data, Segments& out) {
     s.mask = b.mask;
     s.matteSheet = b.matte_sheet;
     std::copy(b.matte_rect, b.matte_rect + 4, s.matteRect);
-    s.firstVertex = static_cast<uint32_t>(out.vertices.size());
+    s.firstVertex = *lo;
     s.vertexCount = *hi - *lo + 1;
-    s.firstIndex = static_cast<uint32_t>(out.indices.size());
+    s.firstIndex = b.first_index;
     s.indexCount = b.index_count;
-    for (uint32_t i = *lo; i <= *hi; ++i) {
-      const hrt_vertex& v = data.vertices[i];
-      out.vertices.push_back({v.x, -v.y, v.u, v.v, v.r, v.g, v.b, v.a});
-    }
-    for (uint32_t i = 0; i < b.index_count; ++i) out.indices.push_back(idx[i] - *lo);
     if (s.mask != HRT_MASK_NONE) fitMatteMap(data.vertices, *lo, s.vertexCount, s);
     out.segments.push_back(s);
   }

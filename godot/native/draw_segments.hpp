@@ -1,9 +1,10 @@
 // Engine-agnostic preparation of hrt draw data for a 2D engine canvas (no Godot types here).
 //
 // A canvas draw call takes one texture, one vertex list and its indices, and one material; hrt's
-// draw data is one vertex list shared by batches. splitBatches() gives each batch its own compact
-// vertex range (indices rebased to it), in engine coordinates (y down: (x, −y)), and for a masked
-// batch the affine map from those coordinates to the matte's texture coordinates. Godot 3's
+// draw data is one vertex list shared by batches. splitBatches() finds each batch's compact vertex
+// range (its indices are rebased to it when copied out) and, for a masked batch, the affine map
+// from engine coordinates (y down: (x, −y)) to the matte's texture coordinates. The vertices are
+// not copied here: the engine layer writes them once, straight into its own arrays. Godot 3's
 // canvas triangle arrays carry one UV set only, so the matte UVs cannot travel per vertex; the
 // matte of a drawing is an affine image of it (its sprite's transform), so a shader uniform holds
 // the map and the vertex shader applies it. The map is a least-squares fit over the batch's
@@ -18,12 +19,6 @@
 
 namespace hrtgd {
 
-struct SegmentVertex {
-  float x, y;         // engine coordinates (y down)
-  float u, v;
-  uint8_t r, g, b, a; // premultiplied
-};
-
 struct Segment {
   uint32_t sheet = 0;
   uint8_t mask = HRT_MASK_NONE;
@@ -32,14 +27,12 @@ struct Segment {
   // matte (u, v) = (m[0]·x + m[1]·y + m[2], m[3]·x + m[4]·y + m[5]) for engine (x, y).
   double matteMap[6] = {0, 0, 0, 0, 0, 0};
   double matteFitError = 0;   // largest |fitted − given| matte UV over the batch's vertices
-  uint32_t firstVertex = 0, vertexCount = 0;   // into Segments::vertices
-  uint32_t firstIndex = 0, indexCount = 0;     // into Segments::indices (rebased to firstVertex)
+  uint32_t firstVertex = 0, vertexCount = 0;   // the range of hrt_draw_data.vertices it uses
+  uint32_t firstIndex = 0, indexCount = 0;     // its hrt_draw_data.indices (minus firstVertex when copied)
 };
 
 // Reused from frame to frame: after the first frames no call allocates.
 struct Segments {
-  std::vector<SegmentVertex> vertices;
-  std::vector<uint32_t> indices;
   std::vector<Segment> segments;
 };
 

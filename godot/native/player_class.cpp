@@ -56,17 +56,19 @@ void destroy(godot_object*, void*, void* user) {
   delete p;
 }
 
-// Writes segment `s` into the four arrays (resized to it). Vector2 is two floats and Color four
-// (Godot 3's real_t is float; static_asserts in godot_api.hpp): written directly, not through
-// an API call per value.
-void writeSegment(const Segments& all, const Segment& s, BatchArrays& a) {
+// Writes segment `s` of `data` into the four arrays (resized to it): engine coordinates (x, −y),
+// indices rebased to the segment's first vertex, colours as floats. Vector2 is two floats and
+// Color four (Godot 3's real_t is float; static_asserts in godot_api.hpp): written directly, not
+// through an API call per value.
+void writeSegment(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
   api->godot_pool_int_array_resize(&a.indices, static_cast<godot_int>(s.indexCount));
   api->godot_pool_vector2_array_resize(&a.points, static_cast<godot_int>(s.vertexCount));
   api->godot_pool_vector2_array_resize(&a.uvs, static_cast<godot_int>(s.vertexCount));
   api->godot_pool_color_array_resize(&a.colors, static_cast<godot_int>(s.vertexCount));
   godot_pool_int_array_write_access* wi = api->godot_pool_int_array_write(&a.indices);
   godot_int* ip = api->godot_pool_int_array_write_access_ptr(wi);
-  for (uint32_t i = 0; i < s.indexCount; ++i) ip[i] = static_cast<godot_int>(all.indices[s.firstIndex + i]);
+  const uint32_t* idx = data.indices + s.firstIndex;
+  for (uint32_t i = 0; i < s.indexCount; ++i) ip[i] = static_cast<godot_int>(idx[i] - s.firstVertex);
   api->godot_pool_int_array_write_access_destroy(wi);
   godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&a.points);
   godot_pool_vector2_array_write_access* wu = api->godot_pool_vector2_array_write(&a.uvs);
@@ -74,10 +76,11 @@ void writeSegment(const Segments& all, const Segment& s, BatchArrays& a) {
   auto* pp = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wp));
   auto* up = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wu));
   auto* cp = reinterpret_cast<float*>(api->godot_pool_color_array_write_access_ptr(wc));
+  const hrt_vertex* vs = data.vertices + s.firstVertex;
   for (uint32_t i = 0; i < s.vertexCount; ++i) {
-    const SegmentVertex& v = all.vertices[s.firstVertex + i];
+    const hrt_vertex& v = vs[i];
     pp[2 * i] = v.x;
-    pp[2 * i + 1] = v.y;
+    pp[2 * i + 1] = -v.y;
     up[2 * i] = v.u;
     up[2 * i + 1] = v.v;
     cp[4 * i] = v.r / 255.0f;
@@ -275,7 +278,7 @@ godot_variant draw(godot_object*, void*, void* user, int, godot_variant**) {
   for (const Segment& s : p->segments.segments) {
     BatchArrays a;
     newArrays(a);
-    writeSegment(p->segments, s, a);
+    writeSegment(data, s, a);
     godot_vector3 mu, mv;
     api->godot_vector3_new(&mu, static_cast<godot_real>(s.matteMap[0]), static_cast<godot_real>(s.matteMap[1]),
                            static_cast<godot_real>(s.matteMap[2]));
@@ -440,7 +443,7 @@ godot_variant render(godot_object*, void*, void* user, int argc, godot_variant**
       }
       ridAt(textures, s.sheet, &texture);
       if (api->godot_rid_get_id(&texture) == 0) continue;
-      writeSegment(p->segments, s, p->arrays[i]);
+      writeSegment(data, s, p->arrays[i]);
       vs.addTriangles(itemRid, p->arrays[i].indices, p->arrays[i].points, p->arrays[i].colors, p->arrays[i].uvs,
                       texture);
     }
