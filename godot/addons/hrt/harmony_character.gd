@@ -56,6 +56,7 @@ var _anchors = []
 var _clip_rect = Rect2()
 var _textures = []    # the export's textures this node draws with (kept for their RIDs)
 var _texture_rids = [] # sheet index -> texture RID, null until a frame needs the sheet
+var _load_failed = false   # reported once; tried again when export_path or export_resource changes
 
 
 func _ready():
@@ -279,6 +280,7 @@ func get_frame():
 # ---- inside --------------------------------------------------------------------------------
 
 func _reload():
+	_load_failed = false
 	_player = null
 	_export = null
 	_textures = []
@@ -293,17 +295,22 @@ func _reload():
 func _ensure_loaded():
 	if _player:
 		return true
+	if _load_failed:
+		return false
 	var ex = export_resource
 	if ex == null and export_path != "":
 		ex = HarmonyExportScript.load_path(export_path)
 		if ex == null:
+			_load_failed = true
 			return _fail("cannot read " + export_path)
 	if ex == null:
 		return false
 	if ex.project() == null:
+		_load_failed = true
 		return _fail(ex.error())
 	var p = HrtPlayer.new()
 	if not _check(p.setup(ex.project())):
+		_load_failed = true
 		return false
 	_export = ex
 	_player = p
