@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the Godot 3 addon (docs/godot.md) from a fresh machine:
 #   1. scripts/godot-deps.sh: Godot 3 packages, GDNative headers (cached outside the clone);
-#   2. hrt's static library in the Release tree build/ (scripts/build.sh release hrt_core hrt);
-#   3. godot/native into build-godot/: libhrt_godot.so, hrt linked in, copied (stripped) to
+#   2. hrt's static libraries (libhrt_import.a, libhrt_runtime.a) and the CLI in the Release tree
+#      build/ (scripts/build.sh release hrt_import_static hrt_runtime_static hrt);
+#   3. godot/native into build-godot/: libhrt_godot.so, both hrt libraries linked in, copied (stripped) to
 #      godot/addons/hrt/bin/x11/ (not committed);
 #   4. the example project examples/godot/ gets a copy of the addon and the demo exports
 #      (exports/demo.tbg zipped from examples/demo, exports/demo.hrt converted from it with the
@@ -17,7 +18,7 @@ jobs=${HRT_JOBS:-2}
 log() { echo "build-godot: $*" >&2; }
 
 headers=$(./scripts/godot-deps.sh | tail -1)
-./scripts/build.sh release hrt_core hrt >&2
+./scripts/build.sh release hrt_import_static hrt_runtime_static hrt >&2
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S godot/native -B build-godot -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
