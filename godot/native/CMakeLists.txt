@@ -15,8 +15,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HRT_DEPS REQUIRED IMPORTED_TARGET pugixml libzip polyclipping)
 find_package(Threads REQUIRED)
 
-file(GLOB HRT_GODOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(hrt_godot SHARED ${HRT_GODOT_SOURCES})
+add_library(hrt_godot SHARED canvas_calls.cpp draw_segments.cpp godot_api.cpp library.cpp player_class.cpp
+            project_class.cpp project_source.cpp)
 # The GDNative headers are the engine's: not held to hrt's warning flags.
 target_include_directories(hrt_godot SYSTEM PRIVATE ${GODOT_HEADERS})
 # hrt.h from the build tree (its installed layout); hrt/export.hpp, which it includes, from the source.
