@@ -19,8 +19,8 @@ add_library(hrt_godot SHARED canvas_calls.cpp draw_segments.cpp godot_api.cpp li
             project_class.cpp project_source.cpp)
 # The GDNative headers are the engine's: not held to hrt's warning flags.
 target_include_directories(hrt_godot SYSTEM PRIVATE ${GODOT_HEADERS})
-# hrt.h from the build tree (its installed layout); hrt/export.hpp, which it includes, from the source.
-target_include_directories(hrt_godot PRIVATE ${HRT_BUILD_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
+# The C API's headers as installed (<hrt/hrt.h>, <hrt/hrt_import.h>), from the build tree.
+target_include_directories(hrt_godot PRIVATE ${HRT_BUILD_DIR}/include)
 target_compile_options(hrt_godot PRIVATE -Wall -Wextra -Werror)
 # Only the GDNative entry points leave the library; hrt's own symbols stay inside it.
 set_target_properties(hrt_godot PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
