@@ -6,7 +6,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(hrt_tests)
-set(HRT_TEST_FOLDERS binary cli compile conformance errors eval image io playback render viewer xml capi_threads)
+set(HRT_TEST_FOLDERS binary cli compile conformance errors eval image io playback render viewer xml capi_threads capi_import)
 if(HRT_SANITIZE_THREAD)
   # The ThreadSanitizer tree builds only the files holding the multi-threaded tests.
   target_sources(hrt_tests PRIVATE capi_threads/capi_thread_test.cpp playback/clip_instance_test.cpp
