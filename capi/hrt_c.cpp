@@ -71,7 +71,7 @@ struct hrt_project {
 };
 
 struct hrt_instance {
-  explicit hrt_instance(hrt_project* p) : owner(p), clip(*p->project) {}
+  explicit hrt_instance(hrt_project* p) : owner(p), clip(p->project) {}
   hrt_project* owner;
   hrt::ClipInstance clip;
   std::vector<hrt_event> events;                    // reused: no allocation once grown
@@ -141,7 +141,7 @@ void addStrings(hrt_project& p) {
 
 void addPaths(hrt_project& p) {
   const hrt::Project& m = *p.project;
-  for (hrt::Index s = 0; s < m.sounds.size(); ++s) p.soundPaths.push_back(hrt::soundFilePath(m, s));
+  for (hrt::Index s = 0; s < m.sounds.size(); ++s) p.soundPaths.emplace_back(hrt::soundFilePath(m, s));
   std::error_code ec;
   const bool folder = !m.origin.empty() && std::filesystem::is_directory(m.origin, ec);
   for (const hrt::Sheet& sheet : m.sheets) {

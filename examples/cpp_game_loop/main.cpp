@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 
 #include <hrt/load.hpp>
 #include <hrt/playback.hpp>
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
                 project.str(sheet.resolution).data());
   }
 
-  hrt::ClipInstance instance(project);
+  hrt::ClipInstance instance(loaded->project);   // shares ownership: the project lives as long
   if (hrt::Status played = instance.play(clip); !played) {
     std::fprintf(stderr, "cpp_game_loop: %s\n", played.error().toString().c_str());
     return 1;
@@ -51,11 +52,14 @@ int main(int argc, char** argv) {
       for (const hrt::PlaybackEvent& e : instance.update(kStep)) {
         const double at = gameTime - e.secondsAgo;
         if (e.type == hrt::EventType::Sound) {
-          const std::string path = hrt::soundFilePath(project, e.sound);
-          std::printf("%.4f s: sound %s at frame %g\n", at, path.empty() ? "(in archive)" : path.c_str(), e.frame);
+          const std::string_view path = hrt::soundFilePath(project, e.sound);   // no allocation
+          const std::string_view shown = path.empty() ? std::string_view("(in archive)") : path;
+          std::printf("%.4f s: sound %.*s at frame %g\n", at, int(shown.size()), shown.data(), e.frame);
         } else {
           static const char* const names[] = {"started", "looped", "ended", "sound", "marker"};
-          std::printf("%.4f s: clip %s at frame %g\n", at, names[static_cast<int>(e.type)], e.frame);
+          const std::string_view name = instance.clipName(e.clip);
+          std::printf("%.4f s: clip %.*s %s at frame %g\n", at, int(name.size()), name.data(), names[static_cast<int>(e.type)],
+                      e.frame);
         }
       }
     }

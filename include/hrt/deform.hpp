@@ -3,8 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "hrt/evaluate.hpp"
@@ -45,22 +45,28 @@ void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
 void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
                   std::span<const VertexWeight> weights, std::span<Vec2> out);
 
+namespace eval {
+struct WeightTable;
+}
+
 // Weights for every (node, sprite) a clip deforms, computed once for one discretization step and
 // one resolution/skin setting, at the first frame that node draws that sprite (§10, keyed per
-// node rather than per sprite so that it never depends on playback history).
+// node rather than per sprite so that it never depends on playback history). A handle on the
+// clip's shared ClipData: the weights are computed by the first DeformWeights (or draw-data
+// builder) of the same clip, looks and step, and shared by all of them.
 class DeformWeights {
  public:
   DeformWeights(const ClipPose& configured, int32_t step);
-  int32_t step() const { return step_; }
+  DeformWeights(const DeformWeights&);
+  DeformWeights& operator=(const DeformWeights&);
+  ~DeformWeights();
+  int32_t step() const;
   // Weights of a draw of the pose this was built from (same clip and settings); empty when the
   // draw is not deformed.
   std::span<const VertexWeight> weightsFor(const ClipPose& pose, const DrawItem& draw) const;
 
  private:
-  static uint64_t key(Index poseIndex, Index spriteKey) { return (uint64_t{poseIndex} << 32) | spriteKey; }
-  int32_t step_;
-  std::vector<VertexWeight> weights_;
-  std::unordered_map<uint64_t, Range> ranges_;
+  std::shared_ptr<const eval::WeightTable> table_;
 };
 
 }  // namespace hrt

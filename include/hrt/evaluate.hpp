@@ -15,18 +15,8 @@
 namespace hrt {
 
 namespace eval {
-struct ClipPlan;
-
-// Internal to evaluation, kept per instance: where the current frame falls on the keys of one
-// timing group of curves (src/eval/curve_segments.hpp).
-enum class SegmentMode : uint8_t { First, Last, Hold, Inside };
-struct SegmentState {
-  uint32_t right = 0;        // the segment's right key R (its left key L is right − 1)
-  SegmentMode mode = SegmentMode::First;   // First/Last: y of that end; Hold: y_L; Inside: at u
-  float u = 0;               // bezier parameter (Inside)
-  float hint = -1;           // Newton's starting guess, kept between frames (never changes results)
-};
-}  // namespace eval
+struct PoseAccess;   // the library's own view of a pose's state (src/eval/clip_pose_state.hpp)
+}
 
 struct Vec2 {
   double x = 0, y = 0;
@@ -82,10 +72,20 @@ struct Locator {
 // runtime: every exposure takes part and the first one in file order that covers the frame wins.
 inline constexpr int32_t kAllSkins = -1;
 
+// The pose of one clip at a frame: every node's matrix, z, opacity and drawing, the draw list and
+// the bones. What does not depend on the instance (the clip's evaluation plan, ClipData) is shared
+// by every ClipPose of the clip through the Project; a ClipPose holds only this frame's state.
+// Copies are independent poses of the same clip (a crowd copies one). A moved-from pose may only be
+// assigned to or destroyed.
 class ClipPose {
  public:
   // Sets up buffers for one clip of `project`, which must outlive this object.
   ClipPose(const Project& project, Index clip);
+  ClipPose(const ClipPose& other);
+  ClipPose& operator=(const ClipPose& other);
+  ClipPose(ClipPose&&) noexcept;
+  ClipPose& operator=(ClipPose&&) noexcept;
+  ~ClipPose();
 
   // Resolution of every play's sheet (reference §8: that name where a sheet has it, else that
   // sheet's first one; "" is the first of every sheet). A name no sheet of the project has is an
@@ -93,9 +93,10 @@ class ClipPose {
   Status setResolution(std::string_view resolution);
   // Skin shown by one skin group (by group index within the clip) or kAllSkins.
   void setSkin(Index clipGroup, int32_t skinId);
+  int32_t skinOfGroup(Index clipGroup) const;   // kAllSkins for a group out of range
 
   // Matrix above every root node (identity by default): a prop hangs off its anchor this way.
-  void setRootTransform(const Affine& root) { root_ = root; }
+  void setRootTransform(const Affine& root);
 
   // Evaluates every node, the draw list and the bones at `frame` (1-based, fractional allowed).
   void evaluate(double frame);
@@ -108,16 +109,16 @@ class ClipPose {
   // are `from`'s while weight < 0.5 and this clip's from then on. Requires canBlendWith(from).
   void evaluateBlended(double frame, const ClipPose& from, double fromFrame, double weight);
 
-  const Project& project() const { return *project_; }
-  Index clip() const { return clip_; }
-  double frame() const { return frame_; }
+  const Project& project() const;
+  Index clip() const;
+  double frame() const;
   // Every node of every play: play p's nodes start at playNodeOffset(p), in skeleton order.
-  std::span<const NodePose> nodes() const { return nodes_; }
+  std::span<const NodePose> nodes() const;
   Index playNodeOffset(Index play) const;
-  Index sheetOfPlay(Index play) const { return sheetOfPlay_[play]; }
+  Index sheetOfPlay(Index play) const;
   // Render order: first = drawn first (back).
-  std::span<const DrawItem> draws() const { return std::span(draws_.data(), drawCount_); }
-  std::span<const BonePose> bones() const { return bones_; }
+  std::span<const DrawItem> draws() const;
+  std::span<const BonePose> bones() const;
   std::span<const Index> boneIndices() const;
   // Locator (reference §9) of the first node with this name across plays, normal children only.
   Locator locator(std::string_view nodeName) const;
@@ -139,35 +140,9 @@ class ClipPose {
   size_t instanceBytes() const;
 
  private:
-  struct RestValues {
-    double x, y, length, rotation;
-  };
-
-  Index exposureAt(Index poseIndex, float frame) const;
-  void evaluateCurves(float frame);
-  void evaluateNodes(double frame, const ClipPose* from, double fromFrame, double weight);
-  void buildDrawList();
-
-  const Project* project_;
-  Index clip_;
-  double frame_ = 0;
-  bool blended_ = false;   // the last evaluation was a crossfade
-  Affine root_;
-  // Everything that depends only on the clip: shared by copies of this pose (a crowd copies one).
-  std::shared_ptr<const eval::ClipPlan> plan_;
-  std::vector<Index> sheetOfPlay_;
-  std::vector<int32_t> skinOfGroup_;   // per clip group
-  std::vector<NodePose> nodes_;
-  std::vector<Vec3> pivot_;            // per node with an animated pivot, this frame (locators); every
-                                       // node with a pivot channel once evaluated blended
-  std::vector<RestValues> rest_;       // likewise per node with animated rest values (bone conjugation)
-  std::vector<Affine> restEnd_, deformEnd_;   // per deform-matte node that is not a bone, this frame
-  std::vector<eval::SegmentState> segments_;  // per timing group of the plan, this frame
-  std::vector<float> curveValues_;     // per animated curve of the plan, this frame
-  std::vector<DrawItem> draws_;
-  std::vector<Index> drawOrder_;
-  size_t drawCount_ = 0;
-  std::vector<BonePose> bones_;
+  friend struct eval::PoseAccess;
+  struct State;   // src/eval/clip_pose_state.hpp
+  std::unique_ptr<State> s_;
 };
 
 // Curve values (animation.xml), as the reference's curve views compute them.

@@ -30,13 +30,23 @@ struct DrawingHit {
 
 class ClipInstance {
  public:
-  // `project` must outlive the instance.
-  explicit ClipInstance(const Project& project);
+  // The instance shares ownership of `project`: it stays alive as long as the instance does. A
+  // null project is an empty one (no clips: play and the other calls naming a clip say so).
+  explicit ClipInstance(std::shared_ptr<const Project> project);
   ~ClipInstance();
   ClipInstance(ClipInstance&&) noexcept;
   ClipInstance& operator=(ClipInstance&&) noexcept;
 
   const Project& project() const { return *project_; }
+  const std::shared_ptr<const Project>& sharedProject() const { return project_; }
+  // A clip's name by index (PlaybackEvent::clip), "" for an index out of range.
+  std::string_view clipName(Index clip) const { return project_->clipName(clip); }
+
+  // Builds now what playing `clip` with the current looks (resolution, skins, draw settings) needs
+  // — the clip's shared ClipData (plan, bone weights, skin plans, cues) and this instance's state
+  // for it — so that a later play, queue or crossfade does no more than a frame's work. Optional:
+  // everything is otherwise built on first use. Errors: an unknown clip, a props clip.
+  Status prepare(std::string_view clip);
 
   // ---- playing ------------------------------------------------------------------------------
   // Starts a stage clip now (the queue is cleared). Errors: unknown clip, a props clip, bad range.
@@ -147,9 +157,10 @@ class ClipInstance {
   void resolveAnchor(Prop& prop);
   void placeProp(Prop& prop);
   void rebuildCues(Slot& slot) const;
+  void prepareDrawing(Slot& slot);
   void sortEvents();
 
-  const Project* project_;
+  std::shared_ptr<const Project> project_;
   std::vector<std::unique_ptr<Slot>> slots_;
   std::vector<std::unique_ptr<Prop>> props_;   // by PropId; null once detached
   std::vector<Prop*> propOrder_;               // attached props by place in the draw list
@@ -173,8 +184,10 @@ class ClipInstance {
 };
 
 // The file of a sound (Project::sounds) on disk: the export folder's audio/<name>, or "" when
-// the export is an archive or compiled file with no folder beside it.
-std::string soundFilePath(const Project& project, Index sound);
+// the export is an archive or compiled file with no folder beside it (or `sound` is out of range).
+// A view into a table the project builds once, on first use (thread-safe): valid as long as the
+// project, and free of allocation from the second call on.
+std::string_view soundFilePath(const Project& project, Index sound);
 
 
 }  // namespace hrt

@@ -4,6 +4,8 @@
 // is trivially copyable so the whole model can be written to disk as it is.
 #pragma once
 
+#include <atomic>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -96,11 +98,11 @@ struct ChannelSet {
   uint8_t pad[2] = {};
 
   bool has(Channel c) const { return (present >> static_cast<int>(c)) & 1u; }
-  uint32_t count() const { return static_cast<uint32_t>(__builtin_popcount(present)); }
+  uint32_t count() const { return static_cast<uint32_t>(std::popcount(present)); }
   // Index in Project::channelRefs of a present channel.
   Index ref(Channel c) const {
     const uint32_t below = present & ((1u << static_cast<int>(c)) - 1u);
-    return firstRef + static_cast<Index>(__builtin_popcount(below));
+    return firstRef + static_cast<Index>(std::popcount(below));
   }
 };
 
@@ -293,6 +295,25 @@ class Array {
   X(uint8_t, imageBytes, 27)                  \
   X(Index, spriteTextures, 29)
 
+class ClipDataCache;   // src/model/clip_data_cache.hpp
+
+// Where a Project keeps the data its clips' instances share (ClipData: plans, bone weights, skin
+// plans, cues), made on first use; safe to use from many threads. A copy of a Project starts with
+// an empty cache of its own (its arrays may be changed afterwards), a move takes the cache along.
+class ClipDataCacheSlot {
+ public:
+  ClipDataCacheSlot() = default;
+  ClipDataCacheSlot(const ClipDataCacheSlot&) noexcept {}
+  ClipDataCacheSlot(ClipDataCacheSlot&& other) noexcept;
+  ClipDataCacheSlot& operator=(const ClipDataCacheSlot& other);
+  ClipDataCacheSlot& operator=(ClipDataCacheSlot&& other) noexcept;
+  ~ClipDataCacheSlot();
+  ClipDataCache& get() const;
+
+ private:
+  mutable std::atomic<ClipDataCache*> cache_{nullptr};
+};
+
 // The compiled project. Its arrays are views into one immutable buffer (`storage`), laid out as
 // the compiled .hrt file is, whether the project was compiled from XML or opened from a file.
 // Copies share the buffer.
@@ -304,9 +325,14 @@ struct Project {
   std::string_view textureRoot;   // compiled files: the export's location relative to the file
   std::shared_ptr<const void> storage;   // owns what the arrays and strings point into
   std::string origin;   // folder or .tbg the textures are read from; empty when all are embedded
+  ClipDataCacheSlot clipData;   // shared per-clip data, built on first use (not part of the model)
 
   std::string_view str(StringRef s) const { return strings.substr(s.offset, s.size); }
   Index findClip(std::string_view name) const;   // kNoIndex when absent
+  // Names by index, "" for an index out of range: a clip's (PlaybackEvent::clip), a sheet's (the
+  // sheet group it is a resolution of; a texture page has the name of the sheet it was split from).
+  std::string_view clipName(Index clip) const;
+  std::string_view sheetName(Index sheet) const;
   // The sheet whose image holds `sprite`'s pixels: `sheet` itself, or one of its pages when the
   // sheet was split for a largest texture side (LoadOptions::maxTextureSide). Draw data names it
   // as each batch's texture.

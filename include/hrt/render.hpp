@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -79,12 +80,13 @@ struct DrawSettings {
   bool gpuSkinning = false;  // also fill skinned / boneMatrices / influences
 };
 
-// Builds draw data for poses of one clip. Bone weights are computed once, when it is created, from
-// a pose configured like the ones it will be given (same clip, resolution and skins).
+// Builds draw data for poses of one clip. Bone weights and skin plans (the per-sprite grids of
+// deformed drawings) are the clip's ClipData for the looks of `configured` (same clip, resolution
+// and skins as the poses it will be given) and the settings' step: built by the first builder of
+// those looks and shared by all of them. A builder itself holds only scratch space.
 class DrawDataBuilder {
  public:
   DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings);
-  // A copy shares nothing and rebuilds its own per-sprite grid cache on first use.
   DrawDataBuilder(const DrawDataBuilder& other);
   DrawDataBuilder& operator=(const DrawDataBuilder& other);
   DrawDataBuilder(DrawDataBuilder&&) noexcept;
@@ -96,29 +98,13 @@ class DrawDataBuilder {
   // Appends draws [firstDraw, firstDraw + drawCount) of `pose` to `out` without clearing it (an
   // instance splices its props' draws in between this way).
   void append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
-  const DrawSettings& settings() const { return settings_; }
+  const DrawSettings& settings() const;
+  // Bytes of scratch space this builder holds (not the shared ClipData).
+  size_t scratchBytes() const;
 
  private:
-  DrawSettings settings_;
-  DeformWeights weights_;
-  std::vector<VertexWeight> scratchWeights_;
-  std::vector<Vec2> scratchVertices_;
-  std::vector<BoneMatrices> scratchBones_;   // per bone of the pose, computed once per frame
-  std::vector<uint32_t> scratchSlots_;       // per bone of the pose: its place in a draw's bone list
-  // What does not change from frame to frame in a deformed drawing (reference §10 caches the weights
-  // per sprite the same way): the sprite-space grid, UVs, triangle indices and the weights grouped
-  // in runs of vertices sharing their bones. Made on the first frame a (node, sprite) is drawn.
-  struct SkinPlan;
-  std::vector<SkinPlan> plans_;
-  std::vector<Index> planOfNode_;            // per pose node: its first plan (chained), or kNoIndex
-  std::vector<Affine> scratchSlotMatrices_;  // per frame and draw: region matrix · draw matrix
-  // While building: how many vertices and indices of `out` hold this frame's data. build() writes
-  // over the previous frame's elements instead of clearing them (growing after a clear would
-  // zero-fill every element first) and trims the rest at the end.
-  size_t vertexEnd_ = 0, indexEnd_ = 0;
-  Index planFor(const ClipPose& pose, const DrawItem& d, std::span<const VertexWeight> weights);
-  void appendPlanned(SkinPlan& plan, const DrawItem& d, DrawData& out);
-  void appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
+  struct Impl;   // src/render/draw_data.cpp
+  std::unique_ptr<Impl> impl_;
 };
 
 // Lower-level building blocks, shared with tests that draw reference data: one sprite quad (or a

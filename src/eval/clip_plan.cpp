@@ -5,6 +5,7 @@
 
 #include "eval/curve_segments.hpp"
 #include "model/affine.hpp"
+#include "model/clip_data_cache.hpp"
 #include "model/float_bits.hpp"
 
 namespace hrt::eval {
@@ -425,6 +426,10 @@ std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip
   auto plan = std::make_shared<ClipPlan>();
   PlanBuilder(project, clip, *plan).build();
   return plan;
+}
+
+std::shared_ptr<const ClipPlan> sharedClipPlan(const Project& project, Index clip) {
+  return project.clipData.get().get<ClipPlan>(ClipPart::Plan, clip, {}, [&] { return buildClipPlan(project, clip); });
 }
 
 }  // namespace hrt::eval

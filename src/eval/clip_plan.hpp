@@ -104,6 +104,8 @@ struct ClipPlan {
 };
 
 std::shared_ptr<const ClipPlan> buildClipPlan(const Project& project, Index clip);
+// The clip's plan from the Project's ClipData, built on first use (thread-safe).
+std::shared_ptr<const ClipPlan> sharedClipPlan(const Project& project, Index clip);
 
 // Local = T(p + o) · R(θ) · K(s) · S · T(−p), then the deform part, without the conjugation by
 // ancestors' rest frames (reference §4). Rotations and skews of exactly 0 are skipped (they would

@@ -4,6 +4,7 @@
 
 #include "eval/catmull.hpp"
 #include "eval/clip_plan.hpp"
+#include "eval/clip_pose_state.hpp"
 #include "eval/curve_segments.hpp"
 #include "eval/node_channels.hpp"
 #include "model/affine.hpp"
@@ -12,11 +13,12 @@
 
 namespace hrt {
 
-ClipPose::ClipPose(const Project& project, Index clip)
-    : project_(&project), clip_(clip), plan_(eval::buildClipPlan(project, clip)) {
+ClipPose::State::State(const Project& project, Index clip)
+    : project_(&project), clip_(clip), plan_(eval::sharedClipPlan(project, clip)) {
   const Clip& c = project.clips[clip];
   const eval::ClipPlan& plan = *plan_;
   skinOfGroup_.assign(c.groups.count, kAllSkins);
+  sheetOfPlay_.reserve(c.plays.count);
   for (Index p = 0; p < c.plays.count; ++p) {
     const Binding& b = project.bindings[project.plays[c.plays.first + p].binding];
     sheetOfPlay_.push_back(b.sheetGroup == kNoIndex ? kNoIndex : project.chooseSheet(b.sheetGroup, ""));
@@ -34,22 +36,46 @@ ClipPose::ClipPose(const Project& project, Index clip)
   drawOrder_.resize(plan.candidates);
 }
 
-Index ClipPose::playOfPose(Index poseIndex) const { return plan_->info[poseIndex].play; }
-Index ClipPose::playNodeOffset(Index play) const { return plan_->playNodeOffset[play]; }
-std::span<const Index> ClipPose::boneIndices() const { return plan_->boneList; }
-Index ClipPose::skeletonNodeOf(Index poseIndex) const { return plan_->info[poseIndex].skeletonNode; }
-Range ClipPose::nodeDrawing(Index poseIndex) const { return plan_->info[poseIndex].drawing; }
-bool ClipPose::isDeformed(Index poseIndex) const { return plan_->info[poseIndex].bones.count > 0; }
+ClipPose::ClipPose(const Project& project, Index clip) : s_(std::make_unique<State>(project, clip)) {}
+ClipPose::ClipPose(const ClipPose& other) : s_(std::make_unique<State>(*other.s_)) {}
+ClipPose& ClipPose::operator=(const ClipPose& other) {
+  if (this != &other) s_ = std::make_unique<State>(*other.s_);
+  return *this;
+}
+ClipPose::ClipPose(ClipPose&&) noexcept = default;
+ClipPose& ClipPose::operator=(ClipPose&&) noexcept = default;
+ClipPose::~ClipPose() = default;
+
+const Project& ClipPose::project() const { return *s_->project_; }
+Index ClipPose::clip() const { return s_->clip_; }
+double ClipPose::frame() const { return s_->frame_; }
+void ClipPose::setRootTransform(const Affine& root) { s_->root_ = root; }
+std::span<const NodePose> ClipPose::nodes() const { return s_->nodes_; }
+Index ClipPose::sheetOfPlay(Index play) const { return s_->sheetOfPlay_[play]; }
+std::span<const DrawItem> ClipPose::draws() const { return std::span(s_->draws_.data(), s_->drawCount_); }
+std::span<const BonePose> ClipPose::bones() const { return s_->bones_; }
+Index ClipPose::playOfPose(Index poseIndex) const { return s_->plan_->info[poseIndex].play; }
+Index ClipPose::playNodeOffset(Index play) const { return s_->plan_->playNodeOffset[play]; }
+std::span<const Index> ClipPose::boneIndices() const { return s_->plan_->boneList; }
+Index ClipPose::skeletonNodeOf(Index poseIndex) const { return s_->plan_->info[poseIndex].skeletonNode; }
+Range ClipPose::nodeDrawing(Index poseIndex) const { return s_->plan_->info[poseIndex].drawing; }
+bool ClipPose::isDeformed(Index poseIndex) const { return s_->plan_->info[poseIndex].bones.count > 0; }
+int32_t ClipPose::skinOfGroup(Index clipGroup) const {
+  return clipGroup < s_->skinOfGroup_.size() ? s_->skinOfGroup_[clipGroup] : kAllSkins;
+}
 
 size_t ClipPose::instanceBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return sizeof(*this) + bytes(sheetOfPlay_) + bytes(skinOfGroup_) + bytes(nodes_) + bytes(pivot_) + bytes(rest_) +
-         bytes(restEnd_) + bytes(deformEnd_) + bytes(segments_) + bytes(curveValues_) + bytes(draws_) +
-         bytes(drawOrder_) + bytes(bones_);
+  const State& s = *s_;
+  return sizeof(*this) + sizeof(State) + bytes(s.sheetOfPlay_) + bytes(s.skinOfGroup_) + bytes(s.nodes_) +
+         bytes(s.pivot_) + bytes(s.rest_) + bytes(s.restEnd_) + bytes(s.deformEnd_) + bytes(s.segments_) +
+         bytes(s.curveValues_) + bytes(s.draws_) + bytes(s.drawOrder_) + bytes(s.bones_);
 }
 
 Status ClipPose::setResolution(std::string_view resolution) {
-  const Project& pr = *project_;
+  const Project& pr = *s_->project_;
+  std::vector<Index>& sheetOfPlay_ = s_->sheetOfPlay_;
+  const Index clip_ = s_->clip_;
   if (!pr.hasResolution(resolution)) return unknownResolution(pr, resolution);
   const Clip& c = pr.clips[clip_];
   for (Index p = 0; p < c.plays.count; ++p) {
@@ -60,10 +86,10 @@ Status ClipPose::setResolution(std::string_view resolution) {
 }
 
 void ClipPose::setSkin(Index clipGroup, int32_t skinId) {
-  if (clipGroup < skinOfGroup_.size()) skinOfGroup_[clipGroup] = skinId;
+  if (clipGroup < s_->skinOfGroup_.size()) s_->skinOfGroup_[clipGroup] = skinId;
 }
 
-Index ClipPose::exposureAt(Index poseIndex, float frame) const {
+Index ClipPose::State::exposureAt(Index poseIndex, float frame) const {
   const Project& pr = *project_;
   const eval::PlanNodeInfo& info = plan_->info[poseIndex];
   const int32_t skin = info.group == kNoIndex ? kAllSkins : skinOfGroup_[info.group];
@@ -98,15 +124,17 @@ Index ClipPose::exposureAt(Index poseIndex, float frame) const {
 }
 
 void ClipPose::evaluate(double frame) {
-  evaluateNodes(frame, nullptr, 0, 1);
-  buildDrawList();
+  s_->evaluateNodes(frame, nullptr, 0, 1);
+  s_->buildDrawList();
 }
 
 bool ClipPose::canBlendWith(const ClipPose& other) const {
-  if (other.project_ != project_ || other.plan_->playNodeOffset != plan_->playNodeOffset) return false;
-  const Project& pr = *project_;
-  const Clip& a = pr.clips[clip_];
-  const Clip& b = pr.clips[other.clip_];
+  const State& s = *s_;
+  const State& o = *other.s_;
+  if (o.project_ != s.project_ || o.plan_->playNodeOffset != s.plan_->playNodeOffset) return false;
+  const Project& pr = *s.project_;
+  const Clip& a = pr.clips[s.clip_];
+  const Clip& b = pr.clips[o.clip_];
   for (Index p = 0; p < a.plays.count; ++p) {
     const Binding& x = pr.bindings[pr.plays[a.plays.first + p].binding];
     const Binding& y = pr.bindings[pr.plays[b.plays.first + p].binding];
@@ -116,12 +144,12 @@ bool ClipPose::canBlendWith(const ClipPose& other) const {
 }
 
 void ClipPose::evaluateBlended(double frame, const ClipPose& from, double fromFrame, double weight) {
-  evaluateNodes(frame, &from, fromFrame, std::clamp(weight, 0.0, 1.0));
-  buildDrawList();
+  s_->evaluateNodes(frame, from.s_.get(), fromFrame, std::clamp(weight, 0.0, 1.0));
+  s_->buildDrawList();
 }
 
 // Every timing group located once, then every animated curve's value (reference §3).
-void ClipPose::evaluateCurves(float frame) {
+void ClipPose::State::evaluateCurves(float frame) {
   const Project& pr = *project_;
   const eval::ClipPlan& plan = *plan_;
   for (size_t g = 0; g < plan.groups.size(); ++g) {
@@ -141,7 +169,7 @@ void ClipPose::evaluateCurves(float frame) {
   }
 }
 
-void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFrame, double weight) {
+void ClipPose::State::evaluateNodes(double frame, const State* from, double fromFrame, double weight) {
   using namespace eval;
   using namespace model;
   const Project& pr = *project_;
@@ -295,7 +323,7 @@ void ClipPose::evaluateNodes(double frame, const ClipPose* from, double fromFram
   }
 }
 
-void ClipPose::buildDrawList() {
+void ClipPose::State::buildDrawList() {
   using namespace model;
   const Project& pr = *project_;
   const eval::ClipPlan& plan = *plan_;
@@ -356,6 +384,11 @@ void ClipPose::buildDrawList() {
 }
 
 Locator ClipPose::locatorOf(Index poseIndex) const {
+  const State& s = *s_;
+  const auto& nodes_ = s.nodes_;
+  const auto& plan_ = s.plan_;
+  const auto& pivot_ = s.pivot_;
+  const bool blended_ = s.blended_;
   Locator l;
   if (poseIndex >= nodes_.size()) return l;
   Affine m = nodes_[poseIndex].world;
@@ -377,6 +410,8 @@ Locator ClipPose::locatorOf(Index poseIndex) const {
 }
 
 Index ClipPose::findNode(std::string_view name, bool includeMattes) const {
+  const auto& plan_ = s_->plan_;
+  const Project* project_ = s_->project_;
   for (Index i = 0; i < plan_->info.size(); ++i) {
     const SkeletonNode& n = project_->nodes[plan_->info[i].skeletonNode];
     if (!includeMattes && n.inMatte) continue;
@@ -388,6 +423,9 @@ Index ClipPose::findNode(std::string_view name, bool includeMattes) const {
 Locator ClipPose::locator(std::string_view nodeName) const { return locatorOf(findNode(nodeName, false)); }
 
 double ClipPose::channelValue(Index poseIndex, Channel channel) const {
+  const auto& plan_ = s_->plan_;
+  const Project* project_ = s_->project_;
+  const double frame_ = s_->frame_;
   const eval::PlanNodeInfo& info = plan_->info[poseIndex];
   if (info.channelSet == kNoIndex) return channelDefault(channel);
   return eval::channelValue(*project_, project_->channelSets[info.channelSet], channel, frame_, channelDefault(channel));

@@ -9,7 +9,15 @@
 
 namespace hrt::eval {
 
-// SegmentState is declared in hrt/evaluate.hpp (a ClipPose keeps one per timing group).
+// Where the current frame falls on the keys of one timing group of curves (a ClipPose keeps one
+// per timing group of its plan).
+enum class SegmentMode : uint8_t { First, Last, Hold, Inside };
+struct SegmentState {
+  uint32_t right = 0;        // the segment's right key R (its left key L is right − 1)
+  SegmentMode mode = SegmentMode::First;   // First/Last: y of that end; Hold: y_L; Inside: at u
+  float u = 0;               // bezier parameter (Inside)
+  float hint = -1;           // Newton's starting guess, kept between frames (never changes results)
+};
 
 // `sorted`: the keys' x never decrease, so the segment search may start from state.right or
 // bisect; otherwise it scans from the first key as the reference does. n ≥ 2.

@@ -4,7 +4,10 @@
 #include <map>
 
 #include "model/affine.hpp"
+#include "eval/clip_pose_state.hpp"
 #include "eval/skin_blend.hpp"
+#include "eval/weight_table.hpp"
+#include "model/clip_data_cache.hpp"
 
 namespace hrt {
 
@@ -164,7 +167,13 @@ void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
   }
 }
 
-DeformWeights::DeformWeights(const ClipPose& configured, int32_t step) : step_(step) {
+namespace eval {
+
+namespace {
+
+std::shared_ptr<const WeightTable> buildWeights(const ClipPose& configured, int32_t step) {
+  auto table = std::make_shared<WeightTable>();
+  table->step = step;
   const Project& pr = configured.project();
   ClipPose scratch = configured;
   // Every (node, sprite key) a deformed node shows, grouped by the frame its weights come from.
@@ -183,28 +192,59 @@ DeformWeights::DeformWeights(const ClipPose& configured, int32_t step) : step_(s
   for (const auto& [frame, items] : byFrame) {
     scratch.evaluate(frame);
     for (const auto& [poseIndex, spriteKey] : items) {
-      if (ranges_.count(key(poseIndex, spriteKey))) continue;
+      if (table->entryOf.count(WeightTable::key(poseIndex, spriteKey))) continue;
       for (const DrawItem& d : scratch.draws()) {
         if (d.poseIndex != poseIndex) continue;
         if (pr.exposures[scratch.nodes()[poseIndex].exposure].spriteKey != spriteKey) break;
-        const MeshGrid grid = meshGrid(pr.sprites[d.sprite].w, pr.sprites[d.sprite].h, step_);
-        Range range{static_cast<Index>(weights_.size()), static_cast<uint32_t>(grid.cols * grid.rows)};
-        weights_.resize(weights_.size() + range.count);
-        computeWeights(scratch, d, grid, std::span(weights_).subspan(range.first, range.count));
-        ranges_.emplace(key(poseIndex, spriteKey), range);
+        const MeshGrid grid = meshGrid(pr.sprites[d.sprite].w, pr.sprites[d.sprite].h, step);
+        Range range{static_cast<Index>(table->weights.size()), static_cast<uint32_t>(grid.cols * grid.rows)};
+        table->weights.resize(table->weights.size() + range.count);
+        computeWeights(scratch, d, grid, std::span(table->weights).subspan(range.first, range.count));
+        table->entryOf.emplace(WeightTable::key(poseIndex, spriteKey), static_cast<Index>(table->entries.size()));
+        table->entries.push_back({range, d.sprite, d.sheet});
         break;
       }
     }
   }
+  return table;
 }
 
-std::span<const VertexWeight> DeformWeights::weightsFor(const ClipPose& pose, const DrawItem& draw) const {
-  if (draw.bones.count == 0) return {};
+}  // namespace
+
+PoseLooks poseLooks(const ClipPose& pose) {
+  const auto& s = PoseAccess::state(pose);
+  // Skin ids as their bits: the key only compares them.
+  return {s.sheetOfPlay_, {reinterpret_cast<const uint32_t*>(s.skinOfGroup_.data()), s.skinOfGroup_.size()}};
+}
+
+std::shared_ptr<const WeightTable> sharedWeights(const ClipPose& configured, int32_t step) {
+  const PoseLooks looks = poseLooks(configured);
+  const auto stepBits = static_cast<uint32_t>(step);
+  return configured.project().clipData.get().get<WeightTable>(
+      ClipPart::Weights, configured.clip(), {std::span(&stepBits, 1), looks.sheets, looks.skins},
+      [&] { return buildWeights(configured, step); });
+}
+
+Index WeightTable::find(const ClipPose& pose, const DrawItem& draw) const {
+  if (draw.bones.count == 0) return kNoIndex;
   const Index exposure = pose.nodes()[draw.poseIndex].exposure;
-  if (exposure == kNoIndex) return {};
-  auto it = ranges_.find(key(draw.poseIndex, pose.project().exposures[exposure].spriteKey));
-  if (it == ranges_.end()) return {};
-  return std::span(weights_).subspan(it->second.first, it->second.count);
+  if (exposure == kNoIndex) return kNoIndex;
+  auto it = entryOf.find(key(draw.poseIndex, pose.project().exposures[exposure].spriteKey));
+  return it == entryOf.end() ? kNoIndex : it->second;
+}
+
+}  // namespace eval
+
+DeformWeights::DeformWeights(const ClipPose& configured, int32_t step) : table_(sharedWeights(configured, step)) {}
+DeformWeights::DeformWeights(const DeformWeights&) = default;
+DeformWeights& DeformWeights::operator=(const DeformWeights&) = default;
+DeformWeights::~DeformWeights() = default;
+
+int32_t DeformWeights::step() const { return table_->step; }
+
+std::span<const VertexWeight> DeformWeights::weightsFor(const ClipPose& pose, const DrawItem& draw) const {
+  const Index entry = table_->find(pose, draw);
+  return entry == kNoIndex ? std::span<const VertexWeight>() : table_->weightsOf(entry);
 }
 
 }  // namespace hrt

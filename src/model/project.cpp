@@ -15,6 +15,25 @@ Index Project::findClip(std::string_view name) const {
   return kNoIndex;
 }
 
+std::string_view Project::clipName(Index clip) const { return clip < clips.size() ? str(clips[clip].name) : std::string_view(); }
+
+std::string_view Project::sheetName(Index sheet) const {
+  if (sheet >= sheets.size()) return {};
+  for (const SheetGroup& g : sheetGroups) {
+    if (sheet >= g.sheets.first && sheet < g.sheets.end()) return str(g.name);
+  }
+  // A texture page: the sheet one of whose sprites it holds.
+  for (const SheetGroup& g : sheetGroups) {
+    for (Index s = g.sheets.first; s < g.sheets.end(); ++s) {
+      const Range slots = sheets[s].spriteOfKey;
+      for (Index k = slots.first; k < slots.end(); ++k) {
+        if (spriteSlots[k] != kNoIndex && textureOf(s, spriteSlots[k]) == sheet) return str(g.name);
+      }
+    }
+  }
+  return {};
+}
+
 std::vector<Index> Project::texturesOf(Index sheet) const {
   std::vector<Index> out{sheet};
   if (sheet >= sheets.size() || spriteTextures.empty()) return out;

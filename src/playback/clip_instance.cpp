@@ -3,21 +3,62 @@
 #include <cmath>
 
 #include "hrt/playback.hpp"
+#include "model/clip_data_cache.hpp"
 #include "model/resolution_error.hpp"
 #include "playback/instance_parts.hpp"
 
 namespace hrt {
 
-ClipInstance::ClipInstance(const Project& project) : project_(&project) { events_.reserve(32); }
+namespace {
+
+// What a null project stands for: no clips, no sheets.
+std::shared_ptr<const Project> orEmpty(std::shared_ptr<const Project> project) {
+  if (project) return project;
+  static const std::shared_ptr<const Project> empty = std::make_shared<const Project>();
+  return empty;
+}
+
+std::shared_ptr<const std::vector<Cue>> noCues() {
+  static const auto none = std::make_shared<const std::vector<Cue>>();
+  return none;
+}
+
+// The clip's sounds as cues, stably sorted by frame (part of its ClipData).
+std::shared_ptr<const std::vector<Cue>> sharedSoundCues(const Project& pr, Index clip) {
+  return pr.clipData.get().get<std::vector<Cue>>(ClipPart::SoundCues, clip, {}, [&] {
+    auto cues = std::make_shared<std::vector<Cue>>();
+    const Clip& c = pr.clips[clip];
+    for (Index k = 0; k < c.sounds.count; ++k) {
+      cues->push_back({pr.sounds[c.sounds.first + k].time, EventType::Sound, c.sounds.first + k, 0});
+    }
+    std::stable_sort(cues->begin(), cues->end(), [](const Cue& a, const Cue& b) { return a.frame < b.frame; });
+    return cues;
+  });
+}
+
+}  // namespace
+
+ClipInstance::Slot::Slot(const Project& project, Index clipIndex, bool withSounds)
+    : clip(clipIndex), pose(project, clipIndex), soundCues(withSounds ? sharedSoundCues(project, clipIndex) : noCues()) {}
+
+ClipInstance::ClipInstance(std::shared_ptr<const Project> project) : project_(orEmpty(std::move(project))) {
+  events_.reserve(32);
+}
 ClipInstance::~ClipInstance() = default;
 ClipInstance::ClipInstance(ClipInstance&&) noexcept = default;
 ClipInstance& ClipInstance::operator=(ClipInstance&&) noexcept = default;
+
+static Result<Index> findStageClip(const Project& pr, std::string_view name) {
+  const Index clip = pr.findClip(name);
+  if (clip == kNoIndex) return makeError("", 0, "no clip named '" + std::string(name) + "'");
+  return clip;
+}
 
 Result<ClipInstance::Slot*> ClipInstance::slotFor(Index clip) {
   for (auto& s : slots_) {
     if (s->clip == clip) return s.get();
   }
-  slots_.push_back(std::make_unique<Slot>(*project_, clip));
+  slots_.push_back(std::make_unique<Slot>(*project_, clip, true));
   Slot& s = *slots_.back();
   configure(s);
   rebuildCues(s);
@@ -43,17 +84,17 @@ void ClipInstance::configure(Slot& slot) const {
   slot.builder.reset();   // bone weights depend on resolution and skins
 }
 
+// The clip's shared sound cues serve until this instance adds markers to it; then it keeps a table
+// of its own with both (sounds first among equal frames, as they always were).
 void ClipInstance::rebuildCues(Slot& slot) const {
-  const Project& pr = *project_;
-  const Clip& c = pr.clips[slot.clip];
-  slot.cues.clear();
-  for (Index k = 0; k < c.sounds.count; ++k) {
-    slot.cues.push_back({pr.sounds[c.sounds.first + k].time, EventType::Sound, c.sounds.first + k, 0});
-  }
+  slot.ownCues.clear();
+  const bool marked = std::any_of(markers_.begin(), markers_.end(), [&](const Marker& m) { return m.clip == slot.clip; });
+  if (!marked) return;
+  slot.ownCues.assign(slot.soundCues->begin(), slot.soundCues->end());
   for (const Marker& m : markers_) {
-    if (m.clip == slot.clip) slot.cues.push_back({m.frame, EventType::Marker, kNoIndex, m.id});
+    if (m.clip == slot.clip) slot.ownCues.push_back({m.frame, EventType::Marker, kNoIndex, m.id});
   }
-  std::stable_sort(slot.cues.begin(), slot.cues.end(), [](const Cue& a, const Cue& b) { return a.frame < b.frame; });
+  std::stable_sort(slot.ownCues.begin(), slot.ownCues.end(), [](const Cue& a, const Cue& b) { return a.frame < b.frame; });
 }
 
 double ClipInstance::framesPerSecond(const Clip& clip, const PlayOptions& options) const {
@@ -79,10 +120,20 @@ Status ClipInstance::start(Playing& playing, Index clip, const PlayOptions& opti
   return {};
 }
 
-static Result<Index> findStageClip(const Project& pr, std::string_view name) {
-  const Index clip = pr.findClip(name);
-  if (clip == kNoIndex) return makeError("", 0, "no clip named '" + std::string(name) + "'");
-  return clip;
+// The draw-data builder of a slot: its skin plans and weights are the clip's ClipData.
+void ClipInstance::prepareDrawing(Slot& slot) {
+  if (!slot.builder) slot.builder = std::make_unique<DrawDataBuilder>(slot.pose, drawSettings_);
+}
+
+Status ClipInstance::prepare(std::string_view clip) {
+  auto c = findStageClip(*project_, clip);
+  if (!c) return c.error();
+  if (project_->clips[c.value()].kind != ClipKind::Stage) {
+    return makeError("", 0, "'" + std::string(clip) + "' is a props clip: attach it with attachProp");
+  }
+  auto slot = slotFor(c.value());
+  prepareDrawing(*slot.value());
+  return {};
 }
 
 Status ClipInstance::play(std::string_view clip, const PlayOptions& options) {
@@ -126,7 +177,7 @@ Status ClipInstance::crossfade(std::string_view clip, double seconds, const Play
   if (Status s = start(next, c.value(), options); !s) return s;
   if (!next.slot->pose.canBlendWith(current_.slot->pose)) {
     return makeError("", 0,
-                     "cannot crossfade from '" + std::string(project_->str(project_->clips[current_.slot->clip].name)) +
+                     "cannot crossfade from '" + std::string(project_->clipName(current_.slot->clip)) +
                          "' to '" + std::string(clip) + "': their plays use different skeletons or sheets");
   }
   // A crossfade started during another one starts from the clip being faded to.
@@ -171,7 +222,7 @@ std::span<const PlaybackEvent> ClipInstance::update(double seconds) {
   drawDataReady_ = false;
   if (!current_.slot) return {};
   const double dt = paused_ || !std::isfinite(seconds) || seconds < 0 ? 0 : seconds;
-  double left = current_.timeline.advance(dt, dt, current_.slot->cues, current_.slot->clip, events_);
+  double left = current_.timeline.advance(dt, dt, current_.slot->cues(), current_.slot->clip, events_);
   while (current_.timeline.ended() && !queue_.empty()) {
     const Queued q = queue_.front();
     queue_.erase(queue_.begin());
@@ -180,10 +231,10 @@ std::span<const PlaybackEvent> ClipInstance::update(double seconds) {
     current_ = next;
     // A fade still under way goes on into the queued clip only if the two can blend.
     if (fade_.active && !current_.slot->pose.canBlendWith(fade_.from.slot->pose)) fade_.active = false;
-    left = current_.timeline.advance(left, dt, current_.slot->cues, current_.slot->clip, events_);
+    left = current_.timeline.advance(left, dt, current_.slot->cues(), current_.slot->clip, events_);
   }
   if (fade_.active) {
-    fade_.from.timeline.advance(dt, dt, fade_.from.slot->cues, fade_.from.slot->clip, events_);
+    fade_.from.timeline.advance(dt, dt, fade_.from.slot->cues(), fade_.from.slot->clip, events_);
     fade_.elapsed += dt;
     if (fade_.elapsed >= fade_.duration) fade_.active = false;
   }
@@ -298,7 +349,9 @@ std::string_view ClipInstance::metaValue(std::string_view name, std::string_view
 }
 
 size_t ClipInstance::memoryBytes() const {
-  auto slotBytes = [](const Slot& s) { return sizeof(Slot) - sizeof(ClipPose) + s.pose.instanceBytes() + s.cues.capacity() * sizeof(Cue); };
+  auto slotBytes = [](const Slot& s) {
+    return sizeof(Slot) - sizeof(ClipPose) + s.pose.instanceBytes() + s.ownCues.capacity() * sizeof(Cue);
+  };
   size_t bytes = sizeof(*this) + slots_.capacity() * sizeof(slots_[0]) + props_.capacity() * sizeof(props_[0]) +
                  propOrder_.capacity() * sizeof(Prop*) + queue_.capacity() * sizeof(Queued) +
                  events_.capacity() * sizeof(PlaybackEvent) + markers_.capacity() * sizeof(Marker) +

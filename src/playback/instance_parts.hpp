@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -10,15 +11,21 @@
 namespace hrt {
 
 struct ClipInstance::Slot {
-  Slot(const Project& project, Index clipIndex) : clip(clipIndex), pose(project, clipIndex) {}
+  // A prop's slot has no sounds: a props clip's sounds are not played.
+  Slot(const Project& project, Index clipIndex, bool withSounds);
+  // Sounds and markers, sorted by frame: the clip's shared sound cues, or this instance's own
+  // table when it has markers on the clip.
+  std::span<const Cue> cues() const { return ownCues.empty() ? std::span<const Cue>(*soundCues) : ownCues; }
+
   Index clip;
   ClipPose pose;
   std::unique_ptr<DrawDataBuilder> builder;   // made on first draw; dropped when looks change
-  std::vector<Cue> cues;                      // sounds and markers, sorted by frame
+  std::shared_ptr<const std::vector<Cue>> soundCues;   // the clip's (ClipData)
+  std::vector<Cue> ownCues;                   // with this instance's markers; empty without
 };
 
 struct ClipInstance::Prop {
-  Prop(const Project& project, Index propsClip) : slot(project, propsClip) {}
+  Prop(const Project& project, Index propsClip) : slot(project, propsClip, false) {}
   Slot slot;
   Index play = 0;                   // the <prop> within the props clip
   std::string anchorName, parentPlay;

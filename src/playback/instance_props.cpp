@@ -35,7 +35,7 @@ Result<PropId> ClipInstance::attachProp(std::string_view propsClip, std::string_
   resolveAnchor(*p);
   if (p->anchorPose == kNoIndex) {
     return makeError("", 0,
-                     "clip '" + std::string(pr.str(pr.clips[current_.slot->clip].name)) + "' has no node named '" +
+                     "clip '" + std::string(pr.clipName(current_.slot->clip)) + "' has no node named '" +
                          std::string(anchorNode) + "' with drawings" +
                          (parentPlay.empty() ? std::string() : " in play '" + std::string(parentPlay) + "'"));
   }
@@ -70,7 +70,7 @@ void ClipInstance::updateProps(double seconds) {
     Prop* p = props_[id].get();
     if (!p) continue;
     const size_t first = events_.size();
-    p->timeline.advance(seconds, seconds, p->slot.cues, p->slot.clip, events_);
+    p->timeline.advance(seconds, seconds, p->slot.cues(), p->slot.clip, events_);
     for (size_t k = first; k < events_.size(); ++k) events_[k].prop = static_cast<PropId>(id);
   }
 }
@@ -134,12 +134,12 @@ const DrawData& ClipInstance::drawData() {
   drawDataReady_ = true;
   if (!current_.slot) return drawData_;
   Slot& main = *current_.slot;
-  if (!main.builder) main.builder = std::make_unique<DrawDataBuilder>(main.pose, drawSettings_);
+  prepareDrawing(main);
   size_t next = 0;
   for (Prop* p : propOrder_) {
     main.builder->append(main.pose, next, p->splice - next, drawData_);
     next = p->splice;
-    if (!p->slot.builder) p->slot.builder = std::make_unique<DrawDataBuilder>(p->slot.pose, drawSettings_);
+    prepareDrawing(p->slot);
     const size_t firstItem = drawData_.items.size();
     p->slot.builder->append(p->slot.pose, p->firstDraw, p->drawCount, drawData_);
     const auto id = static_cast<PropId>(std::find_if(props_.begin(), props_.end(), [&](const auto& q) { return q.get() == p; }) -

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "hrt/playback.hpp"
+#include "model/clip_data_cache.hpp"
 #include "playback/instance_parts.hpp"
 
 namespace hrt {
@@ -19,10 +20,12 @@ bool ClipInstance::drawingAt(double x, double y, DrawingHit& hit) {
   return true;
 }
 
-std::string soundFilePath(const Project& project, Index sound) {
-  if (sound >= project.sounds.size() || project.origin.empty()) return {};
+namespace {
+
+// The file of one sound on disk, or "" (see soundFilePath).
+std::string soundFile(const Project& project, Index sound) {
   std::error_code ec;
-  if (!std::filesystem::is_directory(project.origin, ec)) return {};
+  if (project.origin.empty() || !std::filesystem::is_directory(project.origin, ec)) return {};
   // Loading and verifying keep sound paths inside the export; checked again because a path
   // that escapes would hand a game any file on the machine.
   const std::filesystem::path relative(std::string(project.str(project.sounds[sound].path)));
@@ -31,6 +34,20 @@ std::string soundFilePath(const Project& project, Index sound) {
     if (part == "..") return {};
   }
   return (std::filesystem::path(project.origin) / relative).string();
+}
+
+}  // namespace
+
+std::string_view soundFilePath(const Project& project, Index sound) {
+  if (sound >= project.sounds.size()) return {};
+  const auto table = project.clipData.get().get<std::vector<std::string>>(ClipPart::SoundPaths, 0, {}, [&] {
+    auto paths = std::make_shared<std::vector<std::string>>();
+    paths->reserve(project.sounds.size());
+    for (Index s = 0; s < project.sounds.size(); ++s) paths->push_back(soundFile(project, s));
+    return paths;
+  });
+  // The cache keeps the table as long as the project lives.
+  return (*table)[sound];
 }
 
 }  // namespace hrt

@@ -13,6 +13,8 @@
 #include "eval/skin_blend.hpp"
 #include "hrt/render.hpp"
 #include "render/draw_data_internal.hpp"
+#include "render/skin_plans.hpp"
+#include "render/sprite_uv.hpp"
 
 namespace hrt {
 
@@ -42,6 +44,13 @@ void skinGrid(std::span<const BoneMatrices> bones, std::span<const VertexWeight>
 
 }  // namespace render
 
+using render::kRestSlot;
+using render::SkinPlan;
+using render::SkinRun;
+using render::UvRect;
+using render::uvRect;
+using render::sheetSize;
+
 namespace {
 
 uint8_t toByte(double v) {
@@ -58,20 +67,6 @@ struct Rgba8 {
 Rgba8 vertexColor(const Color& tint, float opacity) {
   const double a = std::clamp(static_cast<double>(tint.a), 0.0, 1.0) * std::clamp(static_cast<double>(opacity), 0.0, 1.0);
   return {toByte(tint.r * a), toByte(tint.g * a), toByte(tint.b * a), toByte(a)};
-}
-
-struct UvRect {
-  double u0, v0, u1, v1;
-};
-
-UvRect uvRect(const Sprite& s, double sheetW, double sheetH) {
-  return {s.x / sheetW, s.y / sheetH, (s.x + s.w) / sheetW, (s.y + s.h) / sheetH};
-}
-
-// A sheet's pixel size as divisors (a sheet without a size cannot produce finite UVs otherwise).
-void sheetSize(const Sheet& sheet, double& w, double& h) {
-  w = sheet.width > 0 ? sheet.width : 1;
-  h = sheet.height > 0 ? sheet.height : 1;
 }
 
 // Where the next vertices and indices go: [0, nv) and [0, ni) of `out` hold the data written so
@@ -260,18 +255,6 @@ void offsetRows(const uint32_t* __restrict row, size_t perRow, uint32_t rows, ui
   }
 }
 
-// A local slot standing for the draw's own matrix (a vertex no bone influences stays at rest).
-constexpr uint32_t kRestSlot = std::numeric_limits<uint32_t>::max();
-
-// Consecutive vertices of one grid row skinned by the same one or two region matrices.
-struct SkinRun {
-  uint32_t first;      // vertex index (row · cols + first column)
-  uint32_t count;
-  uint32_t row;
-  uint16_t slot0, slot1;   // into SkinPlan::slots
-  bool blend;          // two weights per vertex (SkinPlan::w0 / w1), else weight 1 on slot0
-};
-
 #if defined(__SSE2__)
 // One vertex as three stores: (x, y, u, v), the zero matte UVs, the colour.
 inline void storeVertex(RenderVertex* q, __m128d xy, __m128 uv, uint32_t rgba) {
@@ -345,31 +328,30 @@ void skinRuns(const SkinRun* runs, size_t runCount, const Affine* n, const doubl
 
 }  // namespace
 
-struct DrawDataBuilder::SkinPlan {
-  const VertexWeight* weights = nullptr;   // the DeformWeights range it was made from (the key)
-  Index sprite = kNoIndex, sheet = kNoIndex;
-  Index texture = kNoIndex;                // the sheet or page holding the sprite (Project::textureOf)
-  uint32_t cols = 0, rows = 0;
-  Index nextOfNode = kNoIndex;             // the node's next plan (another sprite)
-  std::vector<double> gx, gy;              // sprite-space grid: x per column, y per row (gridVertices)
-  std::vector<float> u, v;                 // texture coordinates per column / row (appendGrid's)
-  std::vector<uint32_t> rowIndices[2];     // the triangles of the first row of cells; [1] mirrored
-  std::vector<uint32_t> slots;             // 3 · bone + region, or kRestSlot
-  std::vector<SkinRun> runs;
-  std::vector<double> w0, w1;              // per vertex, used by blend runs
+struct DrawDataBuilder::Impl {
+  Impl(const ClipPose& configured, const DrawSettings& s)
+      : settings(s), skin(render::sharedSkinPlans(configured, std::clamp(s.step, kMinMeshStep, kMaxMeshStep))) {}
+
+  void appendPlanned(const SkinPlan& plan, const DrawItem& d, DrawData& out);
+  void appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
+
+  DrawSettings settings;
+  std::shared_ptr<const render::SkinPlans> skin;   // the clip's, for these looks and step
+  std::vector<VertexWeight> scratchWeights;
+  std::vector<Vec2> scratchVertices;
+  std::vector<BoneMatrices> scratchBones;          // per bone of the pose, computed once per frame
+  std::vector<uint32_t> scratchSlots;              // per bone of the pose: its place in a draw's bone list
+  std::vector<Affine> scratchSlotMatrices;         // per frame and draw: region matrix · draw matrix
+  // While building: how many vertices and indices of `out` hold this frame's data. build() writes
+  // over the previous frame's elements instead of clearing them (growing after a clear would
+  // zero-fill every element first) and trims the rest at the end.
+  size_t vertexEnd = 0, indexEnd = 0;
 };
 
-DrawDataBuilder::DrawDataBuilder(const DrawDataBuilder& other)
-    : settings_(other.settings_),
-      weights_(other.weights_),
-      scratchWeights_(other.scratchWeights_),
-      scratchVertices_(other.scratchVertices_),
-      scratchBones_(other.scratchBones_),
-      scratchSlots_(other.scratchSlots_),
-      planOfNode_(other.planOfNode_.size(), kNoIndex) {}   // plans point into other's weights
+DrawDataBuilder::DrawDataBuilder(const DrawDataBuilder& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
 
 DrawDataBuilder& DrawDataBuilder::operator=(const DrawDataBuilder& other) {
-  if (this != &other) *this = DrawDataBuilder(other);
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
   return *this;
 }
 
@@ -377,108 +359,20 @@ DrawDataBuilder::DrawDataBuilder(DrawDataBuilder&&) noexcept = default;
 DrawDataBuilder& DrawDataBuilder::operator=(DrawDataBuilder&&) noexcept = default;
 DrawDataBuilder::~DrawDataBuilder() = default;
 
-Index DrawDataBuilder::planFor(const ClipPose& pose, const DrawItem& d, std::span<const VertexWeight> weights) {
-  if (d.poseIndex >= planOfNode_.size()) return kNoIndex;
-  for (Index p = planOfNode_[d.poseIndex]; p != kNoIndex; p = plans_[p].nextOfNode) {
-    const SkinPlan& plan = plans_[p];
-    if (plan.weights == weights.data() && plan.sprite == d.sprite && plan.sheet == d.sheet) return p;
-  }
-  const Project& pr = pose.project();
-  const Sprite& s = pr.sprites[d.sprite];
-  const MeshGrid grid = meshGrid(s.w, s.h, weights_.step());
-  if (grid.cols < 2 || grid.rows < 2) return kNoIndex;
-  const auto cols = static_cast<uint32_t>(grid.cols), rows = static_cast<uint32_t>(grid.rows);
-  const size_t count = size_t{cols} * rows;
-  if (weights.size() != count || plans_.size() >= kNoIndex - 1) return kNoIndex;
-  const size_t boneCount = pose.bones().size();
+const DrawSettings& DrawDataBuilder::settings() const { return impl_->settings; }
 
-  SkinPlan plan;
-  plan.weights = weights.data();
-  plan.sprite = d.sprite;
-  plan.sheet = d.sheet;
-  plan.texture = pr.textureOf(d.sheet, d.sprite);
-  plan.cols = cols;
-  plan.rows = rows;
-  // The same arithmetic as gridVertices, so that D · (gx, gy) is its rest position bit for bit.
-  const double w = s.w, h = s.h;
-  const int xs = grid.cols - 1, ys = grid.rows - 1;
-  plan.gx.resize(cols);
-  plan.gy.resize(rows);
-  for (int c = 0; c < grid.cols; ++c) plan.gx[static_cast<size_t>(c)] = -w / 2 + w * c / xs;
-  for (int r = 0; r < grid.rows; ++r) plan.gy[static_cast<size_t>(r)] = h / 2 - h * r / ys;
-
-  // UVs as appendGrid computes them.
-  double sheetW, sheetH;
-  sheetSize(pr.sheets[plan.texture], sheetW, sheetH);
-  const UvRect uv = uvRect(s, sheetW, sheetH);
-  const double du = (uv.u1 - uv.u0) / (cols - 1), dv = (uv.v1 - uv.v0) / (rows - 1);
-  plan.u.resize(cols);
-  plan.v.resize(rows);
-  for (uint32_t c = 0; c < cols; ++c) plan.u[c] = static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + du * c);
-  for (uint32_t r = 0; r < rows; ++r) plan.v[r] = static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + dv * r);
-
-  for (int f = 0; f < 2; ++f) {
-    const bool flip = f == 1;
-    std::vector<uint32_t>& idx = plan.rowIndices[f];
-    idx.reserve(6 * size_t{cols - 1});
-    for (uint32_t c = 0; c + 1 < cols; ++c) {
-      const uint32_t tl = c, tr = tl + 1, bl = tl + cols, br = bl + 1;
-      idx.insert(idx.end(), {tl, flip ? br : bl, flip ? bl : br, tl, flip ? tr : br, flip ? br : tr});
-    }
-  }
-
-  // Influences → local slots and runs.
-  auto slotOf = [&](uint32_t global) -> uint16_t {
-    for (size_t k = 0; k < plan.slots.size(); ++k) {
-      if (plan.slots[k] == global) return static_cast<uint16_t>(k);
-    }
-    plan.slots.push_back(global);
-    return static_cast<uint16_t>(plan.slots.size() - 1);
-  };
-  plan.w0.assign(count, 0);
-  plan.w1.assign(count, 0);
-  for (uint32_t r = 0; r < rows; ++r) {
-    for (uint32_t c = 0; c < cols; ++c) {
-      const size_t i = size_t{r} * cols + c;
-      const VertexWeight& vw = weights[i];
-      uint16_t s0, s1;
-      bool blend = false;
-      for (int k = 0; k < 2; ++k) {
-        if (vw.bone[k] != kNoIndex && (vw.bone[k] >= boneCount || static_cast<int>(vw.region[k]) > 2)) return kNoIndex;
-      }
-      if (plan.slots.size() > 0xfff0) return kNoIndex;
-      if (vw.bone[0] == kNoIndex) {
-        s0 = s1 = slotOf(kRestSlot);
-      } else if (vw.bone[1] == kNoIndex && vw.weight[0] == 1.0f) {
-        s0 = s1 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
-      } else {
-        blend = true;
-        s0 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
-        s1 = vw.bone[1] == kNoIndex ? s0 : slotOf(3 * vw.bone[1] + static_cast<uint32_t>(vw.region[1]));
-        plan.w0[i] = vw.weight[0];
-        plan.w1[i] = vw.bone[1] == kNoIndex ? 0.0 : double{vw.weight[1]};
-      }
-      SkinRun* last = plan.runs.empty() ? nullptr : &plan.runs.back();
-      if (c > 0 && last && last->blend == blend && last->slot0 == s0 && last->slot1 == s1) {
-        ++last->count;
-      } else {
-        plan.runs.push_back(SkinRun{static_cast<uint32_t>(i), 1, r, s0, s1, blend});
-      }
-    }
-  }
-
-  plan.nextOfNode = planOfNode_[d.poseIndex];
-  plans_.push_back(std::move(plan));
-  planOfNode_[d.poseIndex] = static_cast<Index>(plans_.size() - 1);
-  if (scratchSlotMatrices_.size() < plans_.back().slots.size()) scratchSlotMatrices_.resize(plans_.back().slots.size());
-  return static_cast<Index>(plans_.size() - 1);
+size_t DrawDataBuilder::scratchBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  const Impl& m = *impl_;
+  return sizeof(*this) + sizeof(Impl) + bytes(m.scratchWeights) + bytes(m.scratchVertices) + bytes(m.scratchBones) +
+         bytes(m.scratchSlots) + bytes(m.scratchSlotMatrices);
 }
 
 // A deformed drawing without a mask from its plan: the cached vertices, indices and runs, with
 // only the positions computed. Position = Σ wₖ · (Mₖ · D) · (gx, gy), the linear blend of
 // appendSpriteMesh(skinGrid(gridVertices)) regrouped (double precision, within rounding of it).
-void DrawDataBuilder::appendPlanned(SkinPlan& plan, const DrawItem& d, DrawData& out) {
-  Cursor cur{out, vertexEnd_, indexEnd_};
+void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& d, DrawData& out) {
+  Cursor cur{out, vertexEnd, indexEnd};
   const uint32_t cols = plan.cols, rows = plan.rows;
   const size_t count = size_t{cols} * rows;
   if (!fitsIndices(cur, count)) return;   // nothing drawn, as appendSpriteMesh
@@ -489,18 +383,18 @@ void DrawDataBuilder::appendPlanned(SkinPlan& plan, const DrawItem& d, DrawData&
   model::apply(D, plan.gx[cols - 1], plan.gy[0], tr.x, tr.y);
   model::apply(D, plan.gx[0], plan.gy[rows - 1], bl.x, bl.y);
   const bool flip = (tr.x - tl.x) * (bl.y - tl.y) - (tr.y - tl.y) * (bl.x - tl.x) > 0;
-  const Rgba8 color = vertexColor(settings_.tint, d.opacity);
+  const Rgba8 color = vertexColor(settings.tint, d.opacity);
   uint32_t rgba;
   std::memcpy(&rgba, &color, sizeof rgba);
 
   const size_t nSlots = plan.slots.size();
-  Affine* n = scratchSlotMatrices_.data();
+  Affine* n = scratchSlotMatrices.data();
   for (size_t k = 0; k < nSlots; ++k) {
     const uint32_t g = plan.slots[k];
     if (g == kRestSlot) {
       n[k] = D;
     } else {
-      n[k] = model::multiply(eval::regionMatrix(scratchBones_[g / 3], static_cast<BoneRegion>(g % 3)), D);
+      n[k] = model::multiply(eval::regionMatrix(scratchBones[g / 3], static_cast<BoneRegion>(g % 3)), D);
     }
   }
 
@@ -545,7 +439,7 @@ void appendSpriteMesh(const Project& project, Index sheet, Index sprite, MeshGri
 }
 
 DrawDataBuilder::DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings)
-    : settings_(settings), weights_(configured, std::clamp(settings.step, kMinMeshStep, kMaxMeshStep)), planOfNode_(configured.nodes().size(), kNoIndex) {}
+    : impl_(std::make_unique<Impl>(configured, settings)) {}
 
 void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
   // Vertices and indices are not cleared: the previous frame's are written over (Cursor).
@@ -554,18 +448,18 @@ void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
   out.boneMatrices.clear();
   out.influences.clear();
   out.items.clear();
-  vertexEnd_ = 0;
-  indexEnd_ = 0;
-  appendDraws(pose, 0, pose.draws().size(), out);
+  impl_->vertexEnd = 0;
+  impl_->indexEnd = 0;
+  impl_->appendDraws(pose, 0, pose.draws().size(), out);
 }
 
 void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
-  vertexEnd_ = out.vertices.size();
-  indexEnd_ = out.indices.size();
-  appendDraws(pose, firstDraw, drawCount, out);
+  impl_->vertexEnd = out.vertices.size();
+  impl_->indexEnd = out.indices.size();
+  impl_->appendDraws(pose, firstDraw, drawCount, out);
 }
 
-void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
+void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
   struct Trim {   // whatever happens, out ends with exactly the elements written
     DrawData& out;
     const size_t& nv;
@@ -574,8 +468,8 @@ void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t
       out.vertices.resize(nv);
       out.indices.resize(ni);
     }
-  } trim{out, vertexEnd_, indexEnd_};
-  Cursor cur{out, vertexEnd_, indexEnd_};
+  } trim{out, vertexEnd, indexEnd};
+  Cursor cur{out, vertexEnd, indexEnd};
   const Project& pr = pose.project();
   const auto draws = pose.draws();
   const size_t boneCount = pose.bones().size();
@@ -587,45 +481,49 @@ void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t
     const MaskSpec mask{d.mask, d.matteSprite, d.matteMatrix};
     const auto firstIndex = static_cast<uint32_t>(cur.ni);
     if (d.bones.count == 0) {
-      appendQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings_.tint, mask, cur);
+      appendQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings.tint, mask, cur);
       recordItem(d, firstIndex, cur);
       continue;
     }
 
     // A deformed drawing (§10): the tessellated quad, skinned with the bones' matrices of this frame.
     if (!bonesReady) {
-      if (scratchBones_.size() < boneCount) scratchBones_.resize(boneCount);
-      render::poseBoneMatrices(pose, std::span(scratchBones_).first(boneCount));
+      if (scratchBones.size() < boneCount) scratchBones.resize(boneCount);
+      render::poseBoneMatrices(pose, std::span(scratchBones).first(boneCount));
       bonesReady = true;
     }
     const Sprite& s = pr.sprites[d.sprite];
-    const MeshGrid grid = meshGrid(s.w, s.h, weights_.step());
+    const eval::WeightTable& table = *skin->weights;
+    const MeshGrid grid = meshGrid(s.w, s.h, table.step);
     const size_t count = size_t(grid.cols) * size_t(grid.rows);
-    std::span<const VertexWeight> weights = weights_.weightsFor(pose, d);
+    const Index entry = table.find(pose, d);
+    std::span<const VertexWeight> weights = entry == kNoIndex ? std::span<const VertexWeight>() : table.weightsOf(entry);
+    const SkinPlan* plan = nullptr;
     if (weights.size() != count) {   // not met at its weight frame (another skin): weigh it now
-      if (scratchWeights_.size() < count) scratchWeights_.resize(count);
-      const std::span<VertexWeight> w = std::span(scratchWeights_).first(count);
+      if (scratchWeights.size() < count) scratchWeights.resize(count);
+      const std::span<VertexWeight> w = std::span(scratchWeights).first(count);
       computeWeights(pose, d, grid, w);
       weights = w;
+    } else if (mask.mode == MaskMode::None) {
+      const SkinPlan& p = skin->plans[entry];
+      if (p.cols > 0 && p.sprite == d.sprite && p.sheet == d.sheet) plan = &p;
     }
     const size_t firstVertex = cur.nv;
-    const Index plan = mask.mode == MaskMode::None && weights.data() != scratchWeights_.data()
-                           ? planFor(pose, d, weights)
-                           : kNoIndex;
-    if (scratchVertices_.size() < 2 * count) scratchVertices_.resize(2 * count);
-    const std::span<Vec2> rest = std::span(scratchVertices_).first(count);
-    if (plan != kNoIndex) {
-      appendPlanned(plans_[plan], d, out);
+    if (scratchVertices.size() < 2 * count) scratchVertices.resize(2 * count);
+    const std::span<Vec2> rest = std::span(scratchVertices).first(count);
+    if (plan) {
+      if (scratchSlotMatrices.size() < plan->slots.size()) scratchSlotMatrices.resize(skin->maxSlots);
+      appendPlanned(*plan, d, out);
       recordItem(d, firstIndex, cur);
-      if (!settings_.gpuSkinning || cur.nv == firstVertex) continue;
+      if (!settings.gpuSkinning || cur.nv == firstVertex) continue;
       gridVertices(d, s, grid, rest);
     } else {
-      const std::span<Vec2> skinned = std::span(scratchVertices_).subspan(count, count);
+      const std::span<Vec2> skinned = std::span(scratchVertices).subspan(count, count);
       gridVertices(d, s, grid, rest);
-      render::skinGrid(std::span(scratchBones_).first(boneCount), weights, rest, skinned);
-      appendMesh(pr, d.sheet, d.sprite, grid, skinned, rest, d.opacity, settings_.tint, mask, cur);
+      render::skinGrid(std::span(scratchBones).first(boneCount), weights, rest, skinned);
+      appendMesh(pr, d.sheet, d.sprite, grid, skinned, rest, d.opacity, settings.tint, mask, cur);
       recordItem(d, firstIndex, cur);
-      if (!settings_.gpuSkinning || cur.nv == firstVertex) continue;
+      if (!settings.gpuSkinning || cur.nv == firstVertex) continue;
     }
 
     // What a GPU needs to skin the same vertices: slot 0 identity, bone k of the draw's list at
@@ -634,7 +532,7 @@ void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t
     // VertexInfluence slots are 16-bit: a draw whose 1 + 3 × bones matrices do not fit has no
     // SkinnedDraw (its vertices above are skinned already), rather than slots that wrap around.
     if (1 + 3 * list.size() > kMaxSkinSlots) continue;
-    if (scratchSlots_.size() < boneCount) scratchSlots_.resize(boneCount);
+    if (scratchSlots.size() < boneCount) scratchSlots.resize(boneCount);
     SkinnedDraw sd{};
     sd.draw = static_cast<Index>(di);
     sd.firstVertex = static_cast<uint32_t>(firstVertex);
@@ -645,11 +543,11 @@ void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t
     out.skinned.push_back(sd);
     out.boneMatrices.push_back(Affine{});
     for (size_t k = 0; k < list.size(); ++k) {
-      const BoneMatrices& m = scratchBones_[list[k]];
+      const BoneMatrices& m = scratchBones[list[k]];
       out.boneMatrices.push_back(m.pre);
       out.boneMatrices.push_back(m.mid);
       out.boneMatrices.push_back(m.post);
-      scratchSlots_[list[k]] = static_cast<uint32_t>(1 + 3 * k);
+      scratchSlots[list[k]] = static_cast<uint32_t>(1 + 3 * k);
     }
     for (size_t i = 0; i < count; ++i) {
       const VertexWeight& vw = weights[i];
@@ -661,7 +559,7 @@ void DrawDataBuilder::appendDraws(const ClipPose& pose, size_t firstDraw, size_t
       } else {
         for (int k = 0; k < 2; ++k) {
           if (vw.bone[k] == kNoIndex || vw.bone[k] >= boneCount) continue;
-          inf.slot[k] = static_cast<uint16_t>(scratchSlots_[vw.bone[k]] + static_cast<uint32_t>(vw.region[k]));
+          inf.slot[k] = static_cast<uint16_t>(scratchSlots[vw.bone[k]] + static_cast<uint32_t>(vw.region[k]));
           inf.weight[k] = vw.weight[k];
         }
       }

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
 
   auto loaded = hrt::loadProject(argv[1]);
   if (!loaded) return 1;
-  hrt::ClipInstance cpp(*loaded->project);
+  hrt::ClipInstance cpp(loaded->project);
   std::vector<hrt::Vec2> hull;
   if (!cpp.play("Hop_Walk")) return 1;
   auto attached = cpp.attachProp("Hop_Props", "Hop_Balloon", "Hop_Hand_R");

@@ -45,7 +45,7 @@ TEST(ExportPaths, SoundsInsideTheExportStillLoad) {
     TempDir dir;
     Result<LoadedProject> loaded = withSound(name).load(dir);
     ASSERT_TRUE(loaded) << loaded.error().toString();
-    const std::string path = soundFilePath(*loaded->project, 0);
+    const std::string path(soundFilePath(*loaded->project, 0));
     EXPECT_EQ(path.rfind(dir.str(), 0), 0u) << path;
     EXPECT_EQ(path.find(".."), std::string::npos) << path;
   }

@@ -57,7 +57,7 @@ TEST(EvalAllocation, ClipInstanceUpdatesWithoutAllocating) {
   if (!cli::countingAllocations()) GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
   auto loaded = loadProject(demoExport());
   ASSERT_TRUE(loaded) << loaded.error().toString();
-  ClipInstance inst(*loaded->project);
+  ClipInstance inst(loaded->project);
   auto session = [&] {
     PlayOptions once;
     once.mode = PlayMode::Once;

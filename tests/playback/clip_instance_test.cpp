@@ -50,7 +50,7 @@ std::vector<EventType> types(std::span<const PlaybackEvent> events) {
 }
 
 TEST_F(ClipInstanceTest, PlaysAtTheDefaultRateAndShowsWhatClipPoseComputes) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   ASSERT_TRUE(inst.play("Hop_Walk"));
   EXPECT_EQ(inst.frameRate(), 24);
   inst.update(0.25);
@@ -62,7 +62,7 @@ TEST_F(ClipInstanceTest, PlaysAtTheDefaultRateAndShowsWhatClipPoseComputes) {
 }
 
 TEST_F(ClipInstanceTest, HopWalkSoundFiresAtFrameFiveOfEveryPassWithItsFile) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   ASSERT_TRUE(inst.play("Hop_Walk"));
   std::vector<PlaybackEvent> sounds;
   for (int i = 0; i < 60; ++i) {   // one second at 60 Hz: 24 frames, passes of 16
@@ -74,14 +74,14 @@ TEST_F(ClipInstanceTest, HopWalkSoundFiresAtFrameFiveOfEveryPassWithItsFile) {
   for (const auto& e : sounds) {
     EXPECT_EQ(e.frame, 5);
     EXPECT_EQ(project().str(project().sounds[e.sound].name), "hop.wav");
-    const std::string path = soundFilePath(project(), e.sound);
+    const std::string path(soundFilePath(project(), e.sound));
     EXPECT_TRUE(std::filesystem::exists(path)) << path;
     EXPECT_EQ(std::filesystem::path(path).filename(), "hop.wav");
   }
 }
 
 TEST_F(ClipInstanceTest, QueuedClipStartsWithTheTimeLeftOver) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   PlayOptions once;
   once.mode = PlayMode::Once;
   ASSERT_TRUE(inst.play("Hop_Wave", once));   // 20 frames: 5/6 s
@@ -97,7 +97,7 @@ TEST_F(ClipInstanceTest, QueuedClipStartsWithTheTimeLeftOver) {
 }
 
 TEST_F(ClipInstanceTest, MarkersFireOncePerPassAndPauseStopsTime) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   inst.addMarker(clip("Hop_Walk"), 10, 42);
   ASSERT_TRUE(inst.play("Hop_Walk"));
   int markers = 0;
@@ -112,7 +112,7 @@ TEST_F(ClipInstanceTest, MarkersFireOncePerPassAndPauseStopsTime) {
 }
 
 TEST_F(ClipInstanceTest, ErrorsNameWhatIsWrong) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   Status s = inst.play("Hop_Jump");
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("Hop_Jump"), std::string::npos);
@@ -134,7 +134,7 @@ TEST_F(ClipInstanceTest, ErrorsNameWhatIsWrong) {
 }
 
 TEST_F(ClipInstanceTest, PropFollowsItsAnchorAndIsDrawnJustUnderIt) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   ASSERT_TRUE(inst.play("Hop_Walk"));
   auto id = inst.attachProp("Hop_Props", "Hop_Balloon", "Hop_Hand_R");
   ASSERT_TRUE(id) << id.error().toString();
@@ -182,7 +182,7 @@ TEST_F(ClipInstanceTest, PropFollowsItsAnchorAndIsDrawnJustUnderIt) {
 }
 
 TEST_F(ClipInstanceTest, PropsPlayOnTheirOwnTimeAndFollowIntoTheNextClip) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   ASSERT_TRUE(inst.play("Hop_Idle"));
   auto id = inst.attachProp("Hop_Props", "Hop_Balloon", "Hop_Hand_R");
   ASSERT_TRUE(id);
@@ -200,7 +200,7 @@ TEST_F(ClipInstanceTest, PropsPlayOnTheirOwnTimeAndFollowIntoTheNextClip) {
 }
 
 TEST_F(ClipInstanceTest, CrossfadeEndpointsAreThePureClips) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   ASSERT_TRUE(inst.play("Hop_Idle"));
   inst.update(0.3);
   const double idleFrame = inst.frame();
@@ -254,7 +254,7 @@ TEST(ClipInstanceCrossfade, RefusesClipsOfOtherSkeletons) {
   testing::TempDir dir;
   auto loaded = e.load(dir);
   ASSERT_TRUE(loaded) << loaded.error().toString();
-  ClipInstance inst(*loaded->project);
+  ClipInstance inst(loaded->project);
   ASSERT_TRUE(inst.play("one"));
   Status s = inst.crossfade("two", 0.5);
   ASSERT_FALSE(s);
@@ -271,7 +271,7 @@ TEST(ClipInstanceCrossfade, RefusesClipsOfOtherSkeletons) {
 }
 
 TEST_F(ClipInstanceTest, MetadataAnchorsAndQueries) {
-  ClipInstance inst(project());
+  ClipInstance inst(project_);
   ASSERT_TRUE(inst.play("Hop_Idle"));
   EXPECT_EQ(inst.metaValue("hitbox", "Hop_Body"), "-120,-200,120,220");
   EXPECT_EQ(inst.metaValue("loop"), "true");
@@ -346,7 +346,7 @@ TEST_F(ClipInstanceTest, SkinsFollowTheChoice) {
     if (p.clips[c].kind == ClipKind::Stage && p.clips[c].groups.count > 0) stage = c;
   }
   ASSERT_NE(stage, kNoIndex);
-  ClipInstance inst(p);
+  ClipInstance inst(loaded->project);
   ASSERT_TRUE(inst.play(stage));
   auto sprites = [&] {
     std::vector<Index> s;
@@ -396,7 +396,7 @@ TEST_F(ClipInstanceTest, ThreadsUpdatingInstancesAgreeWithOneThread) {
   auto make = [&] {
     std::vector<ClipInstance> all;
     for (int i = 0; i < kInstances; ++i) {
-      all.emplace_back(project());
+      all.emplace_back(project_);
       EXPECT_TRUE(all.back().play(i % 2 ? "Hop_Walk" : "Hop_Idle"));
       all.back().seek(1 + i);
       if (i % 4 == 0) {

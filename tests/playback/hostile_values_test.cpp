@@ -63,7 +63,7 @@ LoadedProject* HostileValues::loaded_ = nullptr;
 
 TEST_F(HostileValues, CrossfadeRefusesSecondsThatAreNotFinite) {
   for (const double seconds : {kInf, -kInf, kNaN}) {
-    ClipInstance in(project());
+    ClipInstance in(loaded_->project);
     ASSERT_TRUE(in.play("Hop_Idle"));
     const Status s = in.crossfade("Hop_Walk", seconds);
     ASSERT_FALSE(s) << seconds;
@@ -73,7 +73,7 @@ TEST_F(HostileValues, CrossfadeRefusesSecondsThatAreNotFinite) {
     expectFinite(in, "after crossfade " + std::to_string(seconds));
   }
   for (const double seconds : {0.0, -1.0, 1e-300, 1e300}) {   // a cut, and fades short or long
-    ClipInstance in(project());
+    ClipInstance in(loaded_->project);
     ASSERT_TRUE(in.play("Hop_Idle"));
     ASSERT_TRUE(in.crossfade("Hop_Walk", seconds)) << seconds;
     for (int k = 0; k < 5; ++k) in.update(1.0 / 60);
@@ -84,7 +84,7 @@ TEST_F(HostileValues, CrossfadeRefusesSecondsThatAreNotFinite) {
 TEST_F(HostileValues, TimeSpeedSeekAndFrameRatesClampOrFail) {
   for (const double v : kHostile) {
     const std::string what = std::to_string(v);
-    ClipInstance in(project());
+    ClipInstance in(loaded_->project);
     ASSERT_TRUE(in.play("Hop_Walk"));
     in.setSpeed(v);
     in.update(v);
@@ -122,7 +122,7 @@ TEST_F(HostileValues, TimeSpeedSeekAndFrameRatesClampOrFail) {
 }
 
 TEST_F(HostileValues, NamesThatDoNotExistAreErrors) {
-  ClipInstance in(project());
+  ClipInstance in(loaded_->project);
   for (const std::string& name : kNames) {
     EXPECT_FALSE(in.play(name)) << name.substr(0, 20);
     EXPECT_FALSE(in.queue(name)) << name.substr(0, 20);
@@ -150,7 +150,7 @@ TEST_F(HostileValues, NamesThatDoNotExistAreErrors) {
 }
 
 TEST_F(HostileValues, AnUnknownResolutionKeepsTheOneInUse) {
-  ClipInstance in(project());
+  ClipInstance in(loaded_->project);
   ASSERT_TRUE(in.play("Hop_Idle"));
   const std::string known(project().str(project().sheets[project().sheets.size() - 1].resolution));
   ASSERT_TRUE(in.setResolution(known));

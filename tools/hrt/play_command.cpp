@@ -68,7 +68,7 @@ int runPlay(const PlayArgs& args) {
     std::fprintf(stderr, "hrt: error: --rate must be positive and --seconds within 0 … 3600\n");
     return kExitFailure;
   }
-  ClipInstance inst(project);
+  ClipInstance inst(loaded->project);
   for (double frame : args.markers) inst.addMarker(project.findClip(args.clip), frame, static_cast<uint32_t>(frame));
   Status s = inst.play(args.clip, *options);
   for (size_t k = 0; s && k < args.then.size(); ++k) s = inst.queue(args.then[k]);
@@ -84,11 +84,11 @@ int runPlay(const PlayArgs& args) {
   for (long i = 1; i <= steps; ++i) {
     for (const PlaybackEvent& e : inst.update(dt)) {
       const double t = double(i) * dt - e.secondsAgo;
-      const std::string clip(project.str(project.clips[e.clip].name));
+      const std::string clip(inst.clipName(e.clip));
       std::string detail;
       if (e.type == EventType::Sound) {
-        const std::string file = soundFilePath(project, e.sound);
-        detail = file.empty() ? std::string(project.str(project.sounds[e.sound].path)) : file;
+        const std::string_view file = soundFilePath(project, e.sound);
+        detail = std::string(file.empty() ? project.str(project.sounds[e.sound].path) : file);
         if (e.soundOffset > 0) detail += " (from " + std::to_string(e.soundOffset) + " s in)";
       } else if (e.type == EventType::Marker) {
         detail = "marker " + std::to_string(e.marker);
@@ -103,12 +103,12 @@ int runPlay(const PlayArgs& args) {
   }
   if (args.json) {
     std::printf("%s\n", nlohmann::json{{"events", events}, {"final_frame", inst.frame()},
-                                        {"final_clip", inst.clip() == kNoIndex ? "" : project.str(project.clips[inst.clip()].name)}}
+                                        {"final_clip", inst.clipName(inst.clip())}}
                             .dump()
                             .c_str());
   } else {
     std::printf("after %.3f s: %s at frame %.3f%s\n", double(steps) * dt,
-                std::string(project.str(project.clips[inst.clip()].name)).c_str(), shownFrame(inst.frame()),
+                std::string(inst.clipName(inst.clip())).c_str(), shownFrame(inst.frame()),
                 inst.playing() ? "" : " (ended)");
   }
   return kExitOk;

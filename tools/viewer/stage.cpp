@@ -10,7 +10,7 @@
 
 namespace hrt::viewer {
 
-Stage::Stage(std::shared_ptr<const Project> project) : project_(std::move(project)), instance_(*project_) {
+Stage::Stage(std::shared_ptr<const Project> project) : project_(std::move(project)), instance_(project_) {
   instance_.setPaused(true);
   for (Index c = 0; c < project_->clips.size(); ++c) {
     if (project_->clips[c].kind == ClipKind::Stage) {
@@ -39,7 +39,7 @@ std::string Stage::setClip(Index clip, double fadeSeconds) {
   if (clip >= project_->clips.size() || project_->clips[clip].kind != ClipKind::Stage) return "not a stage clip";
   if (fadeSeconds > 0 && clip_ != kNoIndex && clip != clip_) {
     // Refused when the clips do not share skeletons and sheets: then the switch is outright.
-    if (instance_.crossfade(project_->str(project_->clips[clip].name), fadeSeconds, options())) {
+    if (instance_.crossfade(project_->clipName(clip), fadeSeconds, options())) {
       clip_ = clip;
       syncSkins();
       return {};

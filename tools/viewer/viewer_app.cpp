@@ -84,7 +84,7 @@ void load(Viewer& v, const std::string& path, bool keepPlace) {
   double frame = 1;
   bool playing = false;
   if (keepPlace && st.stage && st.stage->clip() != kNoIndex) {
-    clipName = std::string(st.project->str(st.project->clips[st.stage->clip()].name));
+    clipName = std::string(st.project->clipName(st.stage->clip()));
     resolution = st.stage->resolution();
     frame = st.stage->frame();
     playing = st.stage->playing();
@@ -303,7 +303,7 @@ int runCommand(Viewer& v, const ScriptCommand& c, bool& wantScreenshot, std::str
 void printState(const Viewer& v, int frames) {
   const ViewerState& st = v.st;
   const bool shown = st.stage && st.stage->clip() != kNoIndex;
-  const std::string clip = shown ? std::string(st.project->str(st.project->clips[st.stage->clip()].name)) : "";
+  const std::string clip = shown ? std::string(st.project->clipName(st.stage->clip())) : "";
   // The skins shown, as group:skin-id pairs of the current clip ("-" for every skin).
   std::string skins;
   if (shown) {

@@ -35,7 +35,7 @@ void clipList(ViewerState& st, ClipKind kind) {
   const Project& p = *st.project;
   for (Index c = 0; c < p.clips.size(); ++c) {
     if (p.clips[c].kind != kind) continue;
-    const std::string name = text(p.str(p.clips[c].name));
+    const std::string name = text(p.clipName(c));
     char label[256];
     std::snprintf(label, sizeof label, "%s  (%g frames)", name.c_str(), static_cast<double>(p.clips[c].length));
     const bool current = st.stage && st.stage->clip() == c;
@@ -61,10 +61,10 @@ void propControls(ViewerState& st) {
   }
   st.propsChoice = std::clamp(st.propsChoice, 0, static_cast<int>(propsClips.size()) - 1);
   st.anchorChoice = std::clamp(st.anchorChoice, 0, static_cast<int>(clip.anchors.count) - 1);
-  const std::string propName = text(p.str(p.clips[propsClips[st.propsChoice]].name));
+  const std::string propName = text(p.clipName(propsClips[st.propsChoice]));
   if (ImGui::BeginCombo("prop", propName.c_str())) {
     for (int k = 0; k < static_cast<int>(propsClips.size()); ++k) {
-      if (ImGui::Selectable(text(p.str(p.clips[propsClips[k]].name)).c_str(), k == st.propsChoice)) st.propsChoice = k;
+      if (ImGui::Selectable(text(p.clipName(propsClips[k])).c_str(), k == st.propsChoice)) st.propsChoice = k;
     }
     ImGui::EndCombo();
   }

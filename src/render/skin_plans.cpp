@@ -1,0 +1,117 @@
+#include "render/skin_plans.hpp"
+
+#include "model/clip_data_cache.hpp"
+#include "render/sprite_uv.hpp"
+
+namespace hrt::render {
+
+namespace {
+
+// The plan of one weight entry; cols stays 0 when the entry cannot have one (a degenerate grid,
+// weights that do not fit it, bones out of range, too many slots for 16-bit indices).
+SkinPlan buildPlan(const Project& pr, const eval::WeightEntry& entry, std::span<const VertexWeight> weights,
+                   int32_t step, size_t boneCount) {
+  SkinPlan plan;
+  const Sprite& s = pr.sprites[entry.sprite];
+  const MeshGrid grid = meshGrid(s.w, s.h, step);
+  if (grid.cols < 2 || grid.rows < 2) return {};
+  const auto cols = static_cast<uint32_t>(grid.cols), rows = static_cast<uint32_t>(grid.rows);
+  const size_t count = size_t{cols} * rows;
+  if (weights.size() != count) return {};
+
+  plan.sprite = entry.sprite;
+  plan.sheet = entry.sheet;
+  plan.texture = pr.textureOf(entry.sheet, entry.sprite);
+  // The same arithmetic as gridVertices, so that D · (gx, gy) is its rest position bit for bit.
+  const double w = s.w, h = s.h;
+  const int xs = grid.cols - 1, ys = grid.rows - 1;
+  plan.gx.resize(cols);
+  plan.gy.resize(rows);
+  for (int c = 0; c < grid.cols; ++c) plan.gx[static_cast<size_t>(c)] = -w / 2 + w * c / xs;
+  for (int r = 0; r < grid.rows; ++r) plan.gy[static_cast<size_t>(r)] = h / 2 - h * r / ys;
+
+  // UVs as appendGrid computes them.
+  double sheetW, sheetH;
+  sheetSize(pr.sheets[plan.texture], sheetW, sheetH);
+  const UvRect uv = uvRect(s, sheetW, sheetH);
+  const double du = (uv.u1 - uv.u0) / (cols - 1), dv = (uv.v1 - uv.v0) / (rows - 1);
+  plan.u.resize(cols);
+  plan.v.resize(rows);
+  for (uint32_t c = 0; c < cols; ++c) plan.u[c] = static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + du * c);
+  for (uint32_t r = 0; r < rows; ++r) plan.v[r] = static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + dv * r);
+
+  for (int f = 0; f < 2; ++f) {
+    const bool flip = f == 1;
+    std::vector<uint32_t>& idx = plan.rowIndices[f];
+    idx.reserve(6 * size_t{cols - 1});
+    for (uint32_t c = 0; c + 1 < cols; ++c) {
+      const uint32_t tl = c, tr = tl + 1, bl = tl + cols, br = bl + 1;
+      idx.insert(idx.end(), {tl, flip ? br : bl, flip ? bl : br, tl, flip ? tr : br, flip ? br : tr});
+    }
+  }
+
+  // Influences → local slots and runs.
+  auto slotOf = [&](uint32_t global) -> uint16_t {
+    for (size_t k = 0; k < plan.slots.size(); ++k) {
+      if (plan.slots[k] == global) return static_cast<uint16_t>(k);
+    }
+    plan.slots.push_back(global);
+    return static_cast<uint16_t>(plan.slots.size() - 1);
+  };
+  plan.w0.assign(count, 0);
+  plan.w1.assign(count, 0);
+  for (uint32_t r = 0; r < rows; ++r) {
+    for (uint32_t c = 0; c < cols; ++c) {
+      const size_t i = size_t{r} * cols + c;
+      const VertexWeight& vw = weights[i];
+      uint16_t s0, s1;
+      bool blend = false;
+      for (int k = 0; k < 2; ++k) {
+        if (vw.bone[k] != kNoIndex && (vw.bone[k] >= boneCount || static_cast<int>(vw.region[k]) > 2)) return {};
+      }
+      if (plan.slots.size() > 0xfff0) return {};
+      if (vw.bone[0] == kNoIndex) {
+        s0 = s1 = slotOf(kRestSlot);
+      } else if (vw.bone[1] == kNoIndex && vw.weight[0] == 1.0f) {
+        s0 = s1 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
+      } else {
+        blend = true;
+        s0 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
+        s1 = vw.bone[1] == kNoIndex ? s0 : slotOf(3 * vw.bone[1] + static_cast<uint32_t>(vw.region[1]));
+        plan.w0[i] = vw.weight[0];
+        plan.w1[i] = vw.bone[1] == kNoIndex ? 0.0 : double{vw.weight[1]};
+      }
+      SkinRun* last = plan.runs.empty() ? nullptr : &plan.runs.back();
+      if (c > 0 && last && last->blend == blend && last->slot0 == s0 && last->slot1 == s1) {
+        ++last->count;
+      } else {
+        plan.runs.push_back(SkinRun{static_cast<uint32_t>(i), 1, r, s0, s1, blend});
+      }
+    }
+  }
+  plan.cols = cols;
+  plan.rows = rows;
+  return plan;
+}
+
+}  // namespace
+
+std::shared_ptr<const SkinPlans> sharedSkinPlans(const ClipPose& configured, int32_t step) {
+  const eval::PoseLooks looks = eval::poseLooks(configured);
+  const auto stepBits = static_cast<uint32_t>(step);
+  return configured.project().clipData.get().get<SkinPlans>(
+      ClipPart::SkinPlans, configured.clip(), {std::span(&stepBits, 1), looks.sheets, looks.skins}, [&] {
+        auto plans = std::make_shared<SkinPlans>();
+        plans->weights = eval::sharedWeights(configured, step);
+        const eval::WeightTable& table = *plans->weights;
+        plans->plans.reserve(table.entries.size());
+        for (Index e = 0; e < table.entries.size(); ++e) {
+          plans->plans.push_back(buildPlan(configured.project(), table.entries[e], table.weightsOf(e), step,
+                                           configured.bones().size()));
+          plans->maxSlots = std::max(plans->maxSlots, plans->plans.back().slots.size());
+        }
+        return plans;
+      });
+}
+
+}  // namespace hrt::render

@@ -1,0 +1,50 @@
+// What does not change from frame to frame in a deformed drawing (reference §10 caches the weights
+// per sprite the same way): the sprite-space grid, UVs, triangle indices and the weights grouped in
+// runs of vertices sharing their bones. One plan per entry of the clip's weight table, made with it
+// and shared, as part of the clip's ClipData, by every draw-data builder of the same looks and step.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "eval/weight_table.hpp"
+#include "hrt/render.hpp"
+
+namespace hrt::render {
+
+// A local slot standing for the draw's own matrix (a vertex no bone influences stays at rest).
+inline constexpr uint32_t kRestSlot = std::numeric_limits<uint32_t>::max();
+
+// Consecutive vertices of one grid row skinned by the same one or two region matrices.
+struct SkinRun {
+  uint32_t first;      // vertex index (row · cols + first column)
+  uint32_t count;
+  uint32_t row;
+  uint16_t slot0, slot1;   // into SkinPlan::slots
+  bool blend;          // two weights per vertex (SkinPlan::w0 / w1), else weight 1 on slot0
+};
+
+struct SkinPlan {
+  Index sprite = kNoIndex, sheet = kNoIndex;
+  Index texture = kNoIndex;                // the sheet or page holding the sprite (Project::textureOf)
+  uint32_t cols = 0, rows = 0;             // 0: no plan (the builder skins the mesh the general way)
+  std::vector<double> gx, gy;              // sprite-space grid: x per column, y per row (gridVertices)
+  std::vector<float> u, v;                 // texture coordinates per column / row (appendGrid's)
+  std::vector<uint32_t> rowIndices[2];     // the triangles of the first row of cells; [1] mirrored
+  std::vector<uint32_t> slots;             // 3 · bone + region, or kRestSlot
+  std::vector<SkinRun> runs;
+  std::vector<double> w0, w1;              // per vertex, used by blend runs
+};
+
+struct SkinPlans {
+  std::shared_ptr<const eval::WeightTable> weights;
+  std::vector<SkinPlan> plans;             // per weight entry
+  size_t maxSlots = 0;                     // the most slots of any plan
+};
+
+// The plans for `configured`'s looks at `step`, from the Project's ClipData (built on first use).
+std::shared_ptr<const SkinPlans> sharedSkinPlans(const ClipPose& configured, int32_t step);
+
+}  // namespace hrt::render
