@@ -248,6 +248,7 @@ if(HRT_BUILD_TESTS)
   add_subdirectory(tests/capi)
   add_subdirectory(tests/oom)
   add_subdirectory(tests/install)
+  add_subdirectory(tests/headers)
 endif()
 
 if(HRT_BUILD_BENCH)

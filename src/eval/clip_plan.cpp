@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "eval/channel_table.hpp"
 #include "eval/curve_segments.hpp"
 #include "model/affine.hpp"
 #include "model/clip_data_cache.hpp"
@@ -15,12 +16,6 @@ namespace {
 constexpr double kZQuantum = 1.0 / 65536.0;
 
 bool isCutter(NodeKind k) { return k == NodeKind::Cutter || k == NodeKind::InverseCutter; }
-
-bool isCurve3(const Project& project, const ChannelRef& ref) {
-  if (ref.curve == kNoIndex) return false;
-  const CurveKind k = project.curves[ref.curve].kind;
-  return k == CurveKind::Catmull || k == CurveKind::Pivot;
-}
 
 // Builds the node table, the bones and the masks (reference §10, §11).
 class PlanBuilder {
@@ -143,16 +138,24 @@ class PlanBuilder {
     const Curve& c = pr_.curves[curve];
     std::vector<float> key{static_cast<float>(c.kind)};
     bool sorted = false;
-    if (c.kind == CurveKind::Bezier) {
-      const BezierPoint* pts = pr_.bezierPoints.data() + c.points.first;
-      for (uint32_t k = 0; k < c.points.count; ++k) {
-        key.insert(key.end(), {pts[k].x, pts[k].lx, pts[k].rx, static_cast<float>(pts[k].constSeg)});
+    switch (c.kind) {
+      case CurveKind::Bezier: {
+        const BezierPoint* pts = pr_.bezierPoints.data() + c.points.first;
+        for (uint32_t k = 0; k < c.points.count; ++k) {
+          key.insert(key.end(), {pts[k].x, pts[k].lx, pts[k].rx, static_cast<float>(pts[k].constSeg)});
+        }
+        sorted = keysSorted(pts, c.points.count);
+        break;
       }
-      sorted = keysSorted(pts, c.points.count);
-    } else {
-      const LinearPoint* pts = pr_.linearPoints.data() + c.points.first;
-      for (uint32_t k = 0; k < c.points.count; ++k) key.push_back(pts[k].x);
-      sorted = keysSorted(pts, c.points.count);
+      case CurveKind::Linear: {
+        const LinearPoint* pts = pr_.linearPoints.data() + c.points.first;
+        for (uint32_t k = 0; k < c.points.count; ++k) key.push_back(pts[k].x);
+        sorted = keysSorted(pts, c.points.count);
+        break;
+      }
+      case CurveKind::Catmull:
+      case CurveKind::Pivot:
+        break;   // 3D curves are never float sources (floatSource)
     }
     // Keyed by bits: NaN keys group with themselves, −0 apart from +0 (the search sees no difference
     // there, but nothing is gained by merging them).
@@ -203,87 +206,71 @@ class PlanBuilder {
     return {true, 0, planCurve(ref.curve)};
   }
 
-  // Mirrors evaluateNodeValues: the same precedence, with every constant folded into `base`.
+  // A float channel's value into each of its fields: folded into `v` when constant, else a source.
+  void floatValue(const ChannelSet& s, const ChannelRule& r, NodeValues& v,
+                  std::vector<double NodeValues::*>& animatedSlots) {
+    const Source src = floatSource(s, r.channel, r.fallback);
+    for (auto slot : r.fields) {
+      if (!slot) continue;
+      if (!src.animated) {
+        v.*slot = src.constant;
+        continue;
+      }
+      ValueSource vs;
+      vs.slot = slot;
+      vs.curve = src.curve;
+      plan_.sources.push_back(vs);
+      animatedSlots.push_back(slot);
+    }
+  }
+
+  // A 3D path (always animated), with its velocity channel when a catmull has one.
+  void pathSource(const ChannelSet& s) {
+    ValueSource vs;
+    vs.kind = ValueSource::Kind::Path;
+    vs.curve = pr_.channelRefs[s.ref(Channel::XYZ)].curve;
+    if (pr_.curves[vs.curve].kind == CurveKind::Catmull && s.has(Channel::Velocity)) {
+      vs.hasVelocity = 1;
+      const Source velocity = floatSource(s, Channel::Velocity, channelRule(Channel::Velocity).fallback);
+      vs.velocityConstant = velocity.constant;
+      vs.velocityCurve = velocity.animated ? velocity.curve : kNoIndex;
+    }
+    plan_.sources.push_back(vs);
+  }
+
+  void pivotValue(const ChannelSet& s, const ChannelRule& r, NodeValues& v, PlanNode& node) {
+    const Index curve = pr_.channelRefs[s.ref(Channel::Pivot)].curve;
+    Vec3 pivot;
+    if (constantPivot(curve, pivot)) {
+      // A step function through one point (the common case) or through equal points.
+      const double xyz[3] = {pivot.x, pivot.y, pivot.z};
+      for (int k = 0; k < 3 && r.fields[k]; ++k) v.*r.fields[k] = xyz[k];
+    } else {
+      ValueSource vs;
+      vs.kind = ValueSource::Kind::Pivot;
+      vs.curve = curve;
+      plan_.sources.push_back(vs);
+      node.pivotAnimated = 1;
+    }
+    node.pivotSlot = 0;   // numbered by numberSlots
+  }
+
+  // evaluateNodeValues' rules (the channel table), with every constant folded into `base`.
   void buildValues(Index i) {
     const PlanNodeInfo& info = plan_.info[i];
     PlanNode& node = plan_.nodes[i];
     node.firstSource = static_cast<uint32_t>(plan_.sources.size());
-    bool restAnimated = false;
     std::vector<double NodeValues::*> animatedSlots;
     if (info.channelSet != kNoIndex) {
       const ChannelSet& s = pr_.channelSets[info.channelSet];
       NodeValues& v = node.base;
-      auto value = [&](Channel c, double fallback, double NodeValues::*slot) {
-        const Source src = floatSource(s, c, fallback);
-        if (!src.animated) {
-          v.*slot = src.constant;
-          return false;
-        }
-        ValueSource vs;
-        vs.slot = slot;
-        vs.curve = src.curve;
-        plan_.sources.push_back(vs);
-        animatedSlots.push_back(slot);
-        return true;
-      };
-      if (s.has(Channel::XYZ) && isCurve3(pr_, pr_.channelRefs[s.ref(Channel::XYZ)])) {
-        ValueSource vs;
-        vs.kind = ValueSource::Kind::Path;
-        vs.curve = pr_.channelRefs[s.ref(Channel::XYZ)].curve;
-        if (pr_.curves[vs.curve].kind == CurveKind::Catmull && s.has(Channel::Velocity)) {
-          vs.hasVelocity = 1;
-          const Source velocity = floatSource(s, Channel::Velocity, 0);
-          vs.velocityConstant = velocity.constant;
-          vs.velocityCurve = velocity.animated ? velocity.curve : kNoIndex;
-        }
-        plan_.sources.push_back(vs);
-      } else {
-        value(Channel::X, 0, &NodeValues::x);
-        value(Channel::Y, 0, &NodeValues::y);
-        value(Channel::Z, 0, &NodeValues::z);
-      }
-      if (s.has(Channel::ScaleXY)) {
-        value(Channel::ScaleXY, 1, &NodeValues::scaleX);
-        value(Channel::ScaleXY, 1, &NodeValues::scaleY);
-      } else {
-        value(Channel::ScaleX, 1, &NodeValues::scaleX);
-        value(Channel::ScaleY, 1, &NodeValues::scaleY);
-      }
-      value(Channel::RotationZ, 0, &NodeValues::rotation);
-      value(Channel::Skew, 0, &NodeValues::skew);
-      if (s.has(Channel::Pivot) && isCurve3(pr_, pr_.channelRefs[s.ref(Channel::Pivot)])) {
-        const Index curve = pr_.channelRefs[s.ref(Channel::Pivot)].curve;
-        Vec3 pivot;
-        if (constantPivot(curve, pivot)) {
-          // A step function through one point (the common case) or through equal points.
-          v.pivotX = pivot.x;
-          v.pivotY = pivot.y;
-          v.pivotZ = pivot.z;
-        } else {
-          ValueSource vs;
-          vs.kind = ValueSource::Kind::Pivot;
-          vs.curve = curve;
-          plan_.sources.push_back(vs);
-          node.pivotAnimated = 1;
-        }
-        node.pivotSlot = 0;   // numbered by numberSlots
-      }
-      if (s.hasDeform) {
-        restAnimated = value(Channel::RestOffsetX, 0, &NodeValues::restX) | restAnimated;
-        restAnimated = value(Channel::RestOffsetY, 0, &NodeValues::restY) | restAnimated;
-        restAnimated = value(Channel::RestLength, 0, &NodeValues::restLength) | restAnimated;
-        restAnimated = value(Channel::RestRotation, 0, &NodeValues::restRotation) | restAnimated;
-        value(Channel::DeformOffsetX, 0, &NodeValues::deformX);
-        value(Channel::DeformOffsetY, 0, &NodeValues::deformY);
-        value(Channel::DeformLength, 0, &NodeValues::deformLength);
-        value(Channel::DeformRotation, 0, &NodeValues::deformRotation);
-      }
-      value(Channel::Opacity, 1, &NodeValues::opacity);
+      forEachRule(
+          pr_, s, [&](const ChannelRule& r) { floatValue(s, r, v, animatedSlots); }, [&](const ChannelRule&) { pathSource(s); },
+          [&](const ChannelRule& r) { pivotValue(s, r, v, node); });
     }
     node.sourceCount = static_cast<uint32_t>(plan_.sources.size()) - node.firstSource;
     if (info.hasDeform) node.restSlot = 0;   // numbered by numberSlots
     if (info.deformMatte && plan_.boneOfPose[i] == kNoIndex) node.matteSlot = plan_.matteSlots++;
-    node.restConstant = restAnimated ? 0 : 1;
     const NodeValues& v = node.base;
     auto animated = [&](double NodeValues::*slot) {
       for (auto a : animatedSlots) {
@@ -291,6 +278,9 @@ class PlanBuilder {
       }
       return false;
     };
+    const bool restAnimated = animated(&NodeValues::restX) || animated(&NodeValues::restY) ||
+                              animated(&NodeValues::restLength) || animated(&NodeValues::restRotation);
+    node.restConstant = restAnimated ? 0 : 1;
     LocalTrig& trig = node.trig;
     if (!animated(&NodeValues::rotation)) {
       trig.rotation = 1;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "eval/catmull.hpp"
+#include "eval/channel_table.hpp"
 #include "eval/clip_plan.hpp"
 #include "eval/clip_pose_state.hpp"
 #include "eval/curve_segments.hpp"
@@ -154,18 +155,32 @@ void ClipPose::State::evaluateCurves(float frame) {
   const eval::ClipPlan& plan = *plan_;
   for (size_t g = 0; g < plan.groups.size(); ++g) {
     const eval::TimingGroup& t = plan.groups[g];
-    if (t.kind == CurveKind::Bezier) {
-      eval::locateBezier(pr.bezierPoints.data() + t.firstPoint, t.count, t.sorted, frame, segments_[g]);
-    } else {
-      eval::locateLinear(pr.linearPoints.data() + t.firstPoint, t.count, t.sorted, frame, segments_[g]);
+    switch (t.kind) {
+      case CurveKind::Bezier:
+        eval::locateBezier(pr.bezierPoints.data() + t.firstPoint, t.count, t.sorted, frame, segments_[g]);
+        break;
+      case CurveKind::Linear:
+        eval::locateLinear(pr.linearPoints.data() + t.firstPoint, t.count, t.sorted, frame, segments_[g]);
+        break;
+      case CurveKind::Catmull:
+      case CurveKind::Pivot:
+        break;   // 3D curves have no timing group (eval::PlanCurve is a float curve)
     }
   }
   for (size_t c = 0; c < plan.curves.size(); ++c) {
     const eval::PlanCurve& pc = plan.curves[c];
     const eval::SegmentState& seg = segments_[pc.group];
-    curveValues_[c] = pc.kind == CurveKind::Bezier
-                          ? eval::bezierValue(pr.bezierPoints.data() + pc.firstPoint, pc.count, seg)
-                          : eval::linearValue(pr.linearPoints.data() + pc.firstPoint, pc.count, seg, frame);
+    switch (pc.kind) {
+      case CurveKind::Bezier:
+        curveValues_[c] = eval::bezierValue(pr.bezierPoints.data() + pc.firstPoint, pc.count, seg);
+        break;
+      case CurveKind::Linear:
+        curveValues_[c] = eval::linearValue(pr.linearPoints.data() + pc.firstPoint, pc.count, seg, frame);
+        break;
+      case CurveKind::Catmull:
+      case CurveKind::Pivot:
+        break;   // likewise never planned
+    }
   }
 }
 
@@ -426,9 +441,11 @@ double ClipPose::channelValue(Index poseIndex, Channel channel) const {
   const auto& plan_ = s_->plan_;
   const Project* project_ = s_->project_;
   const double frame_ = s_->frame_;
+  if (static_cast<int>(channel) >= kChannelCount) return 0;   // not a channel
   const eval::PlanNodeInfo& info = plan_->info[poseIndex];
-  if (info.channelSet == kNoIndex) return channelDefault(channel);
-  return eval::channelValue(*project_, project_->channelSets[info.channelSet], channel, frame_, channelDefault(channel));
+  const double fallback = eval::channelRule(channel).fallback;
+  if (info.channelSet == kNoIndex) return fallback;
+  return eval::channelValue(*project_, project_->channelSets[info.channelSet], channel, frame_, fallback);
 }
 
 }  // namespace hrt
