@@ -15,5 +15,6 @@ void registerLoadBenchmarks();   // load_bench.cpp
 void registerEvalBenchmarks();   // eval_bench.cpp
 void registerRenderBenchmarks(); // render_bench.cpp
 void registerLooseSpriteBenchmarks();   // loose_sprites_bench.cpp
+void registerNewInstanceBenchmarks();   // new_instance_bench.cpp
 
 }  // namespace hrt::bench

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   hrt::bench::registerEvalBenchmarks();
   hrt::bench::registerRenderBenchmarks();
   hrt::bench::registerLooseSpriteBenchmarks();
+  hrt::bench::registerNewInstanceBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -28,7 +28,7 @@ namespace hrt {
 enum class ClipPart : uint8_t {
   Plan,         // eval::ClipPlan, per clip
   Weights,      // eval::WeightTable, per clip, sheets, skins and step
-  SkinPlans,    // render::SkinPlans, likewise
+  DrawPlans,    // render::DrawPlans (skin plans, buffer bounds), likewise
   SoundCues,    // std::vector<Cue>, per clip
   SoundPaths,   // playback's table of sound file paths, per project (clip 0)
 };

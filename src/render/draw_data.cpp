@@ -330,13 +330,21 @@ void skinRuns(const SkinRun* runs, size_t runCount, const Affine* n, const doubl
 
 struct DrawDataBuilder::Impl {
   Impl(const ClipPose& configured, const DrawSettings& s)
-      : settings(s), skin(render::sharedSkinPlans(configured, std::clamp(s.step, kMinMeshStep, kMaxMeshStep))) {}
+      : settings(s), skin(render::sharedDrawPlans(configured, std::clamp(s.step, kMinMeshStep, kMaxMeshStep))) {}
 
   void appendPlanned(const SkinPlan& plan, const DrawItem& d, DrawData& out);
+  // Draw data that has never held a frame of this clip gets room for its largest at once.
+  void reserve(DrawData& out) const {
+    if (vertexEnd != 0 || out.vertices.capacity() >= skin->vertexBound) return;
+    out.vertices.reserve(skin->vertexBound);
+    out.indices.reserve(skin->indexBound);
+    out.batches.reserve(skin->drawBound);
+    out.items.reserve(skin->drawBound);
+  }
   void appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
 
   DrawSettings settings;
-  std::shared_ptr<const render::SkinPlans> skin;   // the clip's, for these looks and step
+  std::shared_ptr<const render::DrawPlans> skin;   // the clip's, for these looks and step
   std::vector<VertexWeight> scratchWeights;
   std::vector<Vec2> scratchVertices;
   std::vector<BoneMatrices> scratchBones;          // per bone of the pose, computed once per frame
@@ -450,12 +458,14 @@ void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
   out.items.clear();
   impl_->vertexEnd = 0;
   impl_->indexEnd = 0;
+  impl_->reserve(out);
   impl_->appendDraws(pose, 0, pose.draws().size(), out);
 }
 
 void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
   impl_->vertexEnd = out.vertices.size();
   impl_->indexEnd = out.indices.size();
+  impl_->reserve(out);
   impl_->appendDraws(pose, firstDraw, drawCount, out);
 }
 
@@ -505,11 +515,11 @@ void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, 
       computeWeights(pose, d, grid, w);
       weights = w;
     } else if (mask.mode == MaskMode::None) {
-      const SkinPlan& p = skin->plans[entry];
+      const SkinPlan& p = skin->skin[entry];
       if (p.cols > 0 && p.sprite == d.sprite && p.sheet == d.sheet) plan = &p;
     }
     const size_t firstVertex = cur.nv;
-    if (scratchVertices.size() < 2 * count) scratchVertices.resize(2 * count);
+    if (scratchVertices.size() < 2 * count) scratchVertices.resize(2 * std::max(count, skin->gridBound));
     const std::span<Vec2> rest = std::span(scratchVertices).first(count);
     if (plan) {
       if (scratchSlotMatrices.size() < plan->slots.size()) scratchSlotMatrices.resize(skin->maxSlots);

@@ -1,5 +1,7 @@
 #include "render/skin_plans.hpp"
 
+#include <algorithm>
+
 #include "model/clip_data_cache.hpp"
 #include "render/sprite_uv.hpp"
 
@@ -94,22 +96,48 @@ SkinPlan buildPlan(const Project& pr, const eval::WeightEntry& entry, std::span<
   return plan;
 }
 
+// Vertices, indices and draws of a frame at most: each node that can be drawn, with the largest
+// grid among the sprites its exposures show.
+void frameBounds(const ClipPose& pose, int32_t step, DrawPlans& plans) {
+  const Project& pr = pose.project();
+  for (Index i = 0; i < pose.nodes().size(); ++i) {
+    const Range drawing = pose.nodeDrawing(i);
+    const Index sheet = pose.sheetOfPlay(pose.playOfPose(i));
+    if (drawing.count == 0 || sheet == kNoIndex || pr.nodes[pose.skeletonNodeOf(i)].inMatte) continue;
+    size_t vertices = 0, indices = 0;
+    for (Index e = drawing.first; e < drawing.end(); ++e) {
+      const Range keys = pr.sheets[sheet].spriteOfKey;
+      const Index key = pr.exposures[e].spriteKey;
+      const Index sprite = key < keys.count ? pr.spriteSlots[keys.first + key] : kNoIndex;
+      if (sprite == kNoIndex) continue;
+      const MeshGrid g = pose.isDeformed(i) ? meshGrid(pr.sprites[sprite].w, pr.sprites[sprite].h, step) : MeshGrid{};
+      vertices = std::max(vertices, size_t(g.cols) * size_t(g.rows));
+      if (pose.isDeformed(i)) plans.gridBound = std::max(plans.gridBound, vertices);
+      indices = std::max(indices, 6 * size_t(g.cols - 1) * size_t(g.rows - 1));
+    }
+    plans.vertexBound += vertices;
+    plans.indexBound += indices;
+    plans.drawBound += vertices > 0;
+  }
+}
+
 }  // namespace
 
-std::shared_ptr<const SkinPlans> sharedSkinPlans(const ClipPose& configured, int32_t step) {
+std::shared_ptr<const DrawPlans> sharedDrawPlans(const ClipPose& configured, int32_t step) {
   const eval::PoseLooks looks = eval::poseLooks(configured);
   const auto stepBits = static_cast<uint32_t>(step);
-  return configured.project().clipData.get().get<SkinPlans>(
-      ClipPart::SkinPlans, configured.clip(), {std::span(&stepBits, 1), looks.sheets, looks.skins}, [&] {
-        auto plans = std::make_shared<SkinPlans>();
+  return configured.project().clipData.get().get<DrawPlans>(
+      ClipPart::DrawPlans, configured.clip(), {std::span(&stepBits, 1), looks.sheets, looks.skins}, [&] {
+        auto plans = std::make_shared<DrawPlans>();
         plans->weights = eval::sharedWeights(configured, step);
         const eval::WeightTable& table = *plans->weights;
-        plans->plans.reserve(table.entries.size());
+        plans->skin.reserve(table.entries.size());
         for (Index e = 0; e < table.entries.size(); ++e) {
-          plans->plans.push_back(buildPlan(configured.project(), table.entries[e], table.weightsOf(e), step,
-                                           configured.bones().size()));
-          plans->maxSlots = std::max(plans->maxSlots, plans->plans.back().slots.size());
+          plans->skin.push_back(buildPlan(configured.project(), table.entries[e], table.weightsOf(e), step,
+                                          configured.bones().size()));
+          plans->maxSlots = std::max(plans->maxSlots, plans->skin.back().slots.size());
         }
+        frameBounds(configured, step, *plans);
         return plans;
       });
 }

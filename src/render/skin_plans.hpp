@@ -38,13 +38,18 @@ struct SkinPlan {
   std::vector<double> w0, w1;              // per vertex, used by blend runs
 };
 
-struct SkinPlans {
+// The render part of a clip's ClipData for one look and step.
+struct DrawPlans {
   std::shared_ptr<const eval::WeightTable> weights;
-  std::vector<SkinPlan> plans;             // per weight entry
-  size_t maxSlots = 0;                     // the most slots of any plan
+  std::vector<SkinPlan> skin;              // per weight entry
+  size_t maxSlots = 0;                     // the most slots of any skin plan
+  // At most what one frame draws (every drawable node showing its largest sprite grid): a new
+  // instance's draw data is reserved to it once rather than grown draw by draw on its first frame.
+  size_t vertexBound = 0, indexBound = 0, drawBound = 0;
+  size_t gridBound = 0;                    // vertices of the largest deformed grid
 };
 
 // The plans for `configured`'s looks at `step`, from the Project's ClipData (built on first use).
-std::shared_ptr<const SkinPlans> sharedSkinPlans(const ClipPose& configured, int32_t step);
+std::shared_ptr<const DrawPlans> sharedDrawPlans(const ClipPose& configured, int32_t step);
 
 }  // namespace hrt::render

@@ -17,6 +17,11 @@
 
 namespace {
 std::atomic<long> gAllocations{0};
+std::atomic<long> gReleases{0};   // deletes of a block (not of null)
+void release(void* p) noexcept {
+  if (p) gReleases.fetch_add(1, std::memory_order_relaxed);
+  std::free(p);
+}
 }
 
 #if HRT_CLI_COUNT_ALLOCATIONS
@@ -26,15 +31,16 @@ void* operator new(std::size_t n) {
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { release(p); }
+void operator delete[](void* p) noexcept { release(p); }
+void operator delete(void* p, std::size_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t) noexcept { release(p); }
 #endif
 
 namespace hrt::cli {
 
 bool countingAllocations() { return HRT_CLI_COUNT_ALLOCATIONS != 0; }
 long allocationCount() { return gAllocations.load(std::memory_order_relaxed); }
+long releaseCount() { return gReleases.load(std::memory_order_relaxed); }
 
 }  // namespace hrt::cli

@@ -7,5 +7,6 @@ namespace hrt::cli {
 
 bool countingAllocations();
 long allocationCount();
+long releaseCount();   // blocks given back: allocationCount() − releaseCount() are alive
 
 }  // namespace hrt::cli
