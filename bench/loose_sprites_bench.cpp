@@ -11,7 +11,7 @@
 #include <string>
 
 #include "bench_common.hpp"
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
 #include "io/png.hpp"

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "bench_common.hpp"
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
 

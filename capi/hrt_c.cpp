@@ -16,7 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/load.hpp"
 #if HRT_CAPI_COMPILED_ONLY
 #include "binary/project_file.hpp"

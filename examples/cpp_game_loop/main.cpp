@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
         } else {
           static const char* const names[] = {"started", "looped", "ended", "sound", "marker"};
           const std::string_view name = instance.clipName(e.clip);
-          std::printf("%.4f s: clip %.*s %s at frame %g\n", at, int(name.size()), name.data(), names[static_cast<int>(e.type)],
-                      e.frame);
+          std::printf("%.4f s: clip %s at frame %g (%.*s)\n", at, names[static_cast<int>(e.type)], e.frame,
+                      int(name.size()), name.data());
         }
       }
     }

@@ -10,7 +10,7 @@
 #include <map>
 #include <vector>
 
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
 

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
@@ -20,12 +19,6 @@ struct ConvertOptions {
 // and renamed into place: a failure leaves no partial file and keeps any previous one.
 Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options);
 
-// The image of a sheet: its PNG decoded, or a packed sheet assembled from its loose sprites.
-// Premultiplied RGBA8.
-struct SheetPixels {
-  int32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;
-};
-Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits = {});
+// Sheet pixels (loadSheetPixels) are in hrt/textures.hpp.
 
 }  // namespace hrt

@@ -1,6 +1,7 @@
 // Many instances of one clip, each at its own frame, evaluated and turned into draw data in
-// parallel: the clip's plan is shared (instances are copies of one ClipPose), every instance owns
-// its pose and its draw data, and each thread has its own DrawDataBuilder scratch.
+// parallel: the clip's ClipData (plan, bone weights, skin plans) is shared by every instance and
+// builder, every instance owns its pose and its draw data, and each thread has its own
+// DrawDataBuilder scratch.
 #pragma once
 
 #include <memory>

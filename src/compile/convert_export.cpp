@@ -5,6 +5,7 @@
 #include "binary/project_image.hpp"
 #include "compile/loose_sprites.hpp"
 #include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "io/png.hpp"
 
 namespace hrt {

@@ -7,7 +7,7 @@ namespace hrt {
 Crowd::Crowd(const ClipPose& prototype, const DrawSettings& settings, size_t count, unsigned maxThreads)
     : poses_(count, prototype), data_(count) {
   builders_.push_back(std::make_unique<DrawDataBuilder>(prototype, settings));
-  // Every builder computes the same weights; copying the first saves recomputing them.
+  // Builders share the clip's ClipData (weights, skin plans); each has scratch space of its own.
   for (unsigned t = 1; t < std::max(1u, maxThreads); ++t) builders_.push_back(std::make_unique<DrawDataBuilder>(*builders_[0]));
 }
 

@@ -10,6 +10,7 @@
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
 #include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
 #include "io/io_test_helpers.hpp"

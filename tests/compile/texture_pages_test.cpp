@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
 #include "io/io_test_helpers.hpp"

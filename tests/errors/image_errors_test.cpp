@@ -5,7 +5,7 @@
 
 #include "compile/load_source.hpp"
 #include "errors/damaged_export.hpp"
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 
 namespace hrt::testing {
 namespace {

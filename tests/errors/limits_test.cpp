@@ -8,6 +8,7 @@
 
 #include "errors/damaged_export.hpp"
 #include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 
 namespace hrt::testing {
 namespace {

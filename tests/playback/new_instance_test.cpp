@@ -8,9 +8,14 @@
 #include <optional>
 #include <string>
 
+#include <atomic>
+#include <thread>
+#include <vector>
+
 #include "allocation_counter.hpp"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
+#include "model/clip_data_cache.hpp"
 
 namespace hrt {
 namespace {
@@ -98,6 +103,39 @@ TEST(NewInstance, PrepareAheadOfPlay) {
   ASSERT_TRUE(instance.play("Hop_Walk"));
   EXPECT_EQ(instance.clipName(instance.clip()), "Hop_Walk");
   EXPECT_EQ(instance.memoryBytes(), prepared) << "play reused the prepared slot";
+}
+
+// Instances of a clip nobody has played, created on four threads at once: the clip's ClipData is
+// built once (as many cache entries as one thread makes) and every instance draws the same frame.
+TEST(NewInstanceThread, FirstUseFromManyThreadsAtOnce) {
+  auto loaded = loadProject(std::string(HRT_SOURCE_DIR) + "/examples/demo");
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  auto drawn = [](const std::shared_ptr<const Project>& p) {
+    ClipInstance instance(p);
+    EXPECT_TRUE(instance.play("Hop_Walk"));
+    instance.update(0.3);
+    const DrawData& d = instance.drawData();
+    return std::vector<float>{d.vertices.empty() ? 0.0f : d.vertices.back().x, static_cast<float>(d.vertices.size()),
+                              static_cast<float>(d.indices.size())};
+  };
+  const auto alone = std::make_shared<const Project>(*loaded->project);   // a copy: an empty cache
+  const std::vector<float> expected = drawn(alone);
+  const size_t entries = alone->clipData.get().size();
+  const auto shared = std::make_shared<const Project>(*loaded->project);
+  constexpr int kThreads = 4;
+  std::atomic<int> ready{0};
+  std::vector<std::vector<float>> results(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      ready.fetch_add(1);
+      while (ready.load() < kThreads) std::this_thread::yield();
+      results[static_cast<size_t>(t)] = drawn(shared);
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (const auto& r : results) EXPECT_EQ(r, expected);
+  EXPECT_EQ(shared->clipData.get().size(), entries);
 }
 
 // Names by index, and sound paths from a table built once: the second call allocates nothing.

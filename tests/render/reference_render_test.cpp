@@ -15,7 +15,7 @@
 #include <fstream>
 #include <map>
 
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 
 namespace hrt::tools {
 

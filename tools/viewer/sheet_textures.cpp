@@ -1,7 +1,7 @@
 // Sheet images of a clip → GL textures (sheet_textures.hpp).
 #include "sheet_textures.hpp"
 
-#include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 
 namespace hrt::viewer {
 
