@@ -5,6 +5,7 @@
 
 #include "model/affine.hpp"
 #include "eval/clip_pose_state.hpp"
+#include "eval/grid_axes.hpp"
 #include "eval/skin_blend.hpp"
 #include "eval/weight_table.hpp"
 #include "model/clip_data_cache.hpp"
@@ -45,8 +46,8 @@ void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std
   const int xs = grid.cols - 1, ys = grid.rows - 1;
   for (int r = 0; r < grid.rows; ++r) {
     for (int c = 0; c < grid.cols; ++c) {
-      const double x = -w / 2 + w * c / xs;
-      const double y = h / 2 - h * r / ys;
+      const double x = gridX(w, c, xs);
+      const double y = gridY(h, r, ys);
       Vec2& v = out[static_cast<size_t>(r * grid.cols + c)];
       apply(draw.matrix, x, y, v.x, v.y);
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "eval/grid_axes.hpp"
 #include "model/clip_data_cache.hpp"
 #include "render/sprite_uv.hpp"
 
@@ -24,23 +25,21 @@ SkinPlan buildPlan(const Project& pr, const eval::WeightEntry& entry, std::span<
   plan.sprite = entry.sprite;
   plan.sheet = entry.sheet;
   plan.texture = pr.textureOf(entry.sheet, entry.sprite);
-  // The same arithmetic as gridVertices, so that D · (gx, gy) is its rest position bit for bit.
-  const double w = s.w, h = s.h;
+  // gridVertices' grid, so that D · (gx, gy) is its rest position bit for bit.
   const int xs = grid.cols - 1, ys = grid.rows - 1;
   plan.gx.resize(cols);
   plan.gy.resize(rows);
-  for (int c = 0; c < grid.cols; ++c) plan.gx[static_cast<size_t>(c)] = -w / 2 + w * c / xs;
-  for (int r = 0; r < grid.rows; ++r) plan.gy[static_cast<size_t>(r)] = h / 2 - h * r / ys;
+  for (int c = 0; c < grid.cols; ++c) plan.gx[static_cast<size_t>(c)] = eval::gridX(s.w, c, xs);
+  for (int r = 0; r < grid.rows; ++r) plan.gy[static_cast<size_t>(r)] = eval::gridY(s.h, r, ys);
 
-  // UVs as appendGrid computes them.
+  // The UVs of appendGrid.
   double sheetW, sheetH;
   sheetSize(pr.sheets[plan.texture], sheetW, sheetH);
   const UvRect uv = uvRect(s, sheetW, sheetH);
-  const double du = (uv.u1 - uv.u0) / (cols - 1), dv = (uv.v1 - uv.v0) / (rows - 1);
   plan.u.resize(cols);
   plan.v.resize(rows);
-  for (uint32_t c = 0; c < cols; ++c) plan.u[c] = static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + du * c);
-  for (uint32_t r = 0; r < rows; ++r) plan.v[r] = static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + dv * r);
+  for (uint32_t c = 0; c < cols; ++c) plan.u[c] = gridU(uv, c, cols);
+  for (uint32_t r = 0; r < rows; ++r) plan.v[r] = gridV(uv, r, rows);
 
   for (int f = 0; f < 2; ++f) {
     const bool flip = f == 1;

@@ -2,6 +2,8 @@
 // and meshes of draw data and the skin plans of deformed drawings, so their UVs agree bit for bit.
 #pragma once
 
+#include <cstdint>
+
 #include "hrt/project.hpp"
 
 namespace hrt::render {
@@ -12,6 +14,15 @@ struct UvRect {
 
 inline UvRect uvRect(const Sprite& s, double sheetW, double sheetH) {
   return {s.x / sheetW, s.y / sheetH, (s.x + s.w) / sheetW, (s.y + s.h) / sheetH};
+}
+
+// The texture coordinate of column c of `cols` (row r of `rows`): evenly spaced, the last one exactly
+// the rect's edge. The quads, meshes and skin plans all take their UVs from these.
+inline float gridU(const UvRect& uv, uint32_t c, uint32_t cols) {
+  return static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + (uv.u1 - uv.u0) / (cols - 1) * c);
+}
+inline float gridV(const UvRect& uv, uint32_t r, uint32_t rows) {
+  return static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + (uv.v1 - uv.v0) / (rows - 1) * r);
 }
 
 // A sheet's pixel size as divisors (a sheet without a size cannot produce finite UVs otherwise).
