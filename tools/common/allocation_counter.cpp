@@ -18,13 +18,16 @@
 namespace {
 std::atomic<long> gAllocations{0};
 std::atomic<long> gReleases{0};   // deletes of a block (not of null)
+}
+
+#if HRT_CLI_COUNT_ALLOCATIONS
+namespace {
 void release(void* p) noexcept {
   if (p) gReleases.fetch_add(1, std::memory_order_relaxed);
   std::free(p);
 }
-}
+}  // namespace
 
-#if HRT_CLI_COUNT_ALLOCATIONS
 void* operator new(std::size_t n) {
   gAllocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
