@@ -10,6 +10,7 @@
 #include "capi_bridge.hpp"
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
+#include "hrt/textures.hpp"
 
 namespace {
 

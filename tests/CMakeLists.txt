@@ -10,7 +10,7 @@ set(HRT_TEST_FOLDERS binary cli compile conformance errors eval image io playbac
 if(HRT_SANITIZE_THREAD)
   # The ThreadSanitizer tree builds only the files holding the multi-threaded tests.
   target_sources(hrt_tests PRIVATE capi_threads/capi_thread_test.cpp playback/clip_instance_test.cpp
-                 render/crowd_thread_test.cpp render/shared_project_thread_test.cpp)
+                 playback/new_instance_test.cpp render/crowd_thread_test.cpp render/shared_project_thread_test.cpp)
 else()
   foreach(folder IN LISTS HRT_TEST_FOLDERS)
     add_subdirectory(${folder})
@@ -40,4 +40,5 @@ if(NOT HRT_SANITIZE_THREAD)
   add_subdirectory(capi)
   add_subdirectory(oom)
   add_subdirectory(install)
+  add_subdirectory(headers)
 endif()

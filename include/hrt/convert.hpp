@@ -2,7 +2,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "hrt/export.hpp"
 #include "hrt/error.hpp"
@@ -21,12 +20,6 @@ struct ConvertOptions {
 // and renamed into place: a failure leaves no partial file and keeps any previous one.
 HRT_API Status writeCompiledProject(const Project& project, const std::string& outPath, const ConvertOptions& options);
 
-// The image of a sheet: its PNG decoded, or a packed sheet assembled from its loose sprites.
-// Premultiplied RGBA8.
-struct SheetPixels {
-  int32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;
-};
-HRT_API Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits = {});
+// Sheet pixels (loadSheetPixels) are in hrt/textures.hpp.
 
 }  // namespace hrt

@@ -9,6 +9,7 @@
 #include "compile/embed_sheets.hpp"
 #include "compile/loose_sprites.hpp"
 #include "hrt/convert.hpp"
+#include "hrt/textures.hpp"
 #include "image/png.hpp"
 
 namespace hrt {

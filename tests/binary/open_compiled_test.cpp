@@ -7,6 +7,7 @@
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
 #include "hrt/open.hpp"
+#include "hrt/textures.hpp"
 #include "io/io_test_helpers.hpp"
 #include "support/scripted_reader.hpp"
 

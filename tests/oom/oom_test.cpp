@@ -21,6 +21,7 @@
 
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
+#include "hrt/textures.hpp"
 
 namespace {
 

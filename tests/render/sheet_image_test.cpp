@@ -4,6 +4,7 @@
 
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
+#include "hrt/textures.hpp"
 #include "io/io_test_helpers.hpp"
 #include "render/sheet_image.hpp"
 

@@ -1,0 +1,34 @@
+// Where a sprite's pixels are in its texture, as 0…1 coordinates (reference §8): shared by the quads
+// and meshes of draw data and the skin plans of deformed drawings, so their UVs agree bit for bit.
+#pragma once
+
+#include <cstdint>
+
+#include "hrt/project.hpp"
+
+namespace hrt::render {
+
+struct UvRect {
+  double u0, v0, u1, v1;
+};
+
+inline UvRect uvRect(const Sprite& s, double sheetW, double sheetH) {
+  return {s.x / sheetW, s.y / sheetH, (s.x + s.w) / sheetW, (s.y + s.h) / sheetH};
+}
+
+// The texture coordinate of column c of `cols` (row r of `rows`): evenly spaced, the last one exactly
+// the rect's edge. The quads, meshes and skin plans all take their UVs from these.
+inline float gridU(const UvRect& uv, uint32_t c, uint32_t cols) {
+  return static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + (uv.u1 - uv.u0) / (cols - 1) * c);
+}
+inline float gridV(const UvRect& uv, uint32_t r, uint32_t rows) {
+  return static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + (uv.v1 - uv.v0) / (rows - 1) * r);
+}
+
+// A sheet's pixel size as divisors (a sheet without a size cannot produce finite UVs otherwise).
+inline void sheetSize(const Sheet& sheet, double& w, double& h) {
+  w = sheet.width > 0 ? sheet.width : 1;
+  h = sheet.height > 0 ? sheet.height : 1;
+}
+
+}  // namespace hrt::render
