@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <climits>
 #include <cstdint>
+#include <memory>
 
 #include "image/png_chunks.hpp"
 #include "image/stb_impl.hpp"
@@ -91,8 +92,11 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
                               : 2 * bytes.size() + 16 * pixelCount + 2 * h + (1u << 20);
   StbAllocationCap cap(static_cast<size_t>(std::min<uint64_t>(budget, SIZE_MAX)));
   int x = 0, y = 0, channels = 0;
-  stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                                          static_cast<int>(bytes.size()), &x, &y, &channels, 4);
+  // Owned at once: copying them out below may throw (out of memory), and must not leak them.
+  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
+      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &x, &y,
+                            &channels, 4),
+      stbi_image_free);
   if (pixels == nullptr) {
     const char* reason = stbi_failure_reason();
     PngDamage damage = locatePngDamage(bytes, reason != nullptr ? reason : "unknown");
@@ -102,8 +106,7 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
   image.width = x;
   image.height = y;
   const size_t count = static_cast<size_t>(x) * static_cast<size_t>(y) * 4;
-  image.rgba.assign(pixels, pixels + count);
-  stbi_image_free(pixels);
+  image.rgba.assign(pixels.get(), pixels.get() + count);
   if (x != size->width || y != size->height) {
     return pngError(file, 16, "corrupt PNG: decoded size differs from the header");
   }
