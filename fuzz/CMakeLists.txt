@@ -15,6 +15,8 @@ add_custom_target(hrt_fuzz)
 # hrt_fuzz_target(NAME LIBRARY [SOURCES...]): fuzz/fuzz_NAME.cpp linked with LIBRARY.
 function(hrt_fuzz_target name library)
   add_executable(fuzz_${name} fuzz_${name}.cpp ${ARGN})
+  # build-fuzz/fuzz_NAME, where scripts/fuzz.sh, fuzz-afl.sh and fuzz/README.md look for it
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   target_link_libraries(fuzz_${name} PRIVATE hrt_fuzz_support ${library})
   target_compile_options(fuzz_${name} PRIVATE ${HRT_WARNINGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -70,6 +70,9 @@ cmake -S . -B "$dir" -G Ninja -DHRT_FUZZ=ON \
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done
 cmake --build "$dir" --parallel "${HRT_JOBS:-2}" --target "${build_targets[@]}"
+for t in "${build_targets[@]}"; do
+  [[ -x $dir/$t ]] || { echo "fuzz.sh: the build made no $dir/$t (fuzz/CMakeLists.txt decides where targets go)" >&2; exit 1; }
+done
 
 mkdir -p "$dir/logs"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
