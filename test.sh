@@ -37,8 +37,30 @@ jobs=${HRT_JOBS:-2}
 logdir=$(mktemp -d)
 trap 'rm -rf "$logdir"' EXIT
 
-section() { printf '\n==== %s ====\n' "$*"; }
-fail() { printf '\n==== FAILED: %s ====\n' "$*" >&2; exit 1; }
+# Each section's wall time, printed at the end (and on failure) so a slow stage shows in CI's log.
+stage_name=
+stage_start=$SECONDS
+stage_times=()
+end_stage() {
+  [[ -n $stage_name ]] && stage_times+=("$(printf '%6d s  %s' $((SECONDS - stage_start)) "$stage_name")")
+  stage_name=
+}
+print_stage_times() {
+  end_stage
+  echo "Stage times (total $((SECONDS / 60)) min $((SECONDS % 60)) s):"
+  printf '  %s\n' "${stage_times[@]}"
+}
+section() {
+  end_stage
+  stage_name=$*
+  stage_start=$SECONDS
+  printf '\n==== %s ====\n' "$*"
+}
+fail() {
+  print_stage_times >&2
+  printf '\n==== FAILED: %s ====\n' "$*" >&2
+  exit 1
+}
 
 # run_suite NAME BUILD_DIR: runs ctest on BUILD_DIR, keeping its output in $logdir/NAME.log.
 # An empty suite is a failure, not a pass.
@@ -154,6 +176,7 @@ else
   godot_ran=1
 fi
 
+print_stage_times
 section "Summary"
 if [[ $asan_ran == 1 ]]; then
   echo "ASan+UBSan: $(grep -E '^[0-9]+% tests passed' "$logdir/asan.log")"

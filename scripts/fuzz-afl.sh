@@ -52,6 +52,9 @@ cmake -S . -B "$dir" -G Ninja -DHRT_FUZZ=ON \
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done
 cmake --build "$dir" --parallel "${HRT_JOBS:-2}" --target "${build_targets[@]}"
+for t in "${build_targets[@]}"; do
+  [[ -x $dir/$t ]] || { echo "fuzz-afl.sh: the build made no $dir/$t (fuzz/CMakeLists.txt decides where targets go)" >&2; exit 1; }
+done
 
 # afl-fuzz refuses to start on a machine that pipes core dumps to a program or scales its CPU
 # frequency unless told that this is known; neither changes what it finds.
