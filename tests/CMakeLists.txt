@@ -19,7 +19,7 @@ endif()
 # fuzz_support: the fuzzers' in-memory export and input container, to replay their regressions.
 # allocation_counter: the counting operator new the allocation tests read (as hrt bench does).
 target_sources(hrt_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/fuzz_support.cpp
-               ${PROJECT_SOURCE_DIR}/tools/common/allocation_counter.cpp)
+               ${PROJECT_SOURCE_DIR}/tools/common/allocation_counter.cpp ${PROJECT_SOURCE_DIR}/tools/common/gif.cpp)
 target_include_directories(hrt_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/tools/common)
 target_include_directories(hrt_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -1,10 +1,26 @@
-# The tools: the hrt CLI, hrt-viewer, and what they share. They link the libraries statically
-# (hrt_core) and use some of src/'s internals.
+# The tools: the hrt CLI, hrt-viewer, and what they share. In hrt's tree they link the libraries
+# statically (hrt_core) and see only the public headers (include/): src/ is not on their include
+# path. Configured on its own (cmake -S tools -DCMAKE_PREFIX_PATH=<installed hrt>), this folder
+# builds the CLI against an installed package's shared libraries, which export hrt's API alone:
+# tests/install does so to prove the tools need nothing else.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.22)
+  project(hrt_tools LANGUAGES C CXX)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(hrt REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(hrt_core INTERFACE)
+  target_link_libraries(hrt_core INTERFACE hrt::hrt_import nlohmann_json::nlohmann_json)
+  set(HRT_WARNINGS -Wall -Wextra -Werror)
+  set(HRT_BUILD_VIEWER OFF)
+endif()
 
 # tools/report: JSON (the conformance schema) and text summaries of poses, for `hrt pose`,
 # `hrt render` and the conformance tests.
 add_library(hrt_report STATIC report/pose_report.cpp)
-target_include_directories(hrt_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hrt_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hrt_report PUBLIC hrt_core)
 target_compile_options(hrt_report PRIVATE ${HRT_WARNINGS})
 
@@ -26,8 +42,8 @@ configure_file(hrt/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/hrt/build_info.
 
 add_executable(hrt hrt/main.cpp hrt/commands.cpp hrt/bench_command.cpp hrt/convert_command.cpp hrt/info_command.cpp
                hrt/output_name.cpp hrt/play_command.cpp hrt/pose_command.cpp hrt/progress.cpp hrt/render_command.cpp
-               hrt/validate_command.cpp hrt/version.cpp ${HRT_TOOLS_COMMON_SOURCES} common/allocation_counter.cpp)
-target_include_directories(hrt PRIVATE ${PROJECT_SOURCE_DIR}/src common ${CMAKE_CURRENT_BINARY_DIR}/hrt)
+               hrt/validate_command.cpp hrt/version.cpp common/gif.cpp ${HRT_TOOLS_COMMON_SOURCES} common/allocation_counter.cpp)
+target_include_directories(hrt PRIVATE common ${CMAKE_CURRENT_BINARY_DIR}/hrt)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_report hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
@@ -39,7 +55,7 @@ if(TARGET hrt_gl AND SDL2_FOUND AND IMGUI_FOUND)
                  viewer/overlays.cpp viewer/screenshot.cpp viewer/sheet_textures.cpp viewer/sound_player.cpp
                  viewer/stage.cpp viewer/ui_script.cpp viewer/viewer_app.cpp viewer/viewer_panels.cpp
                  ${HRT_TOOLS_COMMON_SOURCES})
-  target_include_directories(hrt-viewer PRIVATE ${PROJECT_SOURCE_DIR}/src common)
+  target_include_directories(hrt-viewer PRIVATE common)
   # Third-party headers as SYSTEM includes: their warnings are not ours.
   target_include_directories(hrt-viewer SYSTEM PRIVATE ${CLI11_INCLUDE_DIR} ${SDL2_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
   target_link_libraries(hrt-viewer PRIVATE hrt_gl hrt_core ${IMGUI_LINK_LIBRARIES} ${SDL2_LINK_LIBRARIES} ${CMAKE_DL_LIBS})

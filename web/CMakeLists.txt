@@ -126,6 +126,8 @@ if(HRT_WEB_TESTS)
   list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/io/(atomic_write|partial_write)_test\\.cpp$")
   # The test itself calls std::from_chars / std::to_chars for double, which libc++ 13 lacks.
   list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/xml/number_parsing_test\\.cpp$")
+  # The CLI's GIF encoder is tested without a process.
+  list(APPEND HRT_TEST_SOURCES ${HRT_ROOT}/tests/cli/gif_test.cpp ${HRT_ROOT}/tools/common/gif.cpp)
   add_executable(hrt_tests_node ${HRT_TEST_SOURCES} ${HRT_ROOT}/fuzz/fuzz_support.cpp
                  ${HRT_ROOT}/tools/common/allocation_counter.cpp ${HRT_ROOT}/tools/report/pose_report.cpp)
   target_include_directories(hrt_tests_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tests ${HRT_ROOT}/fuzz ${HRT_ROOT}/tools

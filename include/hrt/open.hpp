@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -29,6 +30,17 @@ struct LoadedProject {
   std::shared_ptr<const Project> project;
   Diagnostics diagnostics;   // warnings: unknown tags/attributes, missing sprites, ...
 };
+
+// A version of the .hrt format (docs/binary-format.md): a reader opens files of its own major
+// version and any minor (later minors only add sections).
+struct FormatVersion {
+  uint16_t major = 0, minor = 0;
+};
+// The version this library writes, and the newest it reads.
+HRT_API FormatVersion compiledFormatVersion();
+// The version the header of the file at `path` states; nullopt when it is no compiled project
+// (or cannot be read). Reads the header only: the file may still fail to open.
+HRT_API std::optional<FormatVersion> compiledFileVersion(const std::string& path);
 
 // Opens a compiled .hrt file: read into one buffer, verified (errors give the byte offset),
 // evaluated in place. A folder or a .tbg is refused with a message saying it is an export, to be

@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "hrt/export.hpp"
 #include "hrt/deform.hpp"
+#include "hrt/error.hpp"
 #include "hrt/evaluate.hpp"
 
 namespace hrt {
@@ -127,6 +129,10 @@ struct RasterImage {
   int32_t width = 0, height = 0;
   std::vector<uint8_t> rgba;
 };
+
+// The image as PNG bytes, colour un-premultiplied (straight-alpha RGBA, what viewers and editors
+// expect). Errors for a size that does not match rgba or cannot be encoded.
+HRT_API Result<std::string> encodePng(const RasterImage& image);
 
 // Deterministic software rasteriser: bilinear filtering with clamp-to-edge, premultiplied blending
 // (ONE, ONE_MINUS_SRC_ALPHA), matte sampling as reference §11 describes.

@@ -13,6 +13,7 @@
 #include "binary/format.hpp"
 #include "binary/input_kind.hpp"
 #include "binary/project_image.hpp"
+#include "hrt/open.hpp"
 
 namespace hrt::binary {
 
@@ -26,17 +27,6 @@ Error fileError(const std::string& path, const std::string& what) {
 
 bool isProjectFile(const std::string& path) { return kindOfPath(path) == InputKind::Compiled; }
 
-FormatVersion projectFileVersion(const std::string& path) {
-  FormatVersion v;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return v;
-  FileHeader h{};
-  if (::read(fd, &h, sizeof h) == static_cast<ssize_t>(sizeof h) && std::memcmp(h.magic, kMagic, sizeof kMagic) == 0) {
-    v = {h.major, h.minor};
-  }
-  ::close(fd);
-  return v;
-}
 
 namespace {
 
@@ -132,3 +122,22 @@ ProjectData unpackProject(const Project& project) {
 }
 
 }  // namespace hrt::binary
+
+namespace hrt {
+
+FormatVersion compiledFormatVersion() { return {binary::kMajorVersion, binary::kMinorVersion}; }
+
+std::optional<FormatVersion> compiledFileVersion(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  binary::FileHeader h{};
+  std::optional<FormatVersion> v;
+  if (::read(fd, &h, sizeof h) == static_cast<ssize_t>(sizeof h) &&
+      std::memcmp(h.magic, binary::kMagic, sizeof binary::kMagic) == 0) {
+    v = FormatVersion{h.major, h.minor};
+  }
+  ::close(fd);
+  return v;
+}
+
+}  // namespace hrt

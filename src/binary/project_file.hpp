@@ -18,12 +18,6 @@ namespace hrt::binary {
 // True when the file starts with the compiled-project magic.
 HRT_INTERNAL_API bool isProjectFile(const std::string& path);
 
-// The format version a compiled file's header states (0.0 when it cannot be read).
-struct FormatVersion {
-  uint16_t major = 0, minor = 0;
-};
-FormatVersion projectFileVersion(const std::string& path);
-
 // Fills `out` with the reader's first out.size() bytes, in pieces; errors name `name` and the offset.
 HRT_INTERNAL_API Status readAll(ByteReader& reader, std::span<std::byte> out, const std::string& name);
 

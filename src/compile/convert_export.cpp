@@ -4,7 +4,7 @@
 #include <string>
 
 #include "binary/project_file.hpp"
-#include "io/atomic_write.hpp"
+#include "hrt/atomic_write.hpp"
 #include "binary/project_image.hpp"
 #include "compile/embed_sheets.hpp"
 #include "compile/loose_sprites.hpp"
@@ -119,7 +119,7 @@ Status writeProject(const Project& project, const std::string& outPath, const Co
   Result<Project> verified = binary::openImage(binary::imageOf(packed), outPath, options.limits);
   if (!verified) return verified.error();
   const binary::Image image = binary::imageOf(packed);
-  return io::writeFileAtomically(outPath, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));
+  return writeFileAtomically(outPath, std::string_view(reinterpret_cast<const char*>(image.bytes.get()), image.size));
 }
 
 Result<SheetPixels> sheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {

@@ -1,4 +1,4 @@
-#include "io/atomic_write.hpp"
+#include "hrt/atomic_write.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <system_error>
 
-namespace hrt::io {
+namespace hrt {
 
 namespace {
 
@@ -124,4 +124,4 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   return writer.commit();
 }
 
-}  // namespace hrt::io
+}  // namespace hrt

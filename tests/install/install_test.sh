@@ -2,7 +2,8 @@
 # Installs a build into a temporary prefix and builds the examples against it the way users do:
 # examples/cpp_game_loop with CMake (find_package(hrt)) against hrt::hrt_static and against the
 # shared hrt::hrt, examples/c_minimal with CMake (hrt::hrt_runtime) and with pkg-config
-# (hrt_runtime.pc), and statically; then runs them and the installed CLI on examples/demo. Checks
+# (hrt_runtime.pc), and statically, and the CLI from tools/ alone against the shared libraries;
+# then runs them and the installed CLI on examples/demo. Checks
 # what the shared libraries export (exported_symbols.sh) and that the runtime needs no
 # third-party library.
 #
@@ -104,6 +105,18 @@ loaded=$(ldd "$work/c_minimal/c_minimal")
 for lib in libhrt_import libzip libpugixml libpolyclipping; do
   [[ "$loaded" != *"$lib"* ]] || fail "c_minimal, a runtime-only program, loads $lib"
 done
+
+step "the hrt CLI built from tools/ alone against the installed shared libraries (public API only)"
+# -O0: this proves what the tools compile and link against, not their speed.
+cmake -S "$src/tools" -B "$work/tools" "${generator[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
+      -DCMAKE_PREFIX_PATH="$prefix" >"$work/tools.configure.log" || { cat "$work/tools.configure.log"; fail "configuring tools/"; }
+cmake --build "$work/tools" --parallel "${HRT_JOBS:-2}" --target hrt >"$work/tools.build.log" \
+  || { cat "$work/tools.build.log"; fail "building the CLI against the installed package"; }
+loaded=$(ldd "$work/tools/hrt")
+[[ "$loaded" == *"$prefix/$libdir/libhrt_import.so"* && "$loaded" == *"$prefix/$libdir/libhrt_runtime.so"* ]] \
+  || fail "the CLI built from tools/ does not load the installed libraries"
+"$work/tools/hrt" info "$demo" >"$work/tools_hrt_info.txt" || fail "the CLI built from tools/ failed"
+cmp -s "$work/hrt_info.txt" "$work/tools_hrt_info.txt" || fail "the CLI built from tools/ prints another 'hrt info'"
 
 step "pkg-config consumers: examples/c_minimal with hrt_runtime.pc, hrt.pc, and statically"
 export PKG_CONFIG_PATH="$prefix/$libdir/pkgconfig"

@@ -1,4 +1,4 @@
-#include "io/atomic_write.hpp"
+#include "hrt/atomic_write.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

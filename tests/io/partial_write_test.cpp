@@ -8,7 +8,7 @@
 
 #include "hrt/convert.hpp"
 #include "hrt/load.hpp"
-#include "io/atomic_write.hpp"
+#include "hrt/atomic_write.hpp"
 #include "io/io_test_helpers.hpp"
 #include "io/restricted_child.hpp"
 
@@ -59,7 +59,7 @@ TEST(PartialWrites, AtomicWriteIntoAReadOnlyFolder) {
   Destination dest("frame.png");
   dest.makeReadOnly();
   const std::string path = dest / "frame.png";
-  const std::string error = failingWrite(Restriction::ReadOnlyDir, [&] { return io::writeFileAtomically(path, "new"); });
+  const std::string error = failingWrite(Restriction::ReadOnlyDir, [&] { return writeFileAtomically(path, "new"); });
   EXPECT_NE(error.find(path + ": cannot create temporary file"), std::string::npos) << error;
   EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
   EXPECT_EQ(readFile(path), "previous contents");
@@ -70,7 +70,7 @@ TEST(PartialWrites, AtomicWriteOntoAFullDisk) {
   Destination dest("anim.gif");
   const std::string path = dest / "anim.gif";
   const std::string error =
-      failingWrite(Restriction::FullDisk, [&] { return io::writeFileAtomically(path, std::string(50000, 'g')); });
+      failingWrite(Restriction::FullDisk, [&] { return writeFileAtomically(path, std::string(50000, 'g')); });
   EXPECT_NE(error.find(path + ": cannot write: File too large"), std::string::npos) << error;
   EXPECT_EQ(readFile(path), "previous contents");
   EXPECT_EQ(namesIn(dest.folder), (std::vector<std::string>{"anim.gif", "old.bin"}));

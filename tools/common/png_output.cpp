@@ -1,16 +1,14 @@
 // RasterImage → PNG file (png_output.hpp).
 #include "png_output.hpp"
 
-#include "io/atomic_write.hpp"
-#include "image/png.hpp"
+#include "hrt/atomic_write.hpp"
 
 namespace hrt::tools {
 
 Status writePng(const RasterImage& image, const std::string& path) {
-  image::Image out{image.width, image.height, image.rgba};
-  Result<std::string> png = image::encodePng(out);
+  Result<std::string> png = encodePng(image);
   if (!png) return png.error();
-  return io::writeFileAtomically(path, *png);
+  return writeFileAtomically(path, *png);
 }
 
 }  // namespace hrt::tools

@@ -1,13 +1,13 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <filesystem>
 
-#include "binary/format.hpp"
-#include "binary/project_file.hpp"
 #include "commands.hpp"
+#include "hrt/open.hpp"
 #include "load_or_report.hpp"
 #include "model_names.hpp"
 
@@ -31,12 +31,11 @@ int runInfo(const InfoArgs& args) {
     return kExitOk;
   }
   std::printf("export: %s\n", args.input.c_str());
-  if (binary::isProjectFile(args.input)) {
+  if (const std::optional<FormatVersion> version = compiledFileVersion(args.input)) {
     std::error_code ec;
     bool embedded = !p.sheets.empty();
     for (const Sheet& sh : p.sheets) embedded = embedded && sh.image.count > 0;
-    const binary::FormatVersion version = binary::projectFileVersion(args.input);
-    std::printf("compiled hrt file, format %u.%u, %ju bytes; textures %s\n", version.major, version.minor,
+    std::printf("compiled hrt file, format %u.%u, %ju bytes; textures %s\n", version->major, version->minor,
                 static_cast<uintmax_t>(std::filesystem::file_size(args.input, ec)),
                 embedded ? "embedded" : ("read from " + p.origin).c_str());
   }

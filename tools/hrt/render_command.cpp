@@ -10,8 +10,8 @@
 #include "commands.hpp"
 #include "hrt/convert.hpp"
 #include "hrt/render.hpp"
-#include "io/atomic_write.hpp"
-#include "io/gif.hpp"
+#include "hrt/atomic_write.hpp"
+#include "gif.hpp"
 #include "load_or_report.hpp"
 #include "output_name.hpp"
 #include "png_output.hpp"
@@ -139,28 +139,20 @@ int writeGif(FrameRenderer& r, Progress& progress, const std::vector<double>& fr
              const std::string& output) {
   // GIF delays are whole centiseconds, at least 1 (some viewers slow anything under 2 down).
   const long delay = std::clamp(std::lround(100.0 / fps), 1L, 65535L);
-  io::GifColours colours;
-  image::Image frame;
-  auto toGifFrame = [&](const RasterImage& img) {
-    frame.width = img.width;
-    frame.height = img.height;
-    frame.rgba = img.rgba;   // a copy of one frame, reused
-  };
+  tools::GifColours colours;
   for (size_t k = 0; k < frames.size(); ++k) {
     progress.count("rendering (colours)", k + 1, frames.size());
-    toGifFrame(r.render(frames[k]));
-    colours.add(frame);
+    colours.add(r.render(frames[k]));
   }
-  io::AtomicFileWriter file;
+  AtomicFileWriter file;
   if (Status s = file.open(output); !s) return fail(s.error().toString());
   std::string bytes;
-  Result<io::GifEncoder> encoder =
-      io::GifEncoder::begin(r.image.width, r.image.height, colours, static_cast<int>(delay), true, bytes);
+  Result<tools::GifEncoder> encoder =
+      tools::GifEncoder::begin(r.image.width, r.image.height, colours, static_cast<int>(delay), true, bytes);
   if (!encoder) return fail(output + ": " + encoder.error().message);
   for (size_t k = 0; k < frames.size(); ++k) {
     progress.count("rendering (encoding)", k + 1, frames.size());
-    toGifFrame(r.render(frames[k]));
-    if (Status s = encoder->addFrame(frame, bytes); !s) return fail(output + ": " + s.error().message);
+    if (Status s = encoder->addFrame(r.render(frames[k]), bytes); !s) return fail(output + ": " + s.error().message);
     if (Status s = file.append(bytes); !s) return fail(s.error().toString());
     bytes.clear();
   }

@@ -2,11 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <unordered_set>
 
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
-#include "model/from_chars_double.hpp"
+#include "hrt/render.hpp"
 #include "report/json_writer.hpp"
 
 namespace hrt::report {
@@ -44,9 +45,12 @@ Result<std::vector<double>> parseFrameList(const std::string& list) {
       }
       for (long f = a; f <= b; ++f) frames.push_back(static_cast<double>(f));
     } else {
-      double v = 0;
-      auto r = fromCharsDouble(item.data(), item.data() + item.size(), v);
-      if (item.empty() || r.ec != std::errc{} || r.ptr != item.data() + item.size() || !std::isfinite(v)) {
+      // strtod reads the whole item or it is refused; it would also take leading spaces and
+      // hexadecimal, which a frame list never means (the tools never set a locale: "C").
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) ||
+          item.find_first_of(" \t\n\r\f\vxXpP") != std::string::npos) {
         return bad();
       }
       frames.push_back(v);
@@ -89,7 +93,10 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
     if (skin == kAllSkins - 1) return makeError("--skin", 0, "clip has no skin '" + skinName + "'");
     pose.setSkin(group, skin);
   }
-  const DeformWeights weights(pose, options.meshStep);
+  // Meshes come from the draw-data builder, so that they are the vertices a game draws (one
+  // skinning path): each deformed draw is appended alone to `drawn`.
+  DrawDataBuilder builder(pose, DrawSettings{options.meshStep, Color{}, false});
+  DrawData drawn;
   const std::vector<double> frames = options.frames.empty() ? defaultFrames(clip.length) : options.frames;
   const bool prefixed = clip.plays.count > 1;
   auto name = [&](Index poseIndex) {
@@ -133,8 +140,6 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
   w.raw(",");
   w.key("frames");
   w.raw("[\n");
-  std::vector<Vec2> mesh;
-  std::vector<VertexWeight> fallback;
   for (size_t fi = 0; fi < frames.size(); ++fi) {
     pose.evaluate(frames[fi]);
     if (fi) w.raw(",\n");
@@ -144,10 +149,9 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
     w.raw(",");
     w.key("draws");
     w.raw("[");
-    bool first = true;
-    for (const DrawItem& d : pose.draws()) {
-      if (!first) w.raw(",");
-      first = false;
+    for (size_t di = 0; di < pose.draws().size(); ++di) {
+      const DrawItem& d = pose.draws()[di];
+      if (di) w.raw(",");
       w.raw("\n {");
       w.key("play");
       w.string(pr.str(pr.plays[clip.plays.first + d.play].name));
@@ -193,20 +197,16 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
       }
       w.raw(",");
       w.key("mesh");
-      if (d.bones.count == 0) {
+      const Sprite& s = pr.sprites[d.sprite];
+      const MeshGrid grid = meshGrid(s.w, s.h, options.meshStep);
+      if (d.bones.count != 0) {
+        drawn.clear();
+        builder.append(pose, di, 1, drawn);
+      }
+      // A deformed draw the builder could not draw (no triangles) has no mesh, as in a game.
+      if (d.bones.count == 0 || drawn.vertices.size() != static_cast<size_t>(grid.cols) * static_cast<size_t>(grid.rows)) {
         w.raw("null");
       } else {
-        const Sprite& s = pr.sprites[d.sprite];
-        const MeshGrid grid = meshGrid(s.w, s.h, options.meshStep);
-        const size_t count = static_cast<size_t>(grid.cols * grid.rows);
-        std::span<const VertexWeight> vw = weights.weightsFor(pose, d);
-        if (vw.size() != count) {   // not met at its weight frame (another skin): weigh it now
-          fallback.resize(count);
-          computeWeights(pose, d, grid, fallback);
-          vw = fallback;
-        }
-        mesh.resize(count);
-        skinVertices(pose, d, grid, vw, mesh);
         w.raw("{");
         w.key("step");
         w.number(options.meshStep);
@@ -219,11 +219,11 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
         w.raw(",");
         w.key("xy");
         w.raw("[");
-        for (size_t k = 0; k < mesh.size(); ++k) {
+        for (size_t k = 0; k < drawn.vertices.size(); ++k) {
           if (k) w.raw(",");
-          w.number(static_cast<float>(mesh[k].x));
+          w.number(drawn.vertices[k].x);
           w.raw(",");
-          w.number(static_cast<float>(mesh[k].y));
+          w.number(drawn.vertices[k].y);
         }
         w.raw("]}");
       }

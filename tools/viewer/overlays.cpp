@@ -5,16 +5,13 @@
 
 #include <cstdio>
 
-#include "model/affine.hpp"
 
 namespace hrt::viewer {
 
 namespace {
 
 ImVec2 screen(const Affine& m, double x, double y) {
-  double sx, sy;
-  model::apply(m, x, y, sx, sy);
-  return ImVec2(static_cast<float>(sx), static_cast<float>(sy));
+  return ImVec2(static_cast<float>(m.a * x + m.c * y + m.tx), static_cast<float>(m.b * x + m.d * y + m.ty));
 }
 
 void drawSkeleton(const ClipPose& pose, const Affine& m, ImDrawList* dl) {

@@ -1,5 +1,5 @@
 // GIF89a encoder: palette selection (exact or median cut), LZW compression, animation blocks.
-#include "io/gif.hpp"
+#include "gif.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace hrt::io {
+namespace hrt::tools {
 
 namespace {
 
@@ -16,7 +16,7 @@ constexpr uint32_t kTransparentKey = 0x01000000u;   // outside the 24-bit RGB ra
 using ColourCount = GifColourCount;
 
 // The colours of a frame: one key per pixel (0xRRGGBB or kTransparentKey).
-std::vector<uint32_t> frameKeys(const image::Image& image, bool& anyTransparent) {
+std::vector<uint32_t> frameKeys(const RasterImage& image, bool& anyTransparent) {
   const size_t n = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
   std::vector<uint32_t> keys(n);
   for (size_t i = 0; i < n; ++i) {
@@ -324,7 +324,7 @@ class LzwEncoder {
 
 namespace {
 
-Status checkFrame(const image::Image& frame, int32_t width, int32_t height, size_t index) {
+Status checkFrame(const RasterImage& frame, int32_t width, int32_t height, size_t index) {
   if (frame.width != width || frame.height != height) {
     return makeError("gif", 0, "frame " + std::to_string(index) + " is not " + std::to_string(width) + "x" +
                                    std::to_string(height) + " like the first");
@@ -337,7 +337,7 @@ Status checkFrame(const image::Image& frame, int32_t width, int32_t height, size
 
 }  // namespace
 
-void GifColours::add(const image::Image& frame) {
+void GifColours::add(const RasterImage& frame) {
   bool transparent = false;
   const std::vector<uint32_t> keys = frameKeys(frame, transparent);
   anyTransparent_ = anyTransparent_ || transparent;
@@ -384,7 +384,7 @@ Result<GifEncoder> GifEncoder::begin(int32_t width, int32_t height, const GifCol
   return e;
 }
 
-Status GifEncoder::addFrame(const image::Image& frame, std::string& out) {
+Status GifEncoder::addFrame(const RasterImage& frame, std::string& out) {
   if (Status s = checkFrame(frame, width_, height_, frames_); !s) return s;
   ++frames_;
   bool transparent = false;
@@ -438,21 +438,21 @@ Status GifEncoder::addFrame(const image::Image& frame, std::string& out) {
 
 void GifEncoder::finish(std::string& out) { out.push_back('\x3B'); }   // trailer
 
-Result<std::string> encodeGif(std::span<const image::Image> frames, int delayCentiseconds, bool loop) {
+Result<std::string> encodeGif(std::span<const RasterImage> frames, int delayCentiseconds, bool loop) {
   if (frames.empty()) return makeError("gif", 0, "no frames to encode");
   for (size_t f = 0; f < frames.size(); ++f) {
     if (Status s = checkFrame(frames[f], frames[0].width, frames[0].height, f); !s) return s.error();
   }
   GifColours colours;
-  for (const image::Image& frame : frames) colours.add(frame);
+  for (const RasterImage& frame : frames) colours.add(frame);
   std::string out;
   Result<GifEncoder> encoder = GifEncoder::begin(frames[0].width, frames[0].height, colours, delayCentiseconds, loop, out);
   if (!encoder) return encoder.error();
-  for (const image::Image& frame : frames) {
+  for (const RasterImage& frame : frames) {
     if (Status s = encoder->addFrame(frame, out); !s) return s.error();
   }
   encoder->finish(out);
   return out;
 }
 
-}  // namespace hrt::io
+}  // namespace hrt::tools

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "hrt/error.hpp"
-#include "image/png.hpp"
+#include "hrt/render.hpp"
 
-namespace hrt::io {
+namespace hrt::tools {
 
 // Encodes premultiplied RGBA frames (all the same size, 1…65535 pixels a side) as an animated
 // GIF89a: each frame shown for `delayCentiseconds` (clamped to 0…65535), looping forever when
@@ -20,7 +20,7 @@ namespace hrt::io {
 // share one exact global palette; otherwise each frame gets its own palette from a median-cut
 // quantiser (no dithering). Frames replace each other entirely (disposal "restore to background").
 // The output is a pure function of the input: the same frames give the same bytes.
-Result<std::string> encodeGif(std::span<const image::Image> frames, int delayCentiseconds, bool loop);
+Result<std::string> encodeGif(std::span<const RasterImage> frames, int delayCentiseconds, bool loop);
 
 // The same encoding one frame at a time, so that a long animation need not be held in memory:
 // first every frame is shown to a GifColours (which keeps at most 257 colours, whatever the
@@ -34,7 +34,7 @@ struct GifColourCount {
 
 class GifColours {
  public:
-  void add(const image::Image& frame);
+  void add(const RasterImage& frame);
   bool fitOnePalette() const;   // all frames together use ≤ 256 colours (255 with transparency)
 
  private:
@@ -49,7 +49,7 @@ class GifEncoder {
   static Result<GifEncoder> begin(int32_t width, int32_t height, const GifColours& colours, int delayCentiseconds,
                                   bool loop, std::string& out);
   // Appends one frame; it must be the size given to begin and among the colours gathered.
-  Status addFrame(const image::Image& frame, std::string& out);
+  Status addFrame(const RasterImage& frame, std::string& out);
   void finish(std::string& out);
 
  private:
@@ -64,4 +64,4 @@ class GifEncoder {
   int globalBits_ = 0;
 };
 
-}  // namespace hrt::io
+}  // namespace hrt::tools

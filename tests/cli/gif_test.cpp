@@ -1,5 +1,5 @@
 // GIF encoder: round trips through stb_image's GIF decoder (compiled here, test-only, static).
-#include "io/gif.hpp"
+#include "gif.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,8 +32,8 @@
 #pragma GCC diagnostic pop
 #endif
 
-namespace hrt::io {
-using image::Image;
+namespace hrt::tools {
+using Image = RasterImage;
 
 namespace {
 
@@ -314,4 +314,4 @@ TEST(IoGif, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace hrt::io
+}  // namespace hrt::tools
