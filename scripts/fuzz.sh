@@ -16,7 +16,9 @@
 # Environment: HRT_JOBS build parallelism (default 2); CC / CXX override clang / clang++;
 # HRT_FUZZ_KEEP_GOING=1 runs libFuzzer in fork mode (-fork=1 -ignore_crashes=1 ...), which records
 # each crash and goes on fuzzing for the whole time instead of stopping at the first one
-# (executions are then read from the last status line).
+# (executions are then read from the last status line). HRT_FUZZ_RUNS=N stops each target after N
+# executions (or SECONDS, whichever comes first): `HRT_FUZZ_RUNS=1000000 scripts/fuzz.sh 3600`
+# is the issue-13 campaign.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -104,6 +106,10 @@ for t in "${targets[@]}"; do
         -print_final_stats=1 -artifact_prefix="$crashes/")
   d=$(dict "$t")
   [[ -n $d ]] && args+=(-dict="$d")
+  [[ -n ${HRT_FUZZ_RUNS:-} ]] && args+=(-runs="$HRT_FUZZ_RUNS")
+  # Whole exports have many rare features: the entropic schedule's bookkeeping
+  # (InputCorpus::UpdateFeatureFrequency) took 54% of project_xml's time, halving its speed.
+  [[ $t == project_xml ]] && args+=(-entropic=0)
   [[ ${HRT_FUZZ_KEEP_GOING:-0} == 1 ]] && args+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   before=$(find "$crashes" -type f | wc -l)
   touch "$log.start"
