@@ -21,7 +21,10 @@ namespace hrt::capi {
 
 // Stores `message` as this thread's last error and returns `status`.
 HRT_API hrt_status fail(hrt_status status, std::string_view message) noexcept;
-HRT_API hrt_status fail(hrt_status status, const Error& error) noexcept;
+// Stores `error` (with its location) as this thread's last error and returns the status of its
+// code: one hrt_status per ErrorCode (statusOf).
+HRT_API hrt_status fail(const Error& error) noexcept;
+HRT_API hrt_status statusOf(ErrorCode code) noexcept;
 
 // Decodes a sheet of a project (hrt_project_sheet_pixels).
 using SheetImageSource = Result<image::Image> (*)(const Project& project, Index sheet);
@@ -35,9 +38,9 @@ HRT_API ClipInstance& clipOf(hrt_instance* instance);
 HRT_API std::vector<std::vector<Vec2>>& polygonsOf(hrt_instance* instance);
 HRT_API const std::vector<std::vector<Vec2>>& polygonsOf(const hrt_instance* instance);
 
-// The loaded project as a handle, or its error as HRT_ERROR_LOAD.
+// The loaded project as a handle, or the status of its error's code.
 inline hrt_status adoptOrFail(Result<LoadedProject> loaded, hrt_project** out, SheetImageSource sheetImage = nullptr) {
-  if (!loaded) return fail(HRT_ERROR_LOAD, loaded.error());
+  if (!loaded) return fail(loaded.error());
   return adopt(std::move(loaded.value()), out, sheetImage);
 }
 HRT_API const Project& modelOf(const hrt_project* project);
@@ -72,10 +75,10 @@ class CallbackReader final : public ByteReader {
   uint64_t size() const override { return reader_.size; }
   Status read(uint64_t offset, std::span<std::byte> out) override {
     if (offset > reader_.size || out.size() > reader_.size - offset) {
-      return Error{Location{{}, 0, static_cast<int64_t>(offset)}, "read past the reader's size"};
+      return Error{ErrorCode::Io, Location{{}, 0, static_cast<int64_t>(offset)}, "read past the reader's size"};
     }
     const hrt_status status = reader_.read(reader_.user, offset, out.data(), out.size());
-    if (status != HRT_OK) return Error{Location{}, std::string("the reader failed with ") + hrt_status_name(status)};
+    if (status != HRT_OK) return Error{ErrorCode::Io, Location{}, std::string("the reader failed with ") + hrt_status_name(status)};
     return {};
   }
 

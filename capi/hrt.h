@@ -35,17 +35,26 @@ extern "C" {
 
 /* ---- status and errors -------------------------------------------------------------------- */
 
+/* Each hrt::ErrorCode of the C++ API has one status (docs/c-api.md); BUFFER_TOO_SMALL is the C
+ * API's own. HRT_ERROR_LOAD is kept for the ABI and no longer returned: a failed open or load
+ * says why with NOT_FOUND, IO, PARSE, INCONSISTENT, CORRUPT, UNSUPPORTED, LIMIT or OUT_OF_MEMORY. */
 typedef int32_t hrt_status;
 enum {
   HRT_OK = 0,
-  HRT_ERROR_INVALID_ARGUMENT = 1, /* a null handle or pointer, a bad value */
-  HRT_ERROR_LOAD = 2,             /* the export could not be read or compiled */
-  HRT_ERROR_NOT_FOUND = 3,        /* no clip, node, prop, group, skin … of that name or index */
+  HRT_ERROR_INVALID_ARGUMENT = 1, /* a null handle or pointer, a bad value (NaN, out of range) */
+  HRT_ERROR_LOAD = 2,             /* no longer returned (it was: any failed open or load) */
+  HRT_ERROR_NOT_FOUND = 3,        /* no clip, node, prop, group, skin, file … of that name or index */
   HRT_ERROR_STATE = 4,            /* not possible now (e.g. nothing is playing) */
   HRT_ERROR_BUFFER_TOO_SMALL = 5, /* a caller-provided buffer is too small */
   HRT_ERROR_OUT_OF_MEMORY = 6,
   HRT_ERROR_INTERNAL = 7,         /* an unexpected failure inside the library */
-  HRT_ERROR_UNSUPPORTED = 8       /* not what this library opens: an export given to the runtime */
+  HRT_ERROR_UNSUPPORTED = 8,      /* not what this library opens (an export given to the runtime,
+                                     a newer .hrt version, not a PNG or ZIP) */
+  HRT_ERROR_IO = 9,               /* a file or the caller's reader cannot be opened, read or written */
+  HRT_ERROR_PARSE = 10,           /* malformed XML, a missing attribute, a value that is no number */
+  HRT_ERROR_INCONSISTENT = 11,    /* the export's files do not fit together (a reference to nothing) */
+  HRT_ERROR_CORRUPT = 12,         /* a damaged or truncated .hrt, PNG or ZIP */
+  HRT_ERROR_LIMIT = 13            /* a load limit exceeded (file size, nodes, texture side …) */
 };
 
 /* The message of the last failing call on this thread ("" when none failed yet). Successful
@@ -68,7 +77,8 @@ typedef struct hrt_project hrt_project;
 /* Opens a compiled .hrt file (`hrt convert` makes them). This is the runtime (libhrt_runtime): an
  * export (a folder or a .tbg archive) gives HRT_ERROR_UNSUPPORTED, with a message saying to open
  * it with hrt_import_open (<hrt/hrt_import.h>, libhrt_import) or to convert it. A damaged .hrt
- * gives HRT_ERROR_LOAD naming the byte offset. The new project has one reference;
+ * gives HRT_ERROR_CORRUPT naming the byte offset (HRT_ERROR_IO: it cannot be read;
+ * HRT_ERROR_NOT_FOUND: no such file). The new project has one reference;
  * hrt_project_release drops it. Instances hold their own. */
 HRT_API hrt_status hrt_project_open(const char* path, hrt_project** out_project);
 
@@ -79,7 +89,7 @@ typedef struct {
    * pages of at most that side (exports, by the importer): each page is a sheet of its own
    * (hrt_project_sheet_count counts them, hrt_project_sheet_pixels gives their pixels) and
    * hrt_batch.sheet names the page. A compiled .hrt keeps the pages it was converted with; one
-   * whose textures exceed this side fails with HRT_ERROR_LOAD. */
+   * whose textures exceed this side fails with HRT_ERROR_LIMIT. */
   uint32_t max_texture_side;
 } hrt_open_options;
 /* hrt_project_open with options. */
@@ -88,7 +98,7 @@ HRT_API hrt_status hrt_project_open_with(const char* path, const hrt_open_option
 
 /* Bytes the caller supplies (a pak file, an engine's file API): `read` fills `buffer` with
  * `length` bytes at `offset` (offset + length <= size) and returns HRT_OK, or an error status,
- * which fails the open with HRT_ERROR_LOAD. hrt reads in pieces of at most 1 MiB, only during the
+ * which fails the open with HRT_ERROR_IO. hrt reads in pieces of at most 1 MiB, only during the
  * open call, never beyond `size` and never more than the load limits allow. */
 typedef struct {
   void* user;
@@ -222,6 +232,11 @@ typedef struct {
 
 HRT_API hrt_status hrt_play_options_default(hrt_play_options* out_options);
 
+/* Builds now what playing stage clip `clip` with the current looks (resolution, skins) needs, so
+ * that a later play, queue or crossfade of it costs no more than a frame (the clip's shared data
+ * is built once per project, then this instance's state). Optional: otherwise it is built on
+ * first use. HRT_ERROR_NOT_FOUND: no such clip; HRT_ERROR_INVALID_ARGUMENT: a props clip. */
+HRT_API hrt_status hrt_instance_prepare(hrt_instance* instance, const char* clip);
 /* Starts a stage clip now (the queue is cleared). */
 HRT_API hrt_status hrt_instance_play(hrt_instance* instance, const char* clip, const hrt_play_options* options);
 /* Plays `clip` once the current clip (and everything queued before it) ends. */

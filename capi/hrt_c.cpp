@@ -95,7 +95,25 @@ hrt_status fail(hrt_status status, std::string_view message) noexcept {
   return status;
 }
 
-hrt_status fail(hrt_status status, const Error& error) noexcept {
+hrt_status statusOf(ErrorCode code) noexcept {
+  switch (code) {
+    case ErrorCode::InvalidArgument: return HRT_ERROR_INVALID_ARGUMENT;
+    case ErrorCode::NotFound: return HRT_ERROR_NOT_FOUND;
+    case ErrorCode::State: return HRT_ERROR_STATE;
+    case ErrorCode::Io: return HRT_ERROR_IO;
+    case ErrorCode::Parse: return HRT_ERROR_PARSE;
+    case ErrorCode::Inconsistent: return HRT_ERROR_INCONSISTENT;
+    case ErrorCode::Corrupt: return HRT_ERROR_CORRUPT;
+    case ErrorCode::Unsupported: return HRT_ERROR_UNSUPPORTED;
+    case ErrorCode::Limit: return HRT_ERROR_LIMIT;
+    case ErrorCode::OutOfMemory: return HRT_ERROR_OUT_OF_MEMORY;
+    case ErrorCode::Internal: return HRT_ERROR_INTERNAL;
+  }
+  return HRT_ERROR_INTERNAL;
+}
+
+hrt_status fail(const Error& error) noexcept {
+  const hrt_status status = statusOf(error.code);
   try {
     return fail(status, error.toString());
   } catch (...) {
@@ -204,7 +222,7 @@ hrt_status startClip(hrt_instance* in, const char* clip, const hrt_play_options*
     hrt::PlayOptions o;
     if (hrt_status s = toOptions(options, o)) return s;
     const hrt::Status started = start(std::string_view(clip), o);
-    if (!started) return fail(HRT_ERROR_INVALID_ARGUMENT, started.error());
+    if (!started) return fail(started.error());
     return HRT_OK;
   });
 }
@@ -255,6 +273,11 @@ const char* hrt_status_name(hrt_status status) {
     case HRT_ERROR_OUT_OF_MEMORY: return "HRT_ERROR_OUT_OF_MEMORY";
     case HRT_ERROR_INTERNAL: return "HRT_ERROR_INTERNAL";
     case HRT_ERROR_UNSUPPORTED: return "HRT_ERROR_UNSUPPORTED";
+    case HRT_ERROR_IO: return "HRT_ERROR_IO";
+    case HRT_ERROR_PARSE: return "HRT_ERROR_PARSE";
+    case HRT_ERROR_INCONSISTENT: return "HRT_ERROR_INCONSISTENT";
+    case HRT_ERROR_CORRUPT: return "HRT_ERROR_CORRUPT";
+    case HRT_ERROR_LIMIT: return "HRT_ERROR_LIMIT";
     default: return "unknown status";
   }
 }
@@ -438,7 +461,7 @@ hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_
     if (sheet >= p->project->sheets.size()) return fail(HRT_ERROR_NOT_FOUND, "sheet index out of range");
     hrt::Result<hrt::image::Image> pixels = p->sheetImage ? p->sheetImage(*p->project, sheet)
                                                           : hrt::render::sheetImage(*p->project, sheet, hrt::LoadLimits{});
-    if (!pixels) return fail(HRT_ERROR_LOAD, pixels.error());
+    if (!pixels) return fail(pixels.error());
     *outWidth = pixels->width;
     *outHeight = pixels->height;
     if (!rgba || capacity < pixels->rgba.size()) {
@@ -456,7 +479,7 @@ hrt_status hrt_project_clip_bounds(const hrt_project* p, uint32_t clip, const ch
     if (!c) return fail(HRT_ERROR_NOT_FOUND, "clip index out of range");
     HRT_REQUIRE(c->kind == hrt::ClipKind::Stage, "clip bounds are for stage clips");
     if (resolution && !p->project->hasResolution(resolution)) {
-      return fail(HRT_ERROR_NOT_FOUND, hrt::unknownResolution(*p->project, resolution));
+      return fail(hrt::unknownResolution(*p->project, resolution));
     }
     toBounds(hrt::clipBounds(*p->project, clip, resolution ? resolution : ""), out);
     return HRT_OK;
@@ -495,6 +518,17 @@ hrt_status hrt_play_options_default(hrt_play_options* out) {
   *out = hrt_play_options{static_cast<int32_t>(d.mode), d.passes, d.reverse, d.firstFrame, d.lastFrame,
                           d.speed, d.frameRate, d.wholeFrames};
   return HRT_OK;
+}
+
+hrt_status hrt_instance_prepare(hrt_instance* in, const char* clip) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in, "instance is null");
+    hrt::Index index;
+    if (hrt_status s = findClip(in->owner, clip, index)) return s;
+    const hrt::Status prepared = in->clip.prepare(clip);
+    if (!prepared) return fail(prepared.error());
+    return HRT_OK;
+  });
 }
 
 hrt_status hrt_instance_play(hrt_instance* in, const char* clip, const hrt_play_options* options) {
@@ -639,7 +673,7 @@ hrt_status hrt_instance_set_resolution(hrt_instance* in, const char* resolution)
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(in && resolution, "null argument");
     const hrt::Status s = in->clip.setResolution(resolution);
-    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    if (!s) return fail(s.error());
     return HRT_OK;
   });
 }
@@ -648,7 +682,7 @@ hrt_status hrt_instance_set_skin(hrt_instance* in, const char* group, const char
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(in && group && skin, "null argument");
     const hrt::Status s = in->clip.setSkin(group, skin);
-    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    if (!s) return fail(s.error());
     return HRT_OK;
   });
 }
@@ -744,7 +778,7 @@ hrt_status hrt_instance_attach_prop(hrt_instance* in, const char* propsClip, con
     }
     const hrt::Result<hrt::PropId> id =
         in->clip.attachProp(propsClip, prop, anchorNode, parentPlay ? std::string_view(parentPlay) : std::string_view());
-    if (!id) return fail(HRT_ERROR_NOT_FOUND, id.error());
+    if (!id) return fail(id.error());
     *out = *id;
     return HRT_OK;
   });
@@ -756,7 +790,7 @@ hrt_status hrt_instance_play_prop(hrt_instance* in, uint32_t prop, const hrt_pla
     hrt::PlayOptions o;
     if (hrt_status s = toOptions(options, o)) return s;
     const hrt::Status s = in->clip.playProp(prop, o);
-    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    if (!s) return fail(s.error());
     return HRT_OK;
   });
 }
@@ -765,7 +799,7 @@ hrt_status hrt_instance_detach_prop(hrt_instance* in, uint32_t prop) {
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(in, "instance is null");
     const hrt::Status s = in->clip.detachProp(prop);
-    if (!s) return fail(HRT_ERROR_NOT_FOUND, s.error());
+    if (!s) return fail(s.error());
     return HRT_OK;
   });
 }

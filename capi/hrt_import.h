@@ -14,8 +14,11 @@
 extern "C" {
 #endif
 
-/* Reads and compiles an export (or opens a .hrt). HRT_ERROR_LOAD names the file and line (XML)
- * or byte offset (.hrt, archives) of the first error; warnings: hrt_project_warning. */
+/* Reads and compiles an export (or opens a .hrt). hrt_last_error names the file and line (XML)
+ * or byte offset (.hrt, archives) of the first error, whose status says what kind it is:
+ * HRT_ERROR_NOT_FOUND (no such path or file of the export), IO, PARSE (malformed XML or value),
+ * INCONSISTENT (files that do not fit together), CORRUPT (a damaged archive, PNG or .hrt),
+ * UNSUPPORTED (not an export), LIMIT (hrt_open_options' limits); warnings: hrt_project_warning. */
 HRT_API hrt_status hrt_import_open(const char* path, const hrt_open_options* options, hrt_project** out_project);
 /* The same from the bytes of one .tbg or .hrt file, which are copied. `name` (may be null) names
  * the input in messages. A .tbg's sheet images are kept in the project (there is no file to read
@@ -31,7 +34,8 @@ HRT_API hrt_status hrt_import_open_reader(const hrt_reader* reader, const char* 
  * hrt_sound_info.path cannot give for an archive. relative_path may not leave the export. *out_size
  * is set even when the buffer is too small (HRT_ERROR_BUFFER_TOO_SMALL), so a first call with a
  * null buffer asks the size. Each call reads the file anew: read sounds once, at load.
- * HRT_ERROR_LOAD: the file is missing, outside the export or unreadable (hrt_last_error says which). */
+ * HRT_ERROR_NOT_FOUND: the file is missing; HRT_ERROR_INVALID_ARGUMENT: the path leaves the export;
+ * HRT_ERROR_IO: it is unreadable; HRT_ERROR_UNSUPPORTED: the project has no export to read. */
 HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char* relative_path, uint8_t* buffer,
                                          size_t capacity, size_t* out_size);
 
@@ -39,7 +43,7 @@ HRT_API hrt_status hrt_project_read_file(const hrt_project* project, const char*
  * from an engine's pak file): a sound's "audio/<name>", which hrt_project_read_file cannot give for
  * a project opened from memory (it has no export beside it). `name` (may be null) names the
  * archive in messages. The size protocol and the path rules are hrt_project_read_file's; bytes
- * that are not a ZIP archive give HRT_ERROR_LOAD. */
+ * that are not a ZIP archive give HRT_ERROR_UNSUPPORTED, a damaged one HRT_ERROR_CORRUPT. */
 HRT_API hrt_status hrt_import_read_archive_file(const void* data, size_t size, const char* name,
                                                 const char* relative_path, uint8_t* buffer, size_t capacity,
                                                 size_t* out_size);

@@ -19,7 +19,7 @@ using hrt::capi::guarded;
 
 // A file's bytes into the caller's buffer: *outSize always, the bytes when they fit.
 hrt_status copyOut(const hrt::Result<std::string>& bytes, uint8_t* buffer, size_t capacity, size_t* outSize) {
-  if (!bytes) return fail(HRT_ERROR_LOAD, bytes.error());
+  if (!bytes) return fail(bytes.error());
   *outSize = bytes->size();
   if (!buffer || capacity < bytes->size()) return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than the file");
   std::memcpy(buffer, bytes->data(), bytes->size());

@@ -46,12 +46,12 @@ void MemorySource::add(std::string_view path, std::string bytes) {
 
 Result<std::string> MemorySource::read(const std::string& relativePath) {
   std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
-  if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
+  if (!rel) return makeError(ErrorCode::InvalidArgument, relativePath, 0, "path is absolute or contains '..'; refused");
   auto it = files_.find(*rel);
-  if (it == files_.end()) return makeError(*rel, 0, "file not found in " + description_);
+  if (it == files_.end()) return makeError(ErrorCode::NotFound, *rel, 0, "file not found in " + description_);
   const uint64_t size = it->second.size();
-  if (size > limits_.maxFileBytes) return makeError(*rel, 0, "file is larger than the limit");
-  if (totalRead_ + size > limits_.maxTotalBytes) return makeError(*rel, 0, "export is larger than the limit");
+  if (size > limits_.maxFileBytes) return makeError(ErrorCode::Limit, *rel, 0, "file is larger than the limit");
+  if (totalRead_ + size > limits_.maxTotalBytes) return makeError(ErrorCode::Limit, *rel, 0, "export is larger than the limit");
   totalRead_ += size;
   return it->second;
 }

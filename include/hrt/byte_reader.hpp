@@ -30,7 +30,7 @@ class MemoryReader final : public ByteReader {
   uint64_t size() const override { return bytes_.size(); }
   Status read(uint64_t offset, std::span<std::byte> out) override {
     if (offset > bytes_.size() || out.size() > bytes_.size() - offset) {
-      return Error{Location{{}, 0, static_cast<int64_t>(offset)}, "read past the end of the bytes"};
+      return Error{ErrorCode::Io, Location{{}, 0, static_cast<int64_t>(offset)}, "read past the end of the bytes"};
     }
     if (!out.empty()) std::memcpy(out.data(), bytes_.data() + offset, out.size());
     return {};

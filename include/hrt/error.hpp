@@ -26,7 +26,29 @@ struct Location {
   std::string container;
 };
 
+// What kind of failure an Error is, for a program to act on (the message is for people). Like
+// pugixml's xml_parse_status; the C API maps each code to one hrt_status (docs/c-api.md).
+enum class ErrorCode : uint8_t {
+  InvalidArgument,  // a bad value from the caller: NaN, an index or size out of range, an empty name
+  NotFound,         // no clip, skin, group, node, prop, sheet, resolution or file of that name
+  State,            // not possible now: nothing plays yet, the clips cannot be blended
+  Io,               // a file or the caller's reader cannot be opened, read or written
+  Parse,            // malformed XML, a missing attribute, a text value that is not a number
+  Inconsistent,     // well-formed files that do not fit together: a reference to nothing, a cycle
+  Corrupt,          // a damaged or truncated binary: .hrt, PNG, ZIP
+  Unsupported,      // the wrong kind of input (an export given to the runtime), an unknown version
+  Limit,            // a LoadLimits bound (or a fixed cap of the format) exceeded
+  OutOfMemory,
+  Internal,         // an unexpected failure inside hrt (or the graphics driver)
+};
+
+// "InvalidArgument", "NotFound", …; "unknown" for a value outside the enum. Never null.
+HRT_API const char* errorCodeName(ErrorCode code);
+
+// Built with a code always: Error{code, where, message} or makeError (no default hides a missing
+// code; a default-constructed Error, as inside an ok Status, is never reported).
 struct HRT_API Error {
+  ErrorCode code = ErrorCode::Internal;
   Location where;
   std::string message;
 
@@ -82,8 +104,14 @@ struct Status {
   bool ok_ = true;
 };
 
-inline Error makeError(std::string file, uint32_t line, std::string message) {
-  return Error{Location{std::move(file), line, -1}, std::move(message)};
+// An error in `file` at `line` (0: unknown); an empty `file` is a runtime error, in no file.
+inline Error makeError(ErrorCode code, std::string file, uint32_t line, std::string message) {
+  return Error{code, Location{std::move(file), line, -1}, std::move(message)};
+}
+
+// An error in no file: a bad argument to a runtime call, a state that does not allow it.
+inline Error runtimeError(ErrorCode code, std::string message) {
+  return Error{code, Location{}, std::move(message)};
 }
 
 }  // namespace hrt

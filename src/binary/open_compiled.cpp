@@ -17,7 +17,7 @@ Status checkTextureSides(const Project& project, const std::string& name, uint32
   if (maxSide == 0) return {};
   for (const Sheet& sheet : project.sheets) {
     if (static_cast<uint32_t>(sheet.width) > maxSide || static_cast<uint32_t>(sheet.height) > maxSide) {
-      return makeError(name, 0, "a texture of this compiled file is " + std::to_string(sheet.width) + "x" +
+      return makeError(ErrorCode::Limit, name, 0, "a texture of this compiled file is " + std::to_string(sheet.width) + "x" +
                                     std::to_string(sheet.height) + ", larger than the largest side " +
                                     std::to_string(maxSide) + " asked for; convert the export with that side");
     }
@@ -37,7 +37,7 @@ Result<LoadedProject> orOutOfMemory(const std::string& name, F&& open) {
   try {
     return open();
   } catch (const std::bad_alloc&) {
-    return makeError(name, 0, "out of memory while loading");
+    return makeError(ErrorCode::OutOfMemory, name, 0, "out of memory while loading");
   }
 }
 
@@ -47,7 +47,7 @@ Result<LoadedProject> openCompiledProject(const std::string& path, const LoadOpt
   return orOutOfMemory(path, [&]() -> Result<LoadedProject> {
     const binary::InputKind kind = binary::kindOfPath(path);
     if (kind == binary::InputKind::Folder || kind == binary::InputKind::Archive) {
-      return makeError(path, 0, binary::exportRefusal(kind, kImporter));
+      return makeError(ErrorCode::Unsupported, path, 0, binary::exportRefusal(kind, kImporter));
     }
     return finish(binary::readProjectFile(path, options.limits), path, options);
   });
@@ -63,7 +63,7 @@ Result<LoadedProject> openCompiledProject(ByteReader& reader, std::string_view n
   const std::string file(name);
   return orOutOfMemory(file, [&]() -> Result<LoadedProject> {
     if (const binary::InputKind kind = binary::kindOfReader(reader); kind == binary::InputKind::Archive) {
-      return makeError(file, 0, binary::exportRefusal(kind, kImporter));
+      return makeError(ErrorCode::Unsupported, file, 0, binary::exportRefusal(kind, kImporter));
     }
     return finish(binary::readProject(reader, file, options.limits), file, options);
   });

@@ -19,7 +19,8 @@ namespace hrt::binary {
 namespace {
 
 Error fileError(const std::string& path, const std::string& what) {
-  return Error{Location{path, 0, -1}, what + ": " + std::strerror(errno)};
+  return Error{errno == ENOENT ? ErrorCode::NotFound : ErrorCode::Io, Location{path, 0, -1},
+               what + ": " + std::strerror(errno)};
 }
 
 }  // namespace
@@ -53,8 +54,8 @@ class FileReader final : public ByteReader {
     while (done < out.size()) {
       const ssize_t n = ::pread(fd_, out.data() + done, out.size() - done, static_cast<off_t>(offset + done));
       if (n < 0 && errno == EINTR) continue;
-      if (n < 0) return Error{Location{{}, 0, static_cast<int64_t>(offset + done)}, std::strerror(errno)};
-      if (n == 0) return Error{Location{{}, 0, static_cast<int64_t>(offset + done)}, "the file ended early"};
+      if (n < 0) return Error{ErrorCode::Io, Location{{}, 0, static_cast<int64_t>(offset + done)}, std::strerror(errno)};
+      if (n == 0) return Error{ErrorCode::Io, Location{{}, 0, static_cast<int64_t>(offset + done)}, "the file ended early"};
       done += static_cast<size_t>(n);
     }
     return {};
@@ -89,10 +90,10 @@ Status readAll(ByteReader& reader, std::span<std::byte> out, const std::string& 
 Result<Project> readProject(ByteReader& reader, const std::string& name, const LoadLimits& limits) {
   const uint64_t size = reader.size();
   if (size > limits.maxTotalBytes) {
-    return Error{Location{name, 0, -1}, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
+    return Error{ErrorCode::Limit, Location{name, 0, -1}, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
                                             std::to_string(limits.maxTotalBytes)};
   }
-  if (size > SIZE_MAX) return Error{Location{name, 0, -1}, "file of " + std::to_string(size) + " bytes is too large to address"};
+  if (size > SIZE_MAX) return Error{ErrorCode::Limit, Location{name, 0, -1}, "file of " + std::to_string(size) + " bytes is too large to address"};
   // One buffer: on the virtual machines games are built and tested on, the page faults of a
   // mapping cost more than copying a file of this size (docs/performance.md).
   Image image;
@@ -109,7 +110,7 @@ Result<Project> readProjectFile(const std::string& path, const LoadLimits& limit
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    return Error{Location{path, 0, -1}, "not a regular file"};
+    return Error{ErrorCode::Io, Location{path, 0, -1}, "not a regular file"};
   }
   FileReader reader(fd, static_cast<uint64_t>(st.st_size));
   Result<Project> project = readProject(reader, path, limits);

@@ -61,8 +61,8 @@ Project view(const Image& image, const std::vector<SectionEntry>& table) {
   return p;
 }
 
-Error at(const std::string& file, uint64_t offset, std::string message) {
-  return Error{Location{file, 0, static_cast<int64_t>(offset)}, std::move(message)};
+Error at(ErrorCode code, const std::string& file, uint64_t offset, std::string message) {
+  return Error{code, Location{file, 0, static_cast<int64_t>(offset)}, std::move(message)};
 }
 
 }  // namespace
@@ -114,31 +114,31 @@ Image imageOf(const Project& project) {
 Result<Project> openImage(Image image, const std::string& file, const LoadLimits& limits) {
   const std::byte* base = image.bytes.get();
   if (image.size < sizeof(FileHeader)) {
-    return at(file, image.size, "file is " + std::to_string(image.size) + " bytes, shorter than the " +
+    return at(ErrorCode::Corrupt, file, image.size, "file is " + std::to_string(image.size) + " bytes, shorter than the " +
                                     std::to_string(sizeof(FileHeader)) + "-byte header");
   }
   FileHeader h;
   std::memcpy(&h, base, sizeof h);
-  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return at(file, 0, "not a compiled hrt project (bad magic)");
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return at(ErrorCode::Unsupported, file, 0, "not a compiled hrt project (bad magic)");
   if (h.endianTag != kEndianTag) {
-    return at(file, 12, "compiled for another byte order (endianness tag " + std::to_string(h.endianTag) + ")");
+    return at(ErrorCode::Unsupported, file, 12, "compiled for another byte order (endianness tag " + std::to_string(h.endianTag) + ")");
   }
   if (h.major != kMajorVersion) {
-    return at(file, 8, "format version " + std::to_string(h.major) + "." + std::to_string(h.minor) +
+    return at(ErrorCode::Unsupported, file, 8, "format version " + std::to_string(h.major) + "." + std::to_string(h.minor) +
                            " is not readable by this hrt, which reads version " + std::to_string(kMajorVersion) +
                            ".x (up to " + std::to_string(kMajorVersion) + "." + std::to_string(kMinorVersion) +
                            ")" + (h.major > kMajorVersion ? ": the file was written by a newer hrt" : ""));
   }
-  if (h.headerSize != sizeof(FileHeader)) return at(file, 16, "unexpected header size " + std::to_string(h.headerSize));
+  if (h.headerSize != sizeof(FileHeader)) return at(ErrorCode::Corrupt, file, 16, "unexpected header size " + std::to_string(h.headerSize));
   if (h.fileSize != image.size) {
-    return at(file, 24, "header says the file is " + std::to_string(h.fileSize) + " bytes but it is " +
+    return at(ErrorCode::Corrupt, file, 24, "header says the file is " + std::to_string(h.fileSize) + " bytes but it is " +
                             std::to_string(image.size) + " (truncated or padded)");
   }
-  if (h.sectionCount > 4096) return at(file, 20, "too many sections (" + std::to_string(h.sectionCount) + ")");
+  if (h.sectionCount > 4096) return at(ErrorCode::Corrupt, file, 20, "too many sections (" + std::to_string(h.sectionCount) + ")");
   if (h.sectionTableOffset < sizeof(FileHeader) || h.sectionTableOffset % 8 != 0 ||
       h.sectionTableOffset > image.size ||
       uint64_t{h.sectionCount} * sizeof(SectionEntry) > image.size - h.sectionTableOffset) {
-    return at(file, 32, "section table lies outside the file");
+    return at(ErrorCode::Corrupt, file, 32, "section table lies outside the file");
   }
   std::vector<SectionEntry> table(h.sectionCount);
   if (!table.empty()) std::memcpy(table.data(), base + h.sectionTableOffset, table.size() * sizeof(SectionEntry));
@@ -154,15 +154,15 @@ Result<Project> openImage(Image image, const std::string& file, const LoadLimits
 #undef HRT_SIZE
     if (expectedSize == 0) continue;   // a section of a later minor version: not needed here
     for (const SectionEntry& k : known) {
-      if (k.id == e.id) return at(file, entryOffset, "section " + std::to_string(e.id) + " appears twice");
+      if (k.id == e.id) return at(ErrorCode::Corrupt, file, entryOffset, "section " + std::to_string(e.id) + " appears twice");
     }
     if (e.elementSize != expectedSize) {
-      return at(file, entryOffset, "section " + std::to_string(e.id) + " has " + std::to_string(e.elementSize) +
+      return at(ErrorCode::Corrupt, file, entryOffset, "section " + std::to_string(e.id) + " has " + std::to_string(e.elementSize) +
                                        "-byte elements, expected " + std::to_string(expectedSize));
     }
     if (e.count > limits.maxFileBytes || e.offset % kSectionAlignment != 0 || e.offset < sizeof(FileHeader) ||
         e.offset > image.size || e.count > (image.size - e.offset) / e.elementSize) {
-      return at(file, entryOffset, "section " + std::to_string(e.id) + " (offset " + std::to_string(e.offset) +
+      return at(ErrorCode::Corrupt, file, entryOffset, "section " + std::to_string(e.id) + " (offset " + std::to_string(e.offset) +
                                        ", " + std::to_string(e.count) + " elements) lies outside the file");
     }
     known.push_back(e);
@@ -180,7 +180,7 @@ Result<Project> openImage(Image image, const std::string& file, const LoadLimits
   if (h.minor < kFirstMinorWithPivotPlacement) {
     for (const Sheet& sheet : project.sheets) {
       if (sheet.packed) {
-        return at(file, 10, "format version 1." + std::to_string(h.minor) +
+        return at(ErrorCode::Unsupported, file, 10, "format version 1." + std::to_string(h.minor) +
                                 " placed loose sprites wrongly (hrt before format 1.1): convert the export again");
       }
     }

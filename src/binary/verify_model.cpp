@@ -31,7 +31,7 @@ class Verifier {
   bool fail(Section section, size_t index, const std::string& what) {
     if (!error_) {
       const auto id = static_cast<uint32_t>(section);
-      error_ = Error{Location{file_, 0, static_cast<int64_t>(offsets_(id) + index * sizeof(T))},
+      error_ = Error{ErrorCode::Corrupt, Location{file_, 0, static_cast<int64_t>(offsets_(id) + index * sizeof(T))},
                      what + " (section " + std::to_string(id) + ", element " + std::to_string(index) + ")"};
     }
     return false;

@@ -61,7 +61,7 @@ xml::SpriteSheetDoc packedSheetDoc(const Project& p, Index sheetIndex) {
 // A packed sheet's image (loose sprites, or a page of a split sheet), copied from its sources.
 Result<image::Image> assembledSheet(const Project& p, Index sheetIndex, io::ExportSource* source,
                                  const LoadLimits& limits) {
-  if (!source) return makeError("sprites", 0, "the project has no export to read its sprites from");
+  if (!source) return makeError(ErrorCode::Unsupported, "sprites", 0, "the project has no export to read its sprites from");
   return compile::assemblePackedSheet(*source, packedSheetDoc(p, sheetIndex), limits);
 }
 
@@ -72,7 +72,7 @@ Result<std::string> sheetPng(const Project& p, Index sheetIndex, io::ExportSourc
     return std::string(reinterpret_cast<const char*>(p.imageBytes.data() + sheet.image.first), sheet.image.count);
   }
   if (!source) {
-    return makeError(std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
+    return makeError(ErrorCode::Unsupported, std::string(p.str(sheet.filename)), 0, "the project has no export to read textures from");
   }
   if (!sheet.packed) return source->read(std::string(p.str(sheet.filename)));
   Result<image::Image> image = assembledSheet(p, sheetIndex, source, limits);
@@ -152,19 +152,19 @@ Status writeCompiledProject(const Project& project, const std::string& outPath, 
   try {
     return writeProject(project, outPath, options);
   } catch (const std::bad_alloc&) {
-    return makeError(outPath, 0, "out of memory while converting");
+    return makeError(ErrorCode::OutOfMemory, outPath, 0, "out of memory while converting");
   }
 }
 
 Result<SheetPixels> loadSheetPixels(const Project& project, Index sheet, const LoadLimits& limits) {
   if (sheet >= project.sheets.size()) {
-    return makeError("", 0, "no sheet " + std::to_string(sheet) + " (the project has " +
+    return runtimeError(ErrorCode::NotFound, "no sheet " + std::to_string(sheet) + " (the project has " +
                                 std::to_string(project.sheets.size()) + ")");
   }
   try {
     return sheetPixels(project, sheet, limits);
   } catch (const std::bad_alloc&) {
-    return makeError(std::string(project.str(project.sheets[sheet].filename)), 0,
+    return makeError(ErrorCode::OutOfMemory, std::string(project.str(project.sheets[sheet].filename)), 0,
                      "out of memory while decoding the sheet");
   }
 }

@@ -11,21 +11,21 @@ namespace hrt {
 Result<std::string> readExportFile(const Project& project, std::string_view relativePath, const LoadLimits& limits) {
   const std::string path(relativePath);
   if (project.origin.empty()) {
-    return makeError(path, 0, "the project has no export to read files from (a .hrt file with embedded textures)");
+    return makeError(ErrorCode::Unsupported, path, 0, "the project has no export to read files from (a .hrt file with embedded textures)");
   }
   try {
     Result<std::unique_ptr<io::ExportSource>> source = io::openExport(project.origin, limits);
     if (!source) return source.error();
     return (*source)->read(path);
   } catch (const std::bad_alloc&) {   // an error like any other, as for loading
-    return makeError(path, 0, "out of memory while reading");
+    return makeError(ErrorCode::OutOfMemory, path, 0, "out of memory while reading");
   }
 }
 
 Result<std::string> readArchiveFile(std::span<const std::byte> archive, std::string_view name,
                                     std::string_view relativePath, const LoadLimits& limits) {
   if (archive.size() > limits.maxTotalBytes) {
-    return makeError(std::string(name), 0, "the archive is larger than the load limit");
+    return makeError(ErrorCode::Limit, std::string(name), 0, "the archive is larger than the load limit");
   }
   Result<std::unique_ptr<io::ExportSource>> source = io::openZipMemory(
       std::string(reinterpret_cast<const char*>(archive.data()), archive.size()), std::string(name), limits);

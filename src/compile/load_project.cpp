@@ -61,7 +61,7 @@ struct Pipeline {
       if (stated && !thorough) continue;
       Result<std::string> bytes = source.read(sheet.filename);
       if (!bytes) {
-        fail(makeError(sheets.file, sheet.line, "sheet '" + sheet.name + "' (" + sheet.resolution +
+        fail(makeError(bytes.error().code, sheets.file, sheet.line, "sheet '" + sheet.name + "' (" + sheet.resolution +
                                                     "): " + bytes.error().toString()));
         continue;
       }
@@ -158,7 +158,7 @@ Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& o
   // accepts, every reader of .hrt files accepts too (cheap next to parsing).
   Result<Project> verified = binary::openImage(binary::imageOf(project), source.description(), options.limits);
   if (!verified) {
-    return Error{verified.error().where, "compiled project fails verification: " + verified.error().message};
+    return Error{verified.error().code, verified.error().where, "compiled project fails verification: " + verified.error().message};
   }
   if (images == SheetImages::FromSource) project.origin = source.description();
   loaded.project = std::make_shared<const Project>(std::move(project));
@@ -188,12 +188,12 @@ Result<LoadedProject> loadFromReader(ByteReader& reader, const std::string& name
   const binary::InputKind kind = binary::kindOfBytes(first);
   if (kind == binary::InputKind::Compiled) return openCompiledProject(reader, name, options);
   if (kind != binary::InputKind::Archive) {
-    return makeError(name, 0, "neither a .tbg (ZIP) archive nor a compiled .hrt (it starts with bytes " +
+    return makeError(ErrorCode::Unsupported, name, 0, "neither a .tbg (ZIP) archive nor a compiled .hrt (it starts with bytes " +
                                   io::hexBytes(std::string_view(reinterpret_cast<const char*>(first.data()), first.size())) + "); an export folder opens by its path");
   }
   const uint64_t size = reader.size();
   if (size > options.limits.maxTotalBytes || size > std::string().max_size()) {
-    return makeError(name, 0, "archive of " + std::to_string(size) + " bytes exceeds the limit of " +
+    return makeError(ErrorCode::Limit, name, 0, "archive of " + std::to_string(size) + " bytes exceeds the limit of " +
                                   std::to_string(options.limits.maxTotalBytes));
   }
   // The archive whole in memory, as openZipFile keeps archives of ordinary size: libzip then
@@ -213,7 +213,7 @@ Result<LoadedProject> loadProject(const std::string& path, const LoadOptions& op
   try {
     return loadFromPath(path, options);
   } catch (const std::bad_alloc&) {
-    return makeError(path, 0, "out of memory while loading");
+    return makeError(ErrorCode::OutOfMemory, path, 0, "out of memory while loading");
   }
 }
 
@@ -222,7 +222,7 @@ Result<LoadedProject> loadProject(ByteReader& reader, std::string_view name, con
   try {
     return loadFromReader(reader, file, options);
   } catch (const std::bad_alloc&) {
-    return makeError(file, 0, "out of memory while loading");
+    return makeError(ErrorCode::OutOfMemory, file, 0, "out of memory while loading");
   }
 }
 

@@ -68,14 +68,14 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
   if (sprite.sourceX < 0 || sprite.sourceY < 0 || sprite.w < 0 || sprite.h < 0 ||
       int64_t{sprite.sourceX} + sprite.w > size->width ||
       int64_t{sprite.sourceY} + sprite.h > size->height) {
-    return makeError(cropPath, sprite.line,
+    return makeError(ErrorCode::Inconsistent, cropPath, sprite.line,
                      "crop rect " + rectText(sprite.sourceX, sprite.sourceY, sprite.w, sprite.h) +
                          " lies outside " + pngName + " (" + std::to_string(size->width) + "x" +
                          std::to_string(size->height) + ")");
   }
   if (int64_t{sprite.w} + 2 * kBorder > limits.maxImageSide ||
       int64_t{sprite.h} + 2 * kBorder > limits.maxImageSide) {
-    return makeError(cropPath, sprite.line,
+    return makeError(ErrorCode::Limit, cropPath, sprite.line,
                      "sprite is " + std::to_string(sprite.w) + "x" + std::to_string(sprite.h) +
                          ", too large for a sheet of at most " +
                          std::to_string(limits.maxImageSide) + " pixels a side");
@@ -104,7 +104,7 @@ Status packSheet(xml::SpriteSheetDoc& sheet, const std::string& folder, const Lo
   const int32_t maxSide =
       static_cast<int32_t>(std::min<uint32_t>(limits.maxImageSide, INT_MAX / 2));
   if (sheet.sprites.size() > static_cast<size_t>(INT_MAX)) {
-    return makeError(folder, 0, "too many sprites");
+    return makeError(ErrorCode::Limit, folder, 0, "too many sprites");
   }
   std::vector<stbrp_rect> rects(sheet.sprites.size());
   int64_t area = 0;
@@ -143,7 +143,7 @@ Status packSheet(xml::SpriteSheetDoc& sheet, const std::string& folder, const Lo
     width *= 2;
   }
   if (!fitWidth) {
-    return makeError(folder, 0,
+    return makeError(ErrorCode::Limit, folder, 0,
                      std::to_string(sheet.sprites.size()) + " sprites do not fit in one " +
                          std::to_string(maxSide) + "x" + std::to_string(maxSide) + " sheet");
   }
@@ -221,10 +221,10 @@ Result<image::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sp
   const std::string where = "sprites/" + sheet.name + "/" + sheet.resolution;
   const int32_t width = sheet.width.value_or(0);
   const int32_t height = sheet.height.value_or(0);
-  if (!sheet.packed) return makeError(where, 0, "not a packed sheet");
+  if (!sheet.packed) return makeError(ErrorCode::InvalidArgument, where, 0, "not a packed sheet");
   if (width <= 0 || height <= 0 || static_cast<uint32_t>(width) > limits.maxImageSide ||
       static_cast<uint32_t>(height) > limits.maxImageSide) {
-    return makeError(
+    return makeError(ErrorCode::Limit,
         where, 0,
         "invalid packed sheet size " + std::to_string(width) + "x" + std::to_string(height));
   }
@@ -240,7 +240,7 @@ Result<image::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sp
     const std::string& file = sprite.file.empty() ? sprite.sourceImage : sprite.file;
     if (sprite.x < 0 || sprite.y < 0 || int64_t{sprite.x} + sprite.w > width ||
         int64_t{sprite.y} + sprite.h > height) {
-      return makeError(file, sprite.line,
+      return makeError(ErrorCode::Inconsistent, file, sprite.line,
                        "sprite rect " + rectText(sprite.x, sprite.y, sprite.w, sprite.h) +
                            " lies outside its " + std::to_string(width) + "x" +
                            std::to_string(height) + " sheet");
@@ -257,7 +257,7 @@ Result<image::Image> assemblePackedSheet(io::ExportSource& source, const xml::Sp
     if (sprite.sourceX < 0 || sprite.sourceY < 0 ||
         int64_t{sprite.sourceX} + sprite.w > png->width ||
         int64_t{sprite.sourceY} + sprite.h > png->height) {
-      return makeError(file, sprite.line,
+      return makeError(ErrorCode::Inconsistent, file, sprite.line,
                        "crop rect " + rectText(sprite.sourceX, sprite.sourceY, sprite.w, sprite.h) +
                            " lies outside " + sprite.sourceImage);
     }

@@ -45,9 +45,9 @@ class Compiler {
   }
 
  private:
-  void error(const std::string& file, uint32_t line, std::string message) {
+  void error(ErrorCode code, const std::string& file, uint32_t line, std::string message) {
     diagnostics_.push_back({Severity::Error, {file, line, -1}, message});
-    if (!firstError_) firstError_ = makeError(file, line, std::move(message));
+    if (!firstError_) firstError_ = makeError(code, file, line, std::move(message));
   }
   void warn(const std::string& file, uint32_t line, std::string message) {
     diagnostics_.push_back({Severity::Warning, {file, line, -1}, std::move(message)});
@@ -62,7 +62,7 @@ class Compiler {
       }
       Status s = buildSkeleton(doc, file, limits_, strings_, project_, diagnostics_);
       if (!s) {
-        error(s.error().where.file, s.error().where.line, s.error().message);
+        error(s.error().code, s.error().where.file, s.error().where.line, s.error().message);
         continue;
       }
       skeletonByName_.emplace(doc.name, static_cast<Index>(project_.skeletons.size() - 1));
@@ -232,7 +232,7 @@ class Compiler {
       Range seq{static_cast<Index>(project_.exposures.size()), 0};
       for (const auto& drw : drawing.drws) {
         if (drw.frame + drw.repeat > limits_.maxFrame) {
-          error(docs_.drawingAnimations.file, drw.line,
+          error(ErrorCode::Limit, docs_.drawingAnimations.file, drw.line,
                 "exposure of '" + drw.name + "' ends after frame " + std::to_string(limits_.maxFrame) +
                     " (the limit)");
           continue;
@@ -256,7 +256,7 @@ class Compiler {
   Index bindingFor(const xml::PlayDoc& play, const std::string& file) {
     auto sk = skeletonByName_.find(play.skeleton);
     if (sk == skeletonByName_.end()) {
-      error(file, play.line, "play '" + play.name + "' names skeleton '" + play.skeleton +
+      error(ErrorCode::Inconsistent, file, play.line, "play '" + play.name + "' names skeleton '" + play.skeleton +
                                  "', which skeleton.xml does not define");
       return kNoIndex;
     }
@@ -264,13 +264,13 @@ class Compiler {
     if (auto it = animationByName_.find(play.animation); it != animationByName_.end()) {
       anim = it->second;
     } else {
-      error(file, play.line, "play '" + play.name + "' names animation '" + play.animation +
+      error(ErrorCode::Inconsistent, file, play.line, "play '" + play.name + "' names animation '" + play.animation +
                                  "', which animation.xml does not define");
     }
     if (auto it = drawingAnimationByName_.find(play.drawingAnimation); it != drawingAnimationByName_.end()) {
       drawing = it->second;
     } else {
-      error(file, play.line, "play '" + play.name + "' names drawing animation '" +
+      error(ErrorCode::Inconsistent, file, play.line, "play '" + play.name + "' names drawing animation '" +
                                  play.drawingAnimation + "', which drawingAnimation.xml does not define");
     }
     auto key = std::make_tuple(sk->second, anim, drawing);
@@ -366,7 +366,7 @@ class Compiler {
         // Like every path an export names, a sound's file stays inside the export.
         const std::optional<std::string> path = model::normalizeRelativePath("audio/" + s.name);
         if (!path || path->rfind("audio/", 0) != 0) {
-          error(docs_.stage.file, s.line, "sound '" + s.name + "' names a file outside the export's audio folder");
+          error(ErrorCode::Inconsistent, docs_.stage.file, s.line, "sound '" + s.name + "' names a file outside the export's audio folder");
           continue;
         }
         project_.sounds.push_back({strings_.add(s.name), strings_.add(*path), toFloat(s.time)});
@@ -397,7 +397,7 @@ class Compiler {
         sheet.height = doc->height.value_or(0);
         const auto side = static_cast<int64_t>(limits_.maxImageSide);
         if (sheet.width < 0 || sheet.height < 0 || sheet.width > side || sheet.height > side) {
-          error(file, doc->line, "sheet '" + doc->name + "' (" + doc->resolution + ") is " +
+          error(ErrorCode::Limit, file, doc->line, "sheet '" + doc->name + "' (" + doc->resolution + ") is " +
                                      std::to_string(sheet.width) + "x" + std::to_string(sheet.height) +
                                      ", beyond the limit of " + std::to_string(side) + " pixels a side");
           sheet.width = sheet.height = 0;
@@ -411,7 +411,7 @@ class Compiler {
           if (s.x < 0 || s.y < 0 || s.w < 0 || s.h < 0 || s.w > side || s.h > side ||
               (sheet.width > 0 && int64_t{s.x} + s.w > sheet.width) ||
               (sheet.height > 0 && int64_t{s.y} + s.h > sheet.height)) {
-            error(where, s.line, "sprite '" + s.name + "' rect " + std::to_string(s.x) + "," +
+            error(ErrorCode::Inconsistent, where, s.line, "sprite '" + s.name + "' rect " + std::to_string(s.x) + "," +
                                      std::to_string(s.y) + "," + std::to_string(s.w) + "," +
                                      std::to_string(s.h) + " lies outside its " +
                                      std::to_string(sheet.width) + "x" + std::to_string(sheet.height) +

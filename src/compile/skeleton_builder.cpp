@@ -92,11 +92,11 @@ class Builder {
       uint32_t steps = 0;
       for (int a = in; a >= 0; a = temp_[a].parent) {
         if (++steps > limits_.maxTreeDepth + 2) {
-          return makeError(file_, link.line, "skeleton '" + doc_.name + "' is deeper than " +
+          return makeError(ErrorCode::Limit, file_, link.line, "skeleton '" + doc_.name + "' is deeper than " +
                                                  std::to_string(limits_.maxTreeDepth) + " levels");
         }
         if (a == out) {
-          return makeError(file_, link.line,
+          return makeError(ErrorCode::Inconsistent, file_, link.line,
                            "cyclic link: '" + link.out + "' is already an ancestor of '" +
                                link.in + "' in skeleton '" + doc_.name + "'");
         }
@@ -107,7 +107,7 @@ class Builder {
     }
 
     if (tooMany_) {
-      return makeError(file_, doc_.line, "skeleton '" + doc_.name + "' has more than " +
+      return makeError(ErrorCode::Limit, file_, doc_.line, "skeleton '" + doc_.name + "' has more than " +
                                              std::to_string(limits_.maxNodesPerSkeleton) + " nodes");
     }
     Skeleton skeleton;
@@ -120,7 +120,7 @@ class Builder {
     }
     skeleton.nodes.count = static_cast<uint32_t>(project_.nodes.size() - skeleton.nodes.first);
     if (skeleton.nodes.count > limits_.maxNodesPerSkeleton) {
-      return makeError(file_, doc_.line, "skeleton '" + doc_.name + "' has more than " +
+      return makeError(ErrorCode::Limit, file_, doc_.line, "skeleton '" + doc_.name + "' has more than " +
                                              std::to_string(limits_.maxNodesPerSkeleton) + " nodes");
     }
     project_.skeletons.push_back(skeleton);
@@ -156,7 +156,7 @@ class Builder {
   // transform parent is t's parent, reference §10/§11), then its other children in link order.
   Status emit(int t, Index parent, Index effectOwner, uint32_t depth) {
     if (depth > limits_.maxTreeDepth) {
-      return makeError(file_, temp_[t].line, "skeleton '" + doc_.name + "' is deeper than " +
+      return makeError(ErrorCode::Limit, file_, temp_[t].line, "skeleton '" + doc_.name + "' is deeper than " +
                                                  std::to_string(limits_.maxTreeDepth) + " levels");
     }
     const TempNode& tn = temp_[t];

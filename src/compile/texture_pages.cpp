@@ -66,7 +66,7 @@ Status splitSheetsIntoPages(ProjectData& p, uint32_t maxSide) {
     for (Index s : pending) {
       const Sprite& sp = p.sprites[s];
       if (sp.w + 2 * kBorder > side || sp.h + 2 * kBorder > side) {
-        return makeError(std::string(p.str(sp.sourceImage.size ? sp.sourceImage : original.filename)), 0,
+        return makeError(ErrorCode::Limit, std::string(p.str(sp.sourceImage.size ? sp.sourceImage : original.filename)), 0,
                          "sprite '" + std::string(p.str(sp.name)) + "' is " + std::to_string(sp.w) + "x" +
                              std::to_string(sp.h) + ", too large for texture pages of " + std::to_string(side) +
                              " pixels a side (with its 1-pixel border)");

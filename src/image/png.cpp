@@ -25,8 +25,8 @@ uint32_t bigEndian32(std::string_view bytes, size_t at) {
          static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 3]));
 }
 
-Error pngError(const std::string& file, int64_t offset, std::string message) {
-  return Error{Location{file, 0, offset}, std::move(message)};
+Error pngError(ErrorCode code, const std::string& file, int64_t offset, std::string message) {
+  return Error{code, Location{file, 0, offset}, std::move(message)};
 }
 
 uint8_t premultiply(uint8_t c, uint8_t a) {
@@ -47,21 +47,21 @@ void appendToString(void* context, void* data, int size) {
 
 Result<ImageSize> readPngSize(std::string_view bytes, const std::string& file) {
   if (bytes.substr(0, kSignature.size()) != kSignature.substr(0, bytes.size())) {
-    return pngError(file, 0, "not a PNG file (no PNG signature)");
+    return pngError(ErrorCode::Unsupported, file, 0, "not a PNG file (no PNG signature)");
   }
   if (bytes.size() < kHeaderBytes) {
-    return pngError(file, static_cast<int64_t>(bytes.size()),
+    return pngError(ErrorCode::Corrupt, file, static_cast<int64_t>(bytes.size()),
                     "truncated PNG: " + std::to_string(bytes.size()) +
                         " bytes, the header alone needs " + std::to_string(kHeaderBytes));
   }
   if (bigEndian32(bytes, 8) != 13 || bytes.substr(12, 4) != "IHDR") {
-    return pngError(file, 8, "corrupt PNG: the first chunk is not a 13-byte IHDR");
+    return pngError(ErrorCode::Corrupt, file, 8, "corrupt PNG: the first chunk is not a 13-byte IHDR");
   }
   const uint32_t width = bigEndian32(bytes, 16);
   const uint32_t height = bigEndian32(bytes, 20);
   // PNG allows 1 .. 2^31-1 per side.
   if (width == 0 || height == 0 || width > INT32_MAX || height > INT32_MAX) {
-    return pngError(
+    return pngError(ErrorCode::Corrupt,
         file, 16,
         "corrupt PNG: invalid size " + std::to_string(width) + "x" + std::to_string(height));
   }
@@ -74,13 +74,13 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
   const auto w = static_cast<uint64_t>(size->width);
   const auto h = static_cast<uint64_t>(size->height);
   if (w > limits.maxImageSide || h > limits.maxImageSide) {
-    return pngError(file, 16,
+    return pngError(ErrorCode::Limit, file, 16,
                     "image is " + std::to_string(w) + "x" + std::to_string(h) +
                         " pixels, more than the limit of " + std::to_string(limits.maxImageSide) +
                         " per side");
   }
   if (bytes.size() > limits.maxFileBytes || bytes.size() > static_cast<size_t>(INT_MAX)) {
-    return pngError(file, -1, "PNG file is too large (" + std::to_string(bytes.size()) + " bytes)");
+    return pngError(ErrorCode::Limit, file, -1, "PNG file is too large (" + std::to_string(bytes.size()) + " bytes)");
   }
 
   // stb_image needs at most: the IDAT data (≤ the file, in a buffer that grows by doubling), the
@@ -98,9 +98,10 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
                             &channels, 4),
       stbi_image_free);
   if (pixels == nullptr) {
+    if (cap.outOfMemory()) return pngError(ErrorCode::OutOfMemory, file, -1, "out of memory while decoding the PNG");
     const char* reason = stbi_failure_reason();
     PngDamage damage = locatePngDamage(bytes, reason != nullptr ? reason : "unknown");
-    return pngError(file, damage.offset, std::move(damage.message));
+    return pngError(ErrorCode::Corrupt, file, damage.offset, std::move(damage.message));
   }
   Image image;
   image.width = x;
@@ -108,7 +109,7 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
   const size_t count = static_cast<size_t>(x) * static_cast<size_t>(y) * 4;
   image.rgba.assign(pixels.get(), pixels.get() + count);
   if (x != size->width || y != size->height) {
-    return pngError(file, 16, "corrupt PNG: decoded size differs from the header");
+    return pngError(ErrorCode::Corrupt, file, 16, "corrupt PNG: decoded size differs from the header");
   }
   for (size_t i = 0; i < count; i += 4) {
     const uint8_t a = image.rgba[i + 3];
@@ -124,7 +125,7 @@ Result<std::string> encodePng(const Image& image) {
   if (image.width <= 0 || image.height <= 0 || image.width > INT_MAX / 4 ||
       image.rgba.size() !=
           static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
-    return makeError("<image>", 0,
+    return makeError(ErrorCode::InvalidArgument, "<image>", 0,
                      "cannot encode PNG: invalid image " + std::to_string(image.width) + "x" +
                          std::to_string(image.height) + " with " +
                          std::to_string(image.rgba.size()) + " bytes");
@@ -144,7 +145,7 @@ Result<std::string> encodePng(const Image& image) {
   std::string out;
   if (stbi_write_png_to_func(appendToString, &out, image.width, image.height, 4, straight.data(),
                              image.width * 4) == 0) {
-    return makeError("<image>", 0, "cannot encode PNG (out of memory)");
+    return makeError(ErrorCode::OutOfMemory, "<image>", 0, "cannot encode PNG (out of memory)");
   }
   return out;
 }

@@ -14,7 +14,7 @@ namespace hrt::io {
 namespace {
 
 Error writeError(const std::string& path, const std::string& what, int error) {
-  return makeError(path, 0, what + ": " + std::generic_category().message(error));
+  return makeError(ErrorCode::Io, path, 0, what + ": " + std::generic_category().message(error));
 }
 
 // Creates "<folder>/.<name>.tmp-<pid>-<n>" exclusively; the counter keeps concurrent writers
@@ -61,7 +61,7 @@ void AtomicFileWriter::discard() {
 Status AtomicFileWriter::open(const std::string& path) {
   discard();
   path_ = path;
-  if (path.empty()) return makeError(path, 0, "cannot write: empty file name");
+  if (path.empty()) return makeError(ErrorCode::InvalidArgument, path, 0, "cannot write: empty file name");
   int error = 0;
   fd_ = createTemporary(path, tempPath_, error);
   if (fd_ < 0) {
@@ -73,7 +73,7 @@ Status AtomicFileWriter::open(const std::string& path) {
 }
 
 Status AtomicFileWriter::append(std::string_view bytes) {
-  if (fd_ < 0) return makeError(path_, 0, "cannot write: the file is not open");
+  if (fd_ < 0) return makeError(ErrorCode::State, path_, 0, "cannot write: the file is not open");
   int error = 0;
   if (!writeAll(fd_, bytes, error)) {
     discard();
@@ -83,7 +83,7 @@ Status AtomicFileWriter::append(std::string_view bytes) {
 }
 
 Status AtomicFileWriter::commit() {
-  if (fd_ < 0) return makeError(path_, 0, "cannot write: the file is not open");
+  if (fd_ < 0) return makeError(ErrorCode::State, path_, 0, "cannot write: the file is not open");
   int error = 0;
   const char* failed = nullptr;
   if (::fsync(fd_) != 0) {

@@ -33,8 +33,8 @@ class DirectorySource final : public ExportSource {
   // The file, or its first `most` bytes.
   Result<std::string> readUpTo(const std::string& relativePath, size_t most) {
     std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
-    if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
-    if (rel->empty()) return makeError(relativePath, 0, "not a file name");
+    if (!rel) return makeError(ErrorCode::InvalidArgument, relativePath, 0, "path is absolute or contains '..'; refused");
+    if (rel->empty()) return makeError(ErrorCode::InvalidArgument, relativePath, 0, "not a file name");
     const std::string full = (fs::path(root_) / *rel).string();
 
     // O_NONBLOCK: opening a FIFO planted in the export must not hang the loader.
@@ -42,9 +42,9 @@ class DirectorySource final : public ExportSource {
     if (fd < 0) {
       const int error = errno;
       if (error == ENOENT || error == ENOTDIR) {
-        return makeError(*rel, 0, "file not found in " + root_);
+        return makeError(ErrorCode::NotFound, *rel, 0, "file not found in " + root_);
       }
-      return makeError(*rel, 0, "cannot open: " + errnoText(error));
+      return makeError(ErrorCode::Io, *rel, 0, "cannot open: " + errnoText(error));
     }
     Result<std::string> result = readOpenFile(fd, *rel, most);
     ::close(fd);
@@ -71,9 +71,9 @@ class DirectorySource final : public ExportSource {
  private:
   Result<std::string> readOpenFile(int fd, const std::string& rel, size_t most) {
     struct stat st {};
-    if (::fstat(fd, &st) != 0) return makeError(rel, 0, "cannot read: " + errnoText(errno));
-    if (S_ISDIR(st.st_mode)) return makeError(rel, 0, "is a folder, not a file");
-    if (!S_ISREG(st.st_mode)) return makeError(rel, 0, "not a regular file");
+    if (::fstat(fd, &st) != 0) return makeError(ErrorCode::Io, rel, 0, "cannot read: " + errnoText(errno));
+    if (S_ISDIR(st.st_mode)) return makeError(ErrorCode::Io, rel, 0, "is a folder, not a file");
+    if (!S_ISREG(st.st_mode)) return makeError(ErrorCode::Io, rel, 0, "not a regular file");
     const auto declared = static_cast<uint64_t>(st.st_size);
     if (declared > limits_.maxFileBytes) return tooLarge(rel, declared);
     if (totalRead_ + declared > limits_.maxTotalBytes) return totalTooLarge(rel);
@@ -94,7 +94,7 @@ class DirectorySource final : public ExportSource {
       const ssize_t n = ::read(fd, bytes.data() + size, bytes.size() - size);
       if (n < 0) {
         if (errno == EINTR) continue;
-        return makeError(rel, 0, "cannot read: " + errnoText(errno));
+        return makeError(ErrorCode::Io, rel, 0, "cannot read: " + errnoText(errno));
       }
       if (n == 0) break;
       size += static_cast<size_t>(n);
@@ -107,13 +107,13 @@ class DirectorySource final : public ExportSource {
   }
 
   Error tooLarge(const std::string& rel, uint64_t size) const {
-    return makeError(rel, 0,
+    return makeError(ErrorCode::Limit, rel, 0,
                      "file is " + std::to_string(size) + " bytes, more than the limit of " +
                          std::to_string(limits_.maxFileBytes));
   }
 
   Error totalTooLarge(const std::string& rel) const {
-    return makeError(rel, 0,
+    return makeError(ErrorCode::Limit, rel, 0,
                      "reading it would pass the limit of " + std::to_string(limits_.maxTotalBytes) +
                          " bytes read from one export");
   }
@@ -145,7 +145,7 @@ Result<std::unique_ptr<ExportSource>> openDirectory(const std::string& root,
                                                     const LoadLimits& limits) {
   std::error_code ec;
   if (!fs::is_directory(root, ec)) {
-    return makeError(root, 0, ec ? "cannot open folder: " + ec.message() : "not a folder");
+    return makeError(ErrorCode::Io, root, 0, ec ? "cannot open folder: " + ec.message() : "not a folder");
   }
   return std::unique_ptr<ExportSource>(std::make_unique<DirectorySource>(root, limits));
 }

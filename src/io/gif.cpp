@@ -326,11 +326,11 @@ namespace {
 
 Status checkFrame(const image::Image& frame, int32_t width, int32_t height, size_t index) {
   if (frame.width != width || frame.height != height) {
-    return makeError("gif", 0, "frame " + std::to_string(index) + " is not " + std::to_string(width) + "x" +
+    return makeError(ErrorCode::InvalidArgument, "gif", 0, "frame " + std::to_string(index) + " is not " + std::to_string(width) + "x" +
                                    std::to_string(height) + " like the first");
   }
   if (frame.rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {
-    return makeError("gif", 0, "frame " + std::to_string(index) + " has the wrong number of pixel bytes");
+    return makeError(ErrorCode::InvalidArgument, "gif", 0, "frame " + std::to_string(index) + " has the wrong number of pixel bytes");
   }
   return {};
 }
@@ -349,7 +349,7 @@ bool GifColours::fitOnePalette() const { return all_.size() + (anyTransparent_ ?
 Result<GifEncoder> GifEncoder::begin(int32_t width, int32_t height, const GifColours& colours, int delayCentiseconds,
                                      bool loop, std::string& out) {
   if (width <= 0 || height <= 0 || width > 65535 || height > 65535) {
-    return makeError("gif", 0, "frame size " + std::to_string(width) + "x" + std::to_string(height) +
+    return makeError(ErrorCode::InvalidArgument, "gif", 0, "frame size " + std::to_string(width) + "x" + std::to_string(height) +
                                    " is outside 1…65535");
   }
   GifEncoder e;
@@ -390,7 +390,7 @@ Status GifEncoder::addFrame(const image::Image& frame, std::string& out) {
   bool transparent = false;
   const std::vector<uint32_t> keys = frameKeys(frame, transparent);
   if (transparent && !anyTransparent_) {
-    return makeError("gif", 0, "frame " + std::to_string(frames_ - 1) + " has transparent pixels the colours gathered for the GIF did not");
+    return makeError(ErrorCode::Internal, "gif", 0, "frame " + std::to_string(frames_ - 1) + " has transparent pixels the colours gathered for the GIF did not");
   }
   Palette local;
   std::vector<ColourCount> localHist;
@@ -439,7 +439,7 @@ Status GifEncoder::addFrame(const image::Image& frame, std::string& out) {
 void GifEncoder::finish(std::string& out) { out.push_back('\x3B'); }   // trailer
 
 Result<std::string> encodeGif(std::span<const image::Image> frames, int delayCentiseconds, bool loop) {
-  if (frames.empty()) return makeError("gif", 0, "no frames to encode");
+  if (frames.empty()) return makeError(ErrorCode::InvalidArgument, "gif", 0, "no frames to encode");
   for (size_t f = 0; f < frames.size(); ++f) {
     if (Status s = checkFrame(frames[f], frames[0].width, frames[0].height, f); !s) return s.error();
   }

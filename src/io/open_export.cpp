@@ -28,12 +28,12 @@ Result<std::unique_ptr<ExportSource>> openExport(const std::string& path,
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     const int error = errno;
-    return makeError(path, 0,
+    return makeError(error == ENOENT ? ErrorCode::NotFound : ErrorCode::Io, path, 0,
                      error == ENOENT ? std::string("no such folder or file")
                                      : "cannot open: " + std::generic_category().message(error));
   }
   if (S_ISDIR(st.st_mode)) return openDirectory(path, limits);
-  if (!S_ISREG(st.st_mode)) return makeError(path, 0, "neither a folder nor a regular file");
+  if (!S_ISREG(st.st_mode)) return makeError(ErrorCode::Unsupported, path, 0, "neither a folder nor a regular file");
 
   // Decided by content, not by the .tbg extension: renamed archives still open.
   char head[4] = {};
@@ -50,11 +50,11 @@ Result<std::unique_ptr<ExportSource>> openExport(const std::string& path,
     readError = errno;
   }
   if (got < 0) {
-    return makeError(path, 0, "cannot read: " + std::generic_category().message(readError));
+    return makeError(ErrorCode::Io, path, 0, "cannot read: " + std::generic_category().message(readError));
   }
   const std::string_view first(head, static_cast<size_t>(got));
   if (!looksLikeZip(first)) {
-    return makeError(path, 0,
+    return makeError(ErrorCode::Unsupported, path, 0,
                      "not a ZIP archive (it starts with bytes " +
                          hexBytes(first) +
                          ", expected 50 4b 03 04); give an export folder or a .tbg archive");

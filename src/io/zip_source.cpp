@@ -38,7 +38,7 @@ class ZipSource final : public ExportSource {
     zip_error_init(&error);
     zip_source_t* source = zip_source_file_create(path.c_str(), 0, -1, &error);
     if (source == nullptr) {
-      Error e = makeError(description_, 0, "cannot open (" + zipErrorText(&error) + ")");
+      Error e = makeError(ErrorCode::Io, description_, 0, "cannot open (" + zipErrorText(&error) + ")");
       zip_error_fini(&error);
       return e;
     }
@@ -52,7 +52,7 @@ class ZipSource final : public ExportSource {
     zip_error_init(&error);
     zip_source_t* source = zip_source_buffer_create(bytes_.data(), bytes_.size(), 0, &error);
     if (source == nullptr) {
-      Error e = makeError(description_, 0, "cannot open (" + zipErrorText(&error) + ")");
+      Error e = makeError(ErrorCode::OutOfMemory, description_, 0, "cannot open (" + zipErrorText(&error) + ")");
       zip_error_fini(&error);
       return e;
     }
@@ -69,9 +69,10 @@ class ZipSource final : public ExportSource {
   // The entry, or its first `most` bytes (inflating no further).
   Result<std::string> readUpTo(const std::string& relativePath, size_t most) {
     std::optional<std::string> rel = model::normalizeRelativePath(relativePath);
-    if (!rel) return makeError(relativePath, 0, "path is absolute or contains '..'; refused");
+    if (!rel) return makeError(ErrorCode::InvalidArgument, relativePath, 0, "path is absolute or contains '..'; refused");
+    if (rel->empty()) return makeError(ErrorCode::InvalidArgument, relativePath, 0, "not a file name");
     auto it = files_.find(*rel);
-    if (it == files_.end()) return makeError(*rel, 0, "file not found in " + description_);
+    if (it == files_.end()) return makeError(ErrorCode::NotFound, *rel, 0, "file not found in " + description_);
 
     zip_stat_t st;
     zip_stat_init(&st);
@@ -93,7 +94,7 @@ class ZipSource final : public ExportSource {
       const zip_int64_t n =
           zip_fread(file.get(), buffer, std::min<uint64_t>(sizeof buffer, uint64_t{most} - bytes.size()));
       if (n < 0) {
-        return makeError(*rel, 0,
+        return makeError(ErrorCode::Corrupt, *rel, 0,
                          "cannot read archive entry in " + description_ + " (" +
                              zip_file_strerror(file.get()) + ")" + whereIs(it->second));
       }
@@ -131,7 +132,7 @@ class ZipSource final : public ExportSource {
       zip_source_free(source);
       const bool notZip = zip_error_code_zip(&error) == ZIP_ER_NOZIP;
       const uint64_t size = archiveSize();
-      Error e = makeError(description_, 0, "");
+      Error e = makeError(ErrorCode::Corrupt, description_, 0, "");
       if (notZip) {
         // libzip finds no end-of-central-directory record: the end of the file is what is missing.
         e.where.offset = static_cast<int64_t>(size);
@@ -158,7 +159,7 @@ class ZipSource final : public ExportSource {
   Status index() {
     const zip_int64_t count = zip_get_num_entries(archive_.get(), 0);
     if (count < 0 || static_cast<uint64_t>(count) > limits_.maxArchiveEntries) {
-      return makeError(description_, 0,
+      return makeError(ErrorCode::Limit, description_, 0,
                        "archive has " + std::to_string(count) +
                            " entries, more than the limit of " +
                            std::to_string(limits_.maxArchiveEntries));
@@ -167,21 +168,21 @@ class ZipSource final : public ExportSource {
     for (zip_uint64_t i = 0; i < static_cast<zip_uint64_t>(count); ++i) {
       const char* rawName = zip_get_name(archive_.get(), i, 0);
       if (rawName == nullptr) {
-        return makeError(
+        return makeError(ErrorCode::Corrupt,
             description_, 0,
             "cannot read entry " + std::to_string(i) + " (" + zip_strerror(archive_.get()) + ")");
       }
       const std::string raw = rawName;
       std::optional<std::string> name = model::normalizeRelativePath(raw);
       if (!name) {
-        return makeError(description_, 0,
+        return makeError(ErrorCode::Unsupported, description_, 0,
                          "archive entry '" + raw + "' has an absolute path or a '..' component; refused" +
                              whereIs(i));
       }
       const bool isDir = !raw.empty() && (raw.back() == '/' || raw.back() == '\\');
       if (isDir || name->empty()) continue;
       if (!all.emplace(*name, i).second) {
-        return makeError(description_, 0, "archive holds '" + *name + "' twice; refused" + whereIs(i));
+        return makeError(ErrorCode::Unsupported, description_, 0, "archive holds '" + *name + "' twice; refused" + whereIs(i));
       }
     }
 
@@ -196,7 +197,7 @@ class ZipSource final : public ExportSource {
         }
       }
       if (roots.size() > 1) {
-        return makeError(description_, 0,
+        return makeError(ErrorCode::Unsupported, description_, 0,
                          "archive holds several exports (" + roots[0] + "stage.xml, " + roots[1] +
                              "stage.xml, ...); expected one");
       }
@@ -237,7 +238,7 @@ class ZipSource final : public ExportSource {
   }
 
   Error entryError(const std::string& rel) const {
-    return makeError(rel, 0,
+    return makeError(ErrorCode::Corrupt, rel, 0,
                      "cannot open archive entry in " + description_ + " (" + zip_strerror(archive_.get()) + ")" +
                          whereIs(files_.at(rel)));
   }
@@ -276,13 +277,13 @@ class ZipSource final : public ExportSource {
   }
 
   Error tooLarge(const std::string& rel, uint64_t size) const {
-    return makeError(rel, 0,
+    return makeError(ErrorCode::Limit, rel, 0,
                      "archive entry is " + std::to_string(size) +
                          " bytes, more than the limit of " + std::to_string(limits_.maxFileBytes));
   }
 
   Error totalTooLarge(const std::string& rel) const {
-    return makeError(rel, 0,
+    return makeError(ErrorCode::Limit, rel, 0,
                      "reading it would pass the limit of " + std::to_string(limits_.maxTotalBytes) +
                          " bytes read from one export");
   }
@@ -326,7 +327,7 @@ Result<std::unique_ptr<ExportSource>> openZipFile(const std::string& path,
 Result<std::unique_ptr<ExportSource>> openZipMemory(std::string bytes, const std::string& name,
                                                     const LoadLimits& limits) {
   // libzip takes zero bytes for an empty archive; an export never is one.
-  if (!looksLikeZip(bytes)) return makeError(name, 0, "not a ZIP archive (no PK signature)");
+  if (!looksLikeZip(bytes)) return makeError(ErrorCode::Unsupported, name, 0, "not a ZIP archive (no PK signature)");
   auto zip = std::make_unique<ZipSource>(name, std::move(bytes), limits);
   if (Status s = zip->openBytes(); !s) return s.error();
   return std::unique_ptr<ExportSource>(std::move(zip));

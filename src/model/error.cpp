@@ -17,6 +17,23 @@ std::string prefix(const Location& where) {
 }
 }  // namespace
 
+const char* errorCodeName(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::InvalidArgument: return "InvalidArgument";
+    case ErrorCode::NotFound: return "NotFound";
+    case ErrorCode::State: return "State";
+    case ErrorCode::Io: return "Io";
+    case ErrorCode::Parse: return "Parse";
+    case ErrorCode::Inconsistent: return "Inconsistent";
+    case ErrorCode::Corrupt: return "Corrupt";
+    case ErrorCode::Unsupported: return "Unsupported";
+    case ErrorCode::Limit: return "Limit";
+    case ErrorCode::OutOfMemory: return "OutOfMemory";
+    case ErrorCode::Internal: return "Internal";
+  }
+  return "unknown";
+}
+
 std::string Error::toString() const { return prefix(where) + message; }
 
 std::string Diagnostic::toString() const {

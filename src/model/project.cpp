@@ -64,7 +64,7 @@ Error unknownResolution(const Project& project, std::string_view resolution) {
   }
   std::string known;
   for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
-  return makeError("", 0, "no resolution named '" + std::string(resolution) + "' (" +
+  return runtimeError(ErrorCode::NotFound, "no resolution named '" + std::string(resolution) + "' (" +
                               (known.empty() ? std::string("the export has no sprite sheets") : "the export has " + known) +
                               ")");
 }

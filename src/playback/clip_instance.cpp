@@ -50,7 +50,7 @@ ClipInstance& ClipInstance::operator=(ClipInstance&&) noexcept = default;
 
 static Result<Index> findStageClip(const Project& pr, std::string_view name) {
   const Index clip = pr.findClip(name);
-  if (clip == kNoIndex) return makeError("", 0, "no clip named '" + std::string(name) + "'");
+  if (clip == kNoIndex) return runtimeError(ErrorCode::NotFound, "no clip named '" + std::string(name) + "'");
   return clip;
 }
 
@@ -105,14 +105,14 @@ double ClipInstance::framesPerSecond(const Clip& clip, const PlayOptions& option
 
 Status ClipInstance::start(Playing& playing, Index clip, const PlayOptions& options) {
   const Project& pr = *project_;
-  if (clip >= pr.clips.size()) return makeError("", 0, "clip index " + std::to_string(clip) + " does not exist");
+  if (clip >= pr.clips.size()) return runtimeError(ErrorCode::NotFound, "clip index " + std::to_string(clip) + " does not exist");
   const Clip& c = pr.clips[clip];
   if (c.kind != ClipKind::Stage) {
-    return makeError("", 0, "'" + std::string(pr.str(c.name)) + "' is a props clip: attach it with attachProp");
+    return runtimeError(ErrorCode::InvalidArgument, "'" + std::string(pr.str(c.name)) + "' is a props clip: attach it with attachProp");
   }
   Timeline timeline;
   if (Status s = timeline.start(options, c.length, framesPerSecond(c, options)); !s) {
-    return makeError("", 0, "cannot play '" + std::string(pr.str(c.name)) + "': " + s.error().message);
+    return runtimeError(s.error().code, "cannot play '" + std::string(pr.str(c.name)) + "': " + s.error().message);
   }
   auto slot = slotFor(clip);
   playing.slot = slot.value();
@@ -129,7 +129,7 @@ Status ClipInstance::prepare(std::string_view clip) {
   auto c = findStageClip(*project_, clip);
   if (!c) return c.error();
   if (project_->clips[c.value()].kind != ClipKind::Stage) {
-    return makeError("", 0, "'" + std::string(clip) + "' is a props clip: attach it with attachProp");
+    return runtimeError(ErrorCode::InvalidArgument, "'" + std::string(clip) + "' is a props clip: attach it with attachProp");
   }
   auto slot = slotFor(c.value());
   prepareDrawing(*slot.value());
@@ -169,14 +169,14 @@ Status ClipInstance::crossfade(std::string_view clip, double seconds, const Play
   if (!c) return c.error();
   // 0 × ∞ and NaN / NaN would make every matrix NaN: only a finite fade is one.
   if (!std::isfinite(seconds)) {
-    return makeError("", 0, "crossfade to '" + std::string(clip) + "': " + std::to_string(seconds) +
+    return runtimeError(ErrorCode::InvalidArgument, "crossfade to '" + std::string(clip) + "': " + std::to_string(seconds) +
                                 " is not a finite number of seconds");
   }
   if (!current_.slot || seconds <= 0) return play(c.value(), options);
   Playing next;
   if (Status s = start(next, c.value(), options); !s) return s;
   if (!next.slot->pose.canBlendWith(current_.slot->pose)) {
-    return makeError("", 0,
+    return runtimeError(ErrorCode::State,
                      "cannot crossfade from '" + std::string(project_->clipName(current_.slot->clip)) +
                          "' to '" + std::string(clip) + "': their plays use different skeletons or sheets");
   }
@@ -302,9 +302,9 @@ Status ClipInstance::setResolution(std::string_view resolution) {
 Status ClipInstance::setSkin(std::string_view group, std::string_view skin) {
   const Project& pr = *project_;
   const bool groupKnown = std::any_of(pr.groups.begin(), pr.groups.end(), [&](const Group& g) { return pr.str(g.name) == group; });
-  if (!groupKnown) return makeError("", 0, "no skin group named '" + std::string(group) + "'");
+  if (!groupKnown) return runtimeError(ErrorCode::NotFound, "no skin group named '" + std::string(group) + "'");
   const bool skinKnown = skin.empty() || std::any_of(pr.skins.begin(), pr.skins.end(), [&](const Skin& k) { return pr.str(k.name) == skin; });
-  if (!skinKnown) return makeError("", 0, "no skin named '" + std::string(skin) + "'");
+  if (!skinKnown) return runtimeError(ErrorCode::NotFound, "no skin named '" + std::string(skin) + "'");
   std::erase_if(skins_, [&](const auto& e) { return e.first == group; });
   if (!skin.empty()) skins_.emplace_back(group, skin);
   for (auto& s : slots_) configure(*s);

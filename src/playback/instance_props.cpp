@@ -11,17 +11,17 @@ Result<PropId> ClipInstance::attachProp(std::string_view propsClip, std::string_
                                         std::string_view parentPlay) {
   const Project& pr = *project_;
   const Index clip = pr.findClip(propsClip);
-  if (clip == kNoIndex) return makeError("", 0, "no props clip named '" + std::string(propsClip) + "'");
+  if (clip == kNoIndex) return runtimeError(ErrorCode::NotFound, "no props clip named '" + std::string(propsClip) + "'");
   const Clip& c = pr.clips[clip];
-  if (c.kind != ClipKind::Props) return makeError("", 0, "'" + std::string(propsClip) + "' is a stage, not a props clip");
+  if (c.kind != ClipKind::Props) return runtimeError(ErrorCode::InvalidArgument, "'" + std::string(propsClip) + "' is a stage, not a props clip");
   Index play = kNoIndex;
   for (Index p = 0; p < c.plays.count && play == kNoIndex; ++p) {
     if (pr.str(pr.plays[c.plays.first + p].name) == prop) play = p;
   }
   if (play == kNoIndex) {
-    return makeError("", 0, "props clip '" + std::string(propsClip) + "' has no prop named '" + std::string(prop) + "'");
+    return runtimeError(ErrorCode::NotFound, "props clip '" + std::string(propsClip) + "' has no prop named '" + std::string(prop) + "'");
   }
-  if (!current_.slot) return makeError("", 0, "attachProp: play a clip first, the prop hangs off one of its nodes");
+  if (!current_.slot) return runtimeError(ErrorCode::State, "attachProp: play a clip first, the prop hangs off one of its nodes");
 
   auto p = std::make_unique<Prop>(pr, clip);
   p->play = play;
@@ -34,7 +34,7 @@ Result<PropId> ClipInstance::attachProp(std::string_view propsClip, std::string_
   if (Status s = p->timeline.start(still, c.length, framesPerSecond(c, still)); !s) return s.error();
   resolveAnchor(*p);
   if (p->anchorPose == kNoIndex) {
-    return makeError("", 0,
+    return runtimeError(ErrorCode::NotFound,
                      "clip '" + std::string(pr.clipName(current_.slot->clip)) + "' has no node named '" +
                          std::string(anchorNode) + "' with drawings" +
                          (parentPlay.empty() ? std::string() : " in play '" + std::string(parentPlay) + "'"));
@@ -45,7 +45,7 @@ Result<PropId> ClipInstance::attachProp(std::string_view propsClip, std::string_
 }
 
 Status ClipInstance::playProp(PropId id, const PlayOptions& options) {
-  if (id >= props_.size() || !props_[id]) return makeError("", 0, "no prop with id " + std::to_string(id));
+  if (id >= props_.size() || !props_[id]) return runtimeError(ErrorCode::NotFound, "no prop with id " + std::to_string(id));
   Prop& p = *props_[id];
   const Clip& c = project_->clips[p.slot.clip];
   if (Status s = p.timeline.start(options, c.length, framesPerSecond(c, options)); !s) return s;
@@ -54,7 +54,7 @@ Status ClipInstance::playProp(PropId id, const PlayOptions& options) {
 }
 
 Status ClipInstance::detachProp(PropId id) {
-  if (id >= props_.size() || !props_[id]) return makeError("", 0, "no prop with id " + std::to_string(id));
+  if (id >= props_.size() || !props_[id]) return runtimeError(ErrorCode::NotFound, "no prop with id " + std::to_string(id));
   props_[id].reset();
   evaluate();
   return {};

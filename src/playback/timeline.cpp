@@ -33,12 +33,12 @@ Status Timeline::start(const PlayOptions& options, double clipLength, double fra
   const double first = options.firstFrame == 0 ? 1 : options.firstFrame;
   const double last = options.lastFrame == 0 ? std::max(clipLength, 1.0) : options.lastFrame;
   if (!std::isfinite(first) || !std::isfinite(last) || first < 1 || last < first) {
-    return makeError("", 0,
+    return runtimeError(ErrorCode::InvalidArgument,
                      "frame range " + std::to_string(first) + " … " + std::to_string(last) +
                          " is empty or starts before frame 1");
   }
   if (!std::isfinite(framesPerSecond) || framesPerSecond <= 0) {
-    return makeError("", 0, "frame rate " + std::to_string(framesPerSecond) + " is not a positive finite number");
+    return runtimeError(ErrorCode::InvalidArgument, "frame rate " + std::to_string(framesPerSecond) + " is not a positive finite number");
   }
   options_ = options;
   options_.speed = clampSpeed(options.speed, 1.0);

@@ -14,15 +14,15 @@ namespace {
 Result<std::string> readSheetFile(const std::filesystem::path& path, const std::string& name, const LoadLimits& limits) {
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return makeError(name, 0, "cannot read the sheet's image " + path.string() + ": " + ec.message());
+  if (ec) return makeError(ErrorCode::Io, name, 0, "cannot read the sheet's image " + path.string() + ": " + ec.message());
   if (size > limits.maxFileBytes) {
-    return makeError(name, 0, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
+    return makeError(ErrorCode::Limit, name, 0, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
                                   std::to_string(limits.maxFileBytes));
   }
   std::ifstream in(path, std::ios::binary);
   std::string bytes(static_cast<size_t>(size), '\0');
   if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) {
-    return makeError(name, 0, "cannot read the sheet's image " + path.string());
+    return makeError(ErrorCode::Io, name, 0, "cannot read the sheet's image " + path.string());
   }
   return bytes;
 }
@@ -40,7 +40,7 @@ Result<image::Image> sheetImage(const Project& project, Index sheet, const LoadL
   const bool folder = !project.origin.empty() && std::filesystem::is_directory(project.origin, ec);
   const std::optional<std::string> relative = model::normalizeRelativePath(name);
   if (s.packed || !folder || !relative || relative->empty()) {
-    return makeError(name, 0, std::string(s.packed ? "a sheet packed from loose sprites" : "a sheet inside an archive") +
+    return makeError(ErrorCode::Unsupported, name, 0, std::string(s.packed ? "a sheet packed from loose sprites" : "a sheet inside an archive") +
                                   " has no image the runtime can read: open the project with the importer "
                                   "(hrt::loadSheetPixels, libhrt_import) or convert it with --embed-textures");
   }

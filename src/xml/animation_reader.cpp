@@ -116,7 +116,7 @@ TimedValueDoc readCurve(Context& cx, pugi::xml_node node, CurveKind kind) {
       continue;
     }
     if (curve.points.size() >= maxPoints) {
-      cx.fail(child, "curve '" + curve.name + "' has more than " + std::to_string(maxPoints) +
+      cx.failLimit(child, "curve '" + curve.name + "' has more than " + std::to_string(maxPoints) +
                          " points");
     }
     curve.points.push_back(readPoint(cx, child, kind));
@@ -152,7 +152,7 @@ AnimationDoc readAnimation(Context& cx, pugi::xml_node node, uint64_t& curveCoun
           continue;
         }
         if (++curveCount > cx.limits().maxCurves) {
-          cx.fail(child, "more than " + std::to_string(cx.limits().maxCurves) +
+          cx.failLimit(child, "more than " + std::to_string(cx.limits().maxCurves) +
                              " timed values in this file");
         }
         section.timedValues.push_back(readCurve(cx, child, kind));

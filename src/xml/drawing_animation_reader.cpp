@@ -26,7 +26,7 @@ DrawingDoc readDrawing(Context& cx, pugi::xml_node node) {
       continue;
     }
     if (drawing.drws.size() >= cx.limits().maxExposuresPerDrawing) {
-      cx.fail(child, "drawing for node '" + drawing.node + "' has more than " +
+      cx.failLimit(child, "drawing for node '" + drawing.node + "' has more than " +
                          std::to_string(cx.limits().maxExposuresPerDrawing) + " exposures");
     }
     // offsetX/offsetY appear in some exports; the SDK ignores them and so do we.

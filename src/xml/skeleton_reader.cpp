@@ -34,7 +34,7 @@ void readNodes(Context& cx, pugi::xml_node nodes, SkeletonDoc& skeleton) {
                         "> (kept; the reference runtime ignores it)");
     }
     if (skeleton.nodes.size() >= cx.limits().maxNodesPerSkeleton) {
-      cx.fail(node, "skeleton '" + skeleton.name + "' has more than " +
+      cx.failLimit(node, "skeleton '" + skeleton.name + "' has more than " +
                         std::to_string(cx.limits().maxNodesPerSkeleton) + " nodes");
     }
     // Only <read> carries a visibility flag; other tags accept just id and name.

@@ -130,7 +130,7 @@ pugi::xml_node Context::parseRoot(pugi::xml_document& doc, const char* rootName)
   const char* data = text_.data() != nullptr ? text_.data() : "";
   const pugi::xml_parse_result result = doc.load_buffer(data, text_.size(), pugi::parse_default);
   if (!result) {
-    throw ReadFailure{makeError(file_, std::max<uint32_t>(1, lines_.lineOf(result.offset)),
+    throw ReadFailure{makeError(result.status == pugi::status_out_of_memory ? ErrorCode::OutOfMemory : ErrorCode::Parse, file_, std::max<uint32_t>(1, lines_.lineOf(result.offset)),
                                 std::string("malformed XML: ") + result.description())};
   }
   pugi::xml_node root;
@@ -142,7 +142,7 @@ pugi::xml_node Context::parseRoot(pugi::xml_document& doc, const char* rootName)
       warn(child, "extra top-level element <" + elementName(child) + "> ignored");
     }
   }
-  if (!root) throw ReadFailure{makeError(file_, 1, "no root element")};
+  if (!root) throw ReadFailure{makeError(ErrorCode::Parse, file_, 1, "no root element")};
   if (std::strcmp(root.name(), rootName) != 0) {
     fail(root, std::string("root element is <") + elementName(root) + ">, expected <" + rootName +
                    ">");
@@ -153,7 +153,11 @@ pugi::xml_node Context::parseRoot(pugi::xml_document& doc, const char* rootName)
 uint32_t Context::line(pugi::xml_node node) const { return lines_.lineOf(node.offset_debug()); }
 
 void Context::fail(pugi::xml_node node, const std::string& message) const {
-  throw ReadFailure{makeError(file_, line(node), message)};
+  throw ReadFailure{makeError(ErrorCode::Parse, file_, line(node), message)};
+}
+
+void Context::failLimit(pugi::xml_node node, const std::string& message) const {
+  throw ReadFailure{makeError(ErrorCode::Limit, file_, line(node), message)};
 }
 
 void Context::warn(pugi::xml_node node, const std::string& message) {
@@ -180,7 +184,7 @@ std::string Context::elementName(pugi::xml_node node) const {
 
 void Context::checkLength(pugi::xml_node node, std::string_view name, std::string_view value) const {
   if (name.size() > limits_.maxStringLength || value.size() > limits_.maxStringLength) {
-    fail(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
+    failLimit(node, "attribute " + quote(name) + " of <" + elementName(node) + "> is longer than " +
                    std::to_string(limits_.maxStringLength) + " bytes");
   }
 }
@@ -229,7 +233,7 @@ std::vector<pugi::xml_node> Context::children(pugi::xml_node node) {
   for (pugi::xml_node child : node.children()) {
     if (child.type() == pugi::node_element) {
       if (std::strlen(child.name()) > limits_.maxStringLength) {
-        fail(child, "element name longer than " + std::to_string(limits_.maxStringLength) +
+        failLimit(child, "element name longer than " + std::to_string(limits_.maxStringLength) +
                         " bytes");
       }
       out.push_back(child);
@@ -283,7 +287,7 @@ double Context::number(pugi::xml_node node, const char* name, std::string_view v
 double Context::frameNumber(pugi::xml_node node, const char* name, std::string_view value, double fallback) {
   const double out = number(node, name, value, fallback);
   if (value.data() != nullptr && std::fabs(out) > limits_.maxFrame) {
-    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " + quote(value) +
+    failLimit(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " + quote(value) +
                    ", beyond the frame limit " + std::to_string(static_cast<int64_t>(limits_.maxFrame)));
   }
   return out;
@@ -296,7 +300,7 @@ double Context::number(pugi::xml_node node, const char* name, double fallback) {
 std::optional<double> Context::optFrameNumber(pugi::xml_node node, const char* name) {
   const std::optional<double> value = optNumber(node, name);
   if (value && std::fabs(*value) > limits_.maxFrame) {
-    fail(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " +
+    failLimit(node, std::string("attribute '") + name + "' of <" + elementName(node) + "> is " +
                    quote(node.attribute(name).value()) + ", beyond the frame limit " +
                    std::to_string(static_cast<int64_t>(limits_.maxFrame)));
   }

@@ -59,6 +59,8 @@ class Context {
 
   uint32_t line(pugi::xml_node node) const;
   [[noreturn]] void fail(pugi::xml_node node, const std::string& message) const;
+  // The same for a LoadLimits bound exceeded (ErrorCode::Limit; fail is ErrorCode::Parse).
+  [[noreturn]] void failLimit(pugi::xml_node node, const std::string& message) const;
   void warn(pugi::xml_node node, const std::string& message);
 
   // Warns about attributes not in `known`; fails on over-long names or values.

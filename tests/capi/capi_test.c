@@ -133,6 +133,8 @@ static void test_errors(void) {
   hrt_locator locator;
   const hrt_event* events = NULL;
   size_t count = 0;
+  char not_export[4096]; /* a file that exists and is no export at all: the demo's README */
+  snprintf(not_export, sizeof not_export, "%s/README.md", demo_folder);
   const hrt_point* points = NULL;
   hrt_node_hit hit;
 
@@ -145,25 +147,26 @@ static void test_errors(void) {
 
   /* Bad paths: a load error naming the problem, and no project. */
   project = (hrt_project*)&u; /* must be reset to null */
-  CHECK_FAILS(hrt_project_open("/nonexistent/hrt/export", &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open("/nonexistent/hrt/export", &project), HRT_ERROR_NOT_FOUND);
   CHECK(project == NULL);
   CHECK(strstr(hrt_last_error(), "nonexistent") != NULL);
   CHECK_FAILS(hrt_project_open(demo_folder, NULL), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_project_open(NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
-  CHECK_FAILS(hrt_project_open("", &project), HRT_ERROR_LOAD);
-  /* A file that is no export at all: this source file. */
-  CHECK_FAILS(hrt_project_open(__FILE__, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open("", &project), HRT_ERROR_NOT_FOUND);
+  /* A file that is no export at all (the path of this source file need not exist where the test
+   * runs: that is HRT_ERROR_NOT_FOUND). */
+  CHECK_FAILS(hrt_project_open(not_export, &project), HRT_ERROR_UNSUPPORTED);
   /* Exports are the importer's: the runtime says so and where to go. */
   CHECK_FAILS(hrt_project_open(demo_folder, &project), HRT_ERROR_UNSUPPORTED);
   CHECK(project == NULL && strstr(hrt_last_error(), "hrt_import_open") != NULL && strstr(hrt_last_error(), "hrt convert") != NULL);
   CHECK_FAILS(hrt_project_open_with(demo_tbg, NULL, &project), HRT_ERROR_UNSUPPORTED);
   CHECK(strstr(hrt_last_error(), demo_tbg) != NULL && strstr(hrt_last_error(), "archive") != NULL);
   CHECK(strcmp(hrt_status_name(HRT_ERROR_UNSUPPORTED), "HRT_ERROR_UNSUPPORTED") == 0);
-  CHECK_FAILS(hrt_import_open("/nonexistent/hrt/export", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open("/nonexistent/hrt/export", NULL, &project), HRT_ERROR_NOT_FOUND);
   CHECK(project == NULL && strstr(hrt_last_error(), "nonexistent") != NULL);
   CHECK_FAILS(hrt_import_open(NULL, NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_import_open(demo_folder, NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
-  CHECK_FAILS(hrt_import_open(__FILE__, NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open(not_export, NULL, &project), HRT_ERROR_UNSUPPORTED);
 
   /* Null handles, for every function that takes one. */
   CHECK_FAILS(hrt_project_retain(NULL), HRT_ERROR_INVALID_ARGUMENT);
@@ -367,10 +370,10 @@ static void test_project(const char* path) {
     CHECK_OK(hrt_project_read_file(project, "audio/hop.wav", wav, size, &again));
     CHECK(again == size && memcmp(wav, "RIFF", 4) == 0 && memcmp(wav + 8, "WAVE", 4) == 0);
     free(wav);
-    CHECK_FAILS(hrt_project_read_file(project, "audio/none.wav", NULL, 0, &size), HRT_ERROR_LOAD);
+    CHECK_FAILS(hrt_project_read_file(project, "audio/none.wav", NULL, 0, &size), HRT_ERROR_NOT_FOUND);
     CHECK(strstr(hrt_last_error(), "audio/none.wav") != NULL);
-    CHECK_FAILS(hrt_project_read_file(project, "../demo/stage.xml", NULL, 0, &size), HRT_ERROR_LOAD);
-    CHECK_FAILS(hrt_project_read_file(project, "/etc/passwd", NULL, 0, &size), HRT_ERROR_LOAD);
+    CHECK_FAILS(hrt_project_read_file(project, "../demo/stage.xml", NULL, 0, &size), HRT_ERROR_INVALID_ARGUMENT);
+    CHECK_FAILS(hrt_project_read_file(project, "/etc/passwd", NULL, 0, &size), HRT_ERROR_INVALID_ARGUMENT);
     CHECK_FAILS(hrt_project_read_file(project, NULL, NULL, 0, &size), HRT_ERROR_INVALID_ARGUMENT);
     CHECK_FAILS(hrt_project_read_file(project, "audio/hop.wav", NULL, 0, NULL), HRT_ERROR_INVALID_ARGUMENT);
   }
@@ -733,7 +736,7 @@ static void test_pages(void) {
   CHECK(sheets_plain == 2 && sheets > sheets_plain);
   CHECK_OK(hrt_project_release(project));
   options.max_texture_side = 300; /* the balloon is 340 pixels tall */
-  CHECK_FAILS(hrt_import_open(demo_folder, &options, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open(demo_folder, &options, &project), HRT_ERROR_LIMIT);
   CHECK(project == NULL);
 }
 
@@ -1014,6 +1017,46 @@ static void test_instances(void) {
   for (i = 0; i < N; ++i) CHECK_OK(hrt_instance_destroy(instances[i])); /* the last frees the project */
 }
 
+static void test_prepare(void) {
+  /* Preparing a clip builds what playing it needs ahead of time; it plays the same afterwards. */
+  hrt_project* project = open_demo(demo_folder);
+  hrt_instance *prepared = NULL, *plain = NULL;
+  hrt_draw_data a, b;
+  int32_t playing = 1;
+  int step;
+  const hrt_event* events = NULL;
+  size_t count = 0;
+  REQUIRE(hrt_instance_create(project, &prepared) == HRT_OK);
+  REQUIRE(hrt_instance_create(project, &plain) == HRT_OK);
+  CHECK_OK(hrt_instance_prepare(prepared, "Hop_Walk"));
+  CHECK_OK(hrt_instance_playing(prepared, &playing));
+  CHECK(playing == 0); /* preparing plays nothing */
+  CHECK_FAILS(hrt_instance_draw_data(prepared, &a), HRT_ERROR_STATE);
+  CHECK_OK(hrt_instance_prepare(prepared, "Hop_Walk")); /* again: nothing more to do */
+  CHECK_OK(hrt_instance_play(prepared, "Hop_Walk", NULL));
+  CHECK_OK(hrt_instance_play(plain, "Hop_Walk", NULL));
+  for (step = 0; step < 10; ++step) {
+    CHECK_OK(hrt_instance_update(prepared, 1.0 / 60, &events, &count));
+    CHECK_OK(hrt_instance_update(plain, 1.0 / 60, &events, &count));
+  }
+  CHECK_OK(hrt_instance_draw_data(prepared, &a));
+  CHECK_OK(hrt_instance_draw_data(plain, &b));
+  CHECK(a.vertex_count == b.vertex_count && a.index_count == b.index_count && a.vertex_count > 0);
+  if (a.vertex_count == b.vertex_count && a.vertex_count > 0) {
+    CHECK(memcmp(a.vertices, b.vertices, a.vertex_count * sizeof *a.vertices) == 0);
+  }
+  /* Its errors: the status of each code. */
+  CHECK_FAILS(hrt_instance_prepare(NULL, "Hop_Walk"), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_prepare(prepared, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_prepare(prepared, "Hop_Dance"), HRT_ERROR_NOT_FOUND);
+  CHECK(strstr(hrt_last_error(), "Hop_Dance") != NULL);
+  CHECK_FAILS(hrt_instance_prepare(prepared, "Hop_Props"), HRT_ERROR_INVALID_ARGUMENT); /* a props clip */
+  CHECK(strstr(hrt_last_error(), "props clip") != NULL && strstr(hrt_last_error(), "<input>") == NULL);
+  CHECK_OK(hrt_instance_destroy(prepared));
+  CHECK_OK(hrt_instance_destroy(plain));
+  CHECK_OK(hrt_project_release(project));
+}
+
 /* ---- opening from memory and through a reader ---------------------------------------------- */
 
 typedef struct {
@@ -1107,7 +1150,7 @@ static void test_memory(void) {
   }
   { /* no export to read the sound from: an error that says so */
     size_t size = 0;
-    CHECK_FAILS(hrt_project_read_file(project, "audio/hop.wav", NULL, 0, &size), HRT_ERROR_LOAD);
+    CHECK_FAILS(hrt_project_read_file(project, "audio/hop.wav", NULL, 0, &size), HRT_ERROR_UNSUPPORTED);
   }
   CHECK_OK(hrt_project_release(project));
   CHECK_OK(hrt_import_open_memory(hrt.bytes, hrt.size, NULL, NULL, &project));
@@ -1120,16 +1163,16 @@ static void test_memory(void) {
   CHECK_FAILS(hrt_import_open_memory(NULL, 16, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_project_open_memory(hrt.bytes, hrt.size, "x", NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_import_open_memory(hrt.bytes, hrt.size, "x", NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
-  CHECK_FAILS(hrt_project_open_memory(NULL, 0, "empty.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_memory(NULL, 0, "empty.hrt", NULL, &project), HRT_ERROR_CORRUPT);
   CHECK(strstr(hrt_last_error(), "empty.hrt") != NULL);
-  CHECK_FAILS(hrt_import_open_memory(hrt.bytes, 0, "empty.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open_memory(hrt.bytes, 0, "empty.tbg", NULL, &project), HRT_ERROR_UNSUPPORTED);
   CHECK(strstr(hrt_last_error(), "empty.tbg") != NULL);
   /* Truncated: a load error naming the input and a byte offset. */
-  CHECK_FAILS(hrt_project_open_memory(hrt.bytes, hrt.size / 2, "half.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_memory(hrt.bytes, hrt.size / 2, "half.hrt", NULL, &project), HRT_ERROR_CORRUPT);
   CHECK(strstr(hrt_last_error(), "half.hrt at byte") != NULL);
-  CHECK_FAILS(hrt_import_open_memory(tbg.bytes, tbg.size / 2, "half.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open_memory(tbg.bytes, tbg.size / 2, "half.tbg", NULL, &project), HRT_ERROR_CORRUPT);
   CHECK(strstr(hrt_last_error(), "half.tbg") != NULL);
-  CHECK_FAILS(hrt_import_open_memory(hrt.bytes + 8, 64, "junk", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open_memory(hrt.bytes + 8, 64, "junk", NULL, &project), HRT_ERROR_UNSUPPORTED);
   CHECK(strstr(hrt_last_error(), "junk") != NULL);
   CHECK(project == NULL);
   CHECK_OK(hrt_project_release(reference));
@@ -1171,34 +1214,34 @@ static void test_reader(void) {
   src.true_size = hrt.size;
   src.fail_at = (int64_t)(hrt.size / 2);
   reader = reader_of(&src, hrt.size);
-  CHECK_FAILS(hrt_project_open_reader(&reader, "failing.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "failing.hrt", NULL, &project), HRT_ERROR_IO);
   CHECK(project == NULL && strstr(hrt_last_error(), "failing.hrt") != NULL &&
         strstr(hrt_last_error(), "HRT_ERROR_INTERNAL") != NULL);
   src.fail_at = 0;
-  CHECK_FAILS(hrt_import_open_reader(&reader, "failing.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open_reader(&reader, "failing.tbg", NULL, &project), HRT_ERROR_IO);
   CHECK(strstr(hrt_last_error(), "failing.tbg") != NULL);
 
   /* A size that lies: larger than the bytes (the reader refuses past its end), smaller (truncated),
    * and far beyond every limit (refused before anything is read or allocated). */
   src.fail_at = -1;
   reader = reader_of(&src, hrt.size + 100);
-  CHECK_FAILS(hrt_project_open_reader(&reader, "longer.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "longer.hrt", NULL, &project), HRT_ERROR_IO);
   CHECK(strstr(hrt_last_error(), "longer.hrt") != NULL);
   reader = reader_of(&src, hrt.size - 1);
-  CHECK_FAILS(hrt_project_open_reader(&reader, "shorter.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "shorter.hrt", NULL, &project), HRT_ERROR_CORRUPT);
   CHECK(strstr(hrt_last_error(), "shorter.hrt") != NULL);
   src.reads = 0;
   reader = reader_of(&src, UINT64_MAX);
-  CHECK_FAILS(hrt_project_open_reader(&reader, "huge.hrt", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "huge.hrt", NULL, &project), HRT_ERROR_LIMIT);
   CHECK(strstr(hrt_last_error(), "exceeds the limit") != NULL);
   src.bytes = tbg.bytes;
   src.true_size = tbg.size;
-  CHECK_FAILS(hrt_import_open_reader(&reader, "huge.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_import_open_reader(&reader, "huge.tbg", NULL, &project), HRT_ERROR_LIMIT);
   CHECK(strstr(hrt_last_error(), "exceeds the limit") != NULL);
   CHECK(src.reads <= 4); /* the first bytes only, to tell what it is */
   reader = reader_of(&src, 0);
-  CHECK_FAILS(hrt_project_open_reader(&reader, "none.hrt", NULL, &project), HRT_ERROR_LOAD);
-  CHECK_FAILS(hrt_import_open_reader(&reader, "none.tbg", NULL, &project), HRT_ERROR_LOAD);
+  CHECK_FAILS(hrt_project_open_reader(&reader, "none.hrt", NULL, &project), HRT_ERROR_CORRUPT);
+  CHECK_FAILS(hrt_import_open_reader(&reader, "none.tbg", NULL, &project), HRT_ERROR_UNSUPPORTED);
 
   /* Null arguments. */
   CHECK_FAILS(hrt_project_open_reader(NULL, "x", NULL, &project), HRT_ERROR_INVALID_ARGUMENT);
@@ -1247,6 +1290,8 @@ int main(int argc, char** argv) {
     test_skins();
   } else if (strcmp(which, "instances") == 0) {
     test_instances();
+  } else if (strcmp(which, "prepare") == 0) {
+    test_prepare();
   } else if (strcmp(which, "memory") == 0) {
     test_memory();
   } else if (strcmp(which, "reader") == 0) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hrt/hrt_import.h"
@@ -43,10 +44,15 @@ TEST(CapiReadArchiveFile, ReadsASoundOfATbgInMemoryAsTheFolderHasIt) {
 TEST(CapiReadArchiveFile, MissingFilesAndPathsLeavingTheExportAreErrors) {
   const std::string tbg = demoTbg();
   size_t size = 0;
-  for (const char* path : {"audio/none.wav", "../demo/stage.xml", "/etc/passwd", "audio/../../x", ""}) {
+  const std::pair<const char*, hrt_status> cases[] = {{"audio/none.wav", HRT_ERROR_NOT_FOUND},
+                                                       {"../demo/stage.xml", HRT_ERROR_INVALID_ARGUMENT},
+                                                       {"/etc/passwd", HRT_ERROR_INVALID_ARGUMENT},
+                                                       {"audio/../../x", HRT_ERROR_INVALID_ARGUMENT},
+                                                       {"", HRT_ERROR_INVALID_ARGUMENT}};
+  for (const auto& [path, status] : cases) {
     hrt_clear_error();
-    EXPECT_EQ(hrt_import_read_archive_file(tbg.data(), tbg.size(), "demo.tbg", path, nullptr, 0, &size), HRT_ERROR_LOAD)
-        << path;
+    EXPECT_EQ(hrt_import_read_archive_file(tbg.data(), tbg.size(), "demo.tbg", path, nullptr, 0, &size), status)
+        << path << ": " << hrt_last_error();
     EXPECT_STRNE(hrt_last_error(), "") << path;
   }
 }
@@ -55,13 +61,14 @@ TEST(CapiReadArchiveFile, BytesThatAreNotAnArchiveAreAnErrorNamingThem) {
   const std::string junk = "not a zip archive";
   size_t size = 0;
   EXPECT_EQ(hrt_import_read_archive_file(junk.data(), junk.size(), "junk.tbg", "audio/hop.wav", nullptr, 0, &size),
-            HRT_ERROR_LOAD);
+            HRT_ERROR_UNSUPPORTED);
   EXPECT_NE(std::string(hrt_last_error()).find("junk.tbg"), std::string::npos) << hrt_last_error();
-  EXPECT_EQ(hrt_import_read_archive_file(junk.data(), 0, nullptr, "audio/hop.wav", nullptr, 0, &size), HRT_ERROR_LOAD);
+  EXPECT_EQ(hrt_import_read_archive_file(junk.data(), 0, nullptr, "audio/hop.wav", nullptr, 0, &size),
+            HRT_ERROR_UNSUPPORTED);
   // A truncated archive.
   const std::string tbg = demoTbg();
   EXPECT_EQ(hrt_import_read_archive_file(tbg.data(), tbg.size() / 2, "half.tbg", "audio/hop.wav", nullptr, 0, &size),
-            HRT_ERROR_LOAD);
+            HRT_ERROR_CORRUPT);
 }
 
 TEST(CapiReadArchiveFile, NullArgumentsAreErrorsNotCrashes) {

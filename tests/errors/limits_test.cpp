@@ -35,6 +35,7 @@ void expectLimitError(const LoadOptions& options, const std::string& file, const
   Result<LoadedProject> loaded = e.load(options);
   ASSERT_FALSE(loaded) << "the lowered limit did not stop the load";
   const Error& err = loaded.error();
+  EXPECT_EQ(err.code, ErrorCode::Limit) << errorCodeName(err.code) << ": " << err.toString();
   EXPECT_EQ(err.where.file, file) << err.toString();
   ASSERT_GT(err.where.line, 0u) << err.toString();
   EXPECT_TRUE(contains(lineText(e.read(file), err.where.line), onLine))
@@ -102,6 +103,7 @@ TEST(Limits, ImageSideOfADecodedPng) {
     if (file != "spriteSheets/demo-hd.png") continue;
     Result<SheetPixels> pixels = loadSheetPixels(*loaded->project, s, limits);
     ASSERT_FALSE(pixels);
+    EXPECT_EQ(pixels.error().code, ErrorCode::Limit) << pixels.error().toString();
     expectAtByte(pixels.error(), file, 16, "image is 1024x512 pixels, more than the limit of 1000 per side");
     return;
   }
@@ -115,6 +117,7 @@ TEST(Limits, FileSize) {
   o.limits.maxFileBytes = 100000;
   Result<LoadedProject> loaded = e.load(o);
   ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, ErrorCode::Limit) << loaded.error().toString();
   EXPECT_EQ(loaded.error().toString(),
             e.root() + "/animation.xml: file is " + std::to_string(size) + " bytes, more than the limit of 100000");
 }
@@ -125,6 +128,7 @@ TEST(Limits, TotalBytesOfAnExport) {
   o.limits.maxTotalBytes = e.read("stage.xml").size() + e.read("skeleton.xml").size() + e.read("animation.xml").size() + 10;
   Result<LoadedProject> loaded = e.load(o);
   ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, ErrorCode::Limit) << loaded.error().toString();
   EXPECT_EQ(loaded.error().toString(), e.root() + "/drawingAnimation.xml: reading it would pass the limit of " +
                                            std::to_string(o.limits.maxTotalBytes) + " bytes read from one export");
 }
@@ -137,6 +141,7 @@ TEST(Limits, ArchiveEntryCountEntrySizeAndDecompressedTotal) {
   o.limits.maxArchiveEntries = 5;
   Result<LoadedProject> loaded = loadProject(path, o);
   ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, ErrorCode::Limit) << loaded.error().toString();
   EXPECT_EQ(loaded.error().where.file, path);
   EXPECT_TRUE(contains(loaded.error().message, "entries, more than the limit of 5")) << loaded.error().toString();
 
@@ -145,6 +150,7 @@ TEST(Limits, ArchiveEntryCountEntrySizeAndDecompressedTotal) {
   o.limits.maxFileBytes = 100000;
   loaded = loadProject(path, o);
   ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, ErrorCode::Limit) << loaded.error().toString();
   EXPECT_EQ(loaded.error().where.file, "animation.xml");
   EXPECT_TRUE(contains(loaded.error().message, "archive entry is " + std::to_string(e.read("animation.xml").size()) +
                                                    " bytes, more than the limit of 100000"))
@@ -155,6 +161,7 @@ TEST(Limits, ArchiveEntryCountEntrySizeAndDecompressedTotal) {
   o.limits.maxTotalBytes = 100000;
   loaded = loadProject(path, o);
   ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, ErrorCode::Limit) << loaded.error().toString();
   EXPECT_EQ(loaded.error().where.file, "animation.xml");
   EXPECT_TRUE(contains(loaded.error().message, "would pass the limit of 100000 bytes read from one export"))
       << loaded.error().toString();
@@ -170,6 +177,7 @@ TEST(Limits, CompiledFileSize) {
   o.limits.maxTotalBytes = 1000;
   Result<LoadedProject> loaded = loadProject(path, o);
   ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, ErrorCode::Limit) << loaded.error().toString();
   EXPECT_EQ(loaded.error().where.file, path);
   EXPECT_TRUE(contains(loaded.error().message, "1000")) << loaded.error().toString();
 }

@@ -10,7 +10,7 @@ target_compile_options(oom_test PRIVATE ${HRT_WARNINGS})
 add_dependencies(oom_test capi_test_data)   # demo.tbg and demo.hrt, made for the C API test
 set(HRT_OOM_INPUTS ${PROJECT_SOURCE_DIR}/examples/demo ${CMAKE_BINARY_DIR}/tests/capi/demo.tbg
     ${CMAKE_BINARY_DIR}/tests/capi/demo.hrt ${PROJECT_SOURCE_DIR}/examples/demo_loose.tbg)
-foreach(kind IN ITEMS folder tbg hrt)
+foreach(kind IN ITEMS folder tbg hrt capi)
   add_test(NAME oom.load_${kind} COMMAND oom_test ${kind} ${HRT_OOM_INPUTS})
   set_tests_properties(oom.load_${kind} PROPERTIES TIMEOUT 900)
 endforeach()

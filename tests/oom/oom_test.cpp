@@ -5,8 +5,9 @@
 // (or, where the failure was absorbed, the same result as a run with no failure), never crash;
 // under ASan, nothing may leak. libzip allocates with malloc and offers no hook: archive reading
 // is covered by the fuzzers and the .tbg error tests instead.
-//   oom_test folder|tbg|hrt|pixels|loose DEMO_FOLDER DEMO_TBG DEMO_HRT DEMO_LOOSE_TBG
+//   oom_test folder|tbg|hrt|capi|pixels|loose DEMO_FOLDER DEMO_TBG DEMO_HRT DEMO_LOOSE_TBG
 //     folder, tbg, hrt: loadProject of that form of the demo
+//     capi: hrt_import_open of the demo folder (HRT_ERROR_OUT_OF_MEMORY for every failure)
 //     pixels, loose: loadSheetPixels of every sheet of the demo folder / of the loose-sprite demo
 //                    (PNG decoding; packed sheets assembled from loose PNGs)
 #include <pugixml.hpp>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "hrt/convert.hpp"
+#include "hrt/hrt_import.h"
 #include "hrt/load.hpp"
 #include "hrt/textures.hpp"
 
@@ -64,6 +66,9 @@ void unhooked(F&& f) {
   gPaused = false;
 }
 
+// The first failing run whose error was not ErrorCode::OutOfMemory (empty: none was).
+std::string gWrongCode;
+
 // Runs `attempt` once to count its allocations, then once with each of them failing in turn.
 // `attempt` returns its error message (empty when it succeeded) and fills `result` with what it
 // computed, which an absorbed failure must reproduce.
@@ -95,18 +100,28 @@ int failEach(const std::string& what, const std::function<std::string(std::strin
     }
     ++absorbed;
   }
-  std::printf("oom_test: %ld failing runs returned an error, %ld absorbed the failure, none crashed\n", errors, absorbed);
+  if (!gWrongCode.empty()) {
+    std::fprintf(stderr, "oom_test: a failing allocation gave an error of another code than OutOfMemory: %s\n",
+                 gWrongCode.c_str());
+    return 1;
+  }
+  std::printf("oom_test: %ld failing runs returned an OutOfMemory error, %ld absorbed the failure, none crashed\n",
+              errors, absorbed);
   return 0;
 }
 
-// An error's text, never empty for an error (a message-less error is a failure of its own).
+// An error's text, never empty for an error (a message-less error is a failure of its own). An
+// allocation failing must be reported as OutOfMemory, not as damage to the input.
 std::string messageOf(const hrt::Error& error) {
+  if (error.code != hrt::ErrorCode::OutOfMemory && gWrongCode.empty()) {
+    gWrongCode = std::string(hrt::errorCodeName(error.code)) + ": " + error.toString();
+  }
   return error.message.empty() ? "an error without a message" : error.toString();
 }
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::fprintf(stderr, "usage: oom_test folder|tbg|hrt|pixels|loose DEMO_FOLDER DEMO_TBG DEMO_HRT DEMO_LOOSE_TBG\n");
+    std::fprintf(stderr, "usage: oom_test folder|tbg|hrt|capi|pixels|loose DEMO_FOLDER DEMO_TBG DEMO_HRT DEMO_LOOSE_TBG\n");
     return 2;
   }
   const std::string kind = argv[1];
@@ -124,6 +139,27 @@ int main(int argc, char** argv) {
           result = std::to_string(loaded->project->nodes.size()) + " nodes, " +
                    std::to_string(loaded->project->curves.size()) + " curves";
         }
+      });
+      return message;
+    });
+  }
+  if (kind == "capi") {
+    // The C API: every failing allocation is HRT_ERROR_OUT_OF_MEMORY.
+    const std::string path = argv[2];
+    return failEach("hrt_import_open of " + path, [&](std::string& result) {
+      hrt_project* project = nullptr;
+      const hrt_status status = hrt_import_open(path.c_str(), nullptr, &project);
+      std::string message;
+      unhooked([&] {
+        if (status != HRT_OK) {
+          message = std::string(hrt_status_name(status)) + ": " + hrt_last_error();
+          if (status != HRT_ERROR_OUT_OF_MEMORY && gWrongCode.empty()) gWrongCode = message;
+        } else {
+          uint32_t clips = 0;
+          hrt_project_clip_count(project, &clips);
+          result = std::to_string(clips) + " clips";
+        }
+        if (project) hrt_project_release(project);
       });
       return message;
     });

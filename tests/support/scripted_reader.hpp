@@ -19,8 +19,8 @@ class ScriptedReader final : public ByteReader {
     ++reads;
     largest = std::max<uint64_t>(largest, out.size());
     if (offset + out.size() > size_) ++outOfRange;
-    if (failAt && *failAt >= offset && *failAt < offset + out.size()) return Error{Location{}, failure};
-    if (offset > bytes_.size() || out.size() > bytes_.size() - offset) return Error{Location{}, "no such bytes"};
+    if (failAt && *failAt >= offset && *failAt < offset + out.size()) return Error{ErrorCode::Io, Location{}, failure};
+    if (offset > bytes_.size() || out.size() > bytes_.size() - offset) return Error{ErrorCode::Io, Location{}, "no such bytes"};
     std::memcpy(out.data(), bytes_.data() + offset, out.size());
     return {};
   }

@@ -117,7 +117,7 @@ test('bounds, hit tests, hull, locators, draw data and sheet pixels', async () =
 
 test('every error is an HrtError with hrt\'s message; disposed handles throw', () => {
   assert.throws(() => hrt.loadBytes(new Uint8Array([1, 2, 3]), 'broken.tbg'),
-                (e) => e.name === 'HrtError' && /^broken\.tbg: not a ZIP archive/.test(e.message) && e.statusName === 'HRT_ERROR_LOAD');
+                (e) => e.name === 'HrtError' && /^broken\.tbg: not a ZIP archive/.test(e.message) && e.statusName === 'HRT_ERROR_UNSUPPORTED');
   const p = hrt.loadBytes(tbg, 'demo.tbg');
   const i = p.createInstance();
   assert.throws(() => i.play('Nope'), /no clip named 'Nope'/);

@@ -14,7 +14,7 @@ bool endsWithNoCase(const std::string& s, const std::string& suffix) {
 }
 
 Error badName(const std::string& name, const std::string& why) {
-  return makeError("", 0, "-o '" + name + "': " + why);
+  return runtimeError(ErrorCode::InvalidArgument, "-o '" + name + "': " + why);
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ Result<PlayOptions> playOptions(const PlayArgs& args) {
   else if (args.mode == "loop") o.mode = PlayMode::Loop;
   else if (args.mode == "pingpong") o.mode = PlayMode::PingPong;
   else if (args.mode == "static") o.mode = PlayMode::Static;
-  else return makeError("", 0, "--mode expects once, loop, pingpong or static, got '" + args.mode + "'");
+  else return runtimeError(ErrorCode::InvalidArgument, "--mode expects once, loop, pingpong or static, got '" + args.mode + "'");
   o.passes = args.passes;
   o.reverse = args.reverse;
   o.speed = args.speed;
@@ -58,7 +58,7 @@ Result<PlayOptions> playOptions(const PlayArgs& args) {
       o.firstFrame = std::stod(args.range.substr(0, dots));
       o.lastFrame = std::stod(args.range.substr(dots + 2));
     } catch (const std::exception&) {
-      return makeError("", 0, "--range expects FIRST..LAST, got '" + args.range + "'");
+      return runtimeError(ErrorCode::InvalidArgument, "--range expects FIRST..LAST, got '" + args.range + "'");
     }
   }
   return o;

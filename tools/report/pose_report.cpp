@@ -32,7 +32,7 @@ Result<std::vector<double>> parseFrameList(const std::string& list) {
     if (comma == std::string::npos) comma = list.size();
     const std::string item = list.substr(pos, comma - pos);
     const size_t dots = item.find("..");
-    auto bad = [&] { return makeError("--frames", 0, "'" + item + "' is not a frame or a range a..b"); };
+    auto bad = [&] { return makeError(ErrorCode::InvalidArgument, "--frames", 0, "'" + item + "' is not a frame or a range a..b"); };
     if (dots != std::string::npos) {
       long a = 0, b = 0;
       const std::string sa = item.substr(0, dots), sb = item.substr(dots + 2);
@@ -75,7 +75,7 @@ const char* maskName(MaskMode m) { return m == MaskMode::Cutter ? "cutter" : "in
 Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseReportOptions& options) {
   const Clip& clip = pr.clips[clipIndex];
   ClipPose pose(pr, clipIndex);
-  if (Status s = pose.setResolution(options.resolution); !s) return makeError("--resolution", 0, s.error().message);
+  if (Status s = pose.setResolution(options.resolution); !s) return makeError(s.error().code, "--resolution", 0, s.error().message);
   for (const auto& [groupName, skinName] : options.skins) {
     Index group = kNoIndex;
     for (Index g = 0; g < clip.groups.count; ++g) {
@@ -85,8 +85,8 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
     for (Index s = 0; s < clip.skins.count; ++s) {
       if (pr.str(pr.skins[clip.skins.first + s].name) == skinName) skin = pr.skins[clip.skins.first + s].id;
     }
-    if (group == kNoIndex) return makeError("--skin", 0, "clip has no skin group '" + groupName + "'");
-    if (skin == kAllSkins - 1) return makeError("--skin", 0, "clip has no skin '" + skinName + "'");
+    if (group == kNoIndex) return makeError(ErrorCode::NotFound, "--skin", 0, "clip has no skin group '" + groupName + "'");
+    if (skin == kAllSkins - 1) return makeError(ErrorCode::NotFound, "--skin", 0, "clip has no skin '" + skinName + "'");
     pose.setSkin(group, skin);
   }
   const DeformWeights weights(pose, options.meshStep);

@@ -5,7 +5,7 @@ namespace hrt::viewer {
 
 Result<std::unique_ptr<GlWindow>> GlWindow::open(const std::string& title, int width, int height, bool visible) {
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
-    return makeError("SDL", 0, std::string("cannot start video (is there a display? try xvfb-run -a): ") + SDL_GetError());
+    return makeError(ErrorCode::Internal, "SDL", 0, std::string("cannot start video (is there a display? try xvfb-run -a): ") + SDL_GetError());
   }
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
@@ -15,10 +15,10 @@ Result<std::unique_ptr<GlWindow>> GlWindow::open(const std::string& title, int w
   const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_ALLOW_HIGHDPI | (visible ? SDL_WINDOW_RESIZABLE : SDL_WINDOW_HIDDEN);
   std::unique_ptr<GlWindow> w(new GlWindow);
   w->window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, flags);
-  if (w->window_ == nullptr) return makeError("SDL", 0, std::string("cannot open a window: ") + SDL_GetError());
+  if (w->window_ == nullptr) return makeError(ErrorCode::Internal, "SDL", 0, std::string("cannot open a window: ") + SDL_GetError());
   w->context_ = SDL_GL_CreateContext(w->window_);
   if (w->context_ == nullptr) {
-    return makeError("SDL", 0, std::string("cannot create an OpenGL 3.3 core context: ") + SDL_GetError());
+    return makeError(ErrorCode::Internal, "SDL", 0, std::string("cannot create an OpenGL 3.3 core context: ") + SDL_GetError());
   }
   SDL_GL_MakeCurrent(w->window_, w->context_);
   return w;

@@ -84,7 +84,7 @@ void Stage::setSkin(Index group, int32_t skinId) {
 }
 
 Status Stage::setSkin(std::string_view group, std::string_view skin) {
-  if (clip_ == kNoIndex) return makeError("", 0, "no clip is shown");
+  if (clip_ == kNoIndex) return runtimeError(ErrorCode::State, "no clip is shown");
   const Clip& c = project_->clips[clip_];
   for (Index g = 0; g < c.groups.count; ++g) {
     if (project_->str(project_->groups[c.groups.first + g].name) != group) continue;
@@ -94,9 +94,9 @@ Status Stage::setSkin(std::string_view group, std::string_view skin) {
         return {};
       }
     }
-    return makeError("", 0, "skin group '" + std::string(group) + "' has no skin '" + std::string(skin) + "'");
+    return runtimeError(ErrorCode::NotFound, "skin group '" + std::string(group) + "' has no skin '" + std::string(skin) + "'");
   }
-  return makeError("", 0, "clip '" + std::string(project_->str(c.name)) + "' has no skin group '" + std::string(group) + "'");
+  return runtimeError(ErrorCode::NotFound, "clip '" + std::string(project_->str(c.name)) + "' has no skin group '" + std::string(group) + "'");
 }
 
 int32_t Stage::skin(Index group) const { return group < skins_.size() ? skins_[group] : kAllSkins; }

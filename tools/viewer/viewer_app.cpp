@@ -366,7 +366,7 @@ int runViewer(const ViewerOptions& o) {
       if (Status s = v.st.stage->setResolution(o.resolution); !s) optionError("--resolution: " + s.error().message);
       for (const std::string& choice : o.skins) {
         const size_t eq = choice.find('=');
-        const Status s = eq == std::string::npos ? Status(makeError("", 0, "expects GROUP=SKIN"))
+        const Status s = eq == std::string::npos ? Status(runtimeError(ErrorCode::InvalidArgument, "expects GROUP=SKIN"))
                                                  : v.st.stage->setSkin(std::string_view(choice).substr(0, eq),
                                                                        std::string_view(choice).substr(eq + 1));
         if (!s) optionError("--skin '" + choice + "': " + s.error().message);

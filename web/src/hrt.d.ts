@@ -5,7 +5,7 @@ export class HrtError extends Error {
   readonly name: 'HrtError';
   /** hrt_status code (capi/hrt.h); 0 for errors raised by the JavaScript layer itself. */
   readonly status: number;
-  /** e.g. "HRT_ERROR_LOAD", "HRT_ERROR_NOT_FOUND". */
+  /** e.g. "HRT_ERROR_CORRUPT", "HRT_ERROR_NOT_FOUND" (docs/c-api.md lists them). */
   readonly statusName: string;
 }
 

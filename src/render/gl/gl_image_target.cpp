@@ -22,7 +22,7 @@ Status GlImageTarget::resize(int32_t width, int32_t height) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
-    return makeError("gl", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+    return makeError(ErrorCode::InvalidArgument, "gl", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
                                   " is outside 1…" + std::to_string(maxSize));
   }
   release();
@@ -36,7 +36,7 @@ Status GlImageTarget::resize(int32_t width, int32_t height) {
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     release();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return makeError("gl", 0, "offscreen framebuffer incomplete (status " + std::to_string(status) + ")");
+    return makeError(ErrorCode::Internal, "gl", 0, "offscreen framebuffer incomplete (status " + std::to_string(status) + ")");
   }
   width_ = width;
   height_ = height;

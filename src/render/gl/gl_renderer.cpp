@@ -33,7 +33,7 @@ Result<GLuint> compileShader(GLenum kind, const char* source) {
   char log[2048] = {};
   glGetShaderInfoLog(shader, sizeof log, nullptr, log);
   glDeleteShader(shader);
-  return makeError("gl", 0, std::string(kind == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log);
+  return makeError(ErrorCode::Internal, "gl", 0, std::string(kind == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log);
 }
 
 // Grows a GL buffer to at least `bytes` (doubling), then writes `data` at its start.
@@ -93,7 +93,7 @@ struct GlRenderer::Impl {
 
 Result<std::unique_ptr<GlRenderer>> GlRenderer::create() {
   if (epoxy_gl_version() < 33) {
-    return makeError("gl", 0, "OpenGL 3.3 is needed, the context has " + std::to_string(epoxy_gl_version() / 10) +
+    return makeError(ErrorCode::Unsupported, "gl", 0, "OpenGL 3.3 is needed, the context has " + std::to_string(epoxy_gl_version() / 10) +
                                   "." + std::to_string(epoxy_gl_version() % 10));
   }
   auto impl = std::make_unique<Impl>();
@@ -115,7 +115,7 @@ Result<std::unique_ptr<GlRenderer>> GlRenderer::create() {
   if (!linked) {
     char log[2048] = {};
     glGetProgramInfoLog(impl->program, sizeof log, nullptr, log);
-    return makeError("gl", 0, std::string("shader program: ") + log);
+    return makeError(ErrorCode::Internal, "gl", 0, std::string("shader program: ") + log);
   }
   Impl& r = *impl;
   r.uToNdcX = glGetUniformLocation(r.program, "uToNdcX");
@@ -169,7 +169,7 @@ Result<std::unique_ptr<GlRenderer>> GlRenderer::create() {
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glUseProgram(0);
   const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) return makeError("gl", 0, "setting up the renderer failed (GL error " + std::to_string(error) + ")");
+  if (error != GL_NO_ERROR) return makeError(ErrorCode::Internal, "gl", 0, "setting up the renderer failed (GL error " + std::to_string(error) + ")");
   return std::unique_ptr<GlRenderer>(new GlRenderer(std::move(impl)));
 }
 
