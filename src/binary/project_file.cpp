@@ -19,8 +19,9 @@ namespace hrt::binary {
 namespace {
 
 Error fileError(const std::string& path, const std::string& what) {
-  return Error{errno == ENOENT ? ErrorCode::NotFound : ErrorCode::Io, Location{path, 0, -1},
-               what + ": " + std::strerror(errno)};
+  const int error = errno;   // before anything below can change it
+  return Error{error == ENOENT ? ErrorCode::NotFound : ErrorCode::Io, Location{path, 0, -1},
+               what + ": " + std::strerror(error)};
 }
 
 }  // namespace
