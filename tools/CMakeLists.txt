@@ -15,6 +15,9 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   target_link_libraries(hrt_core INTERFACE hrt::hrt_import nlohmann_json::nlohmann_json)
   set(HRT_WARNINGS -Wall -Wextra -Werror)
   set(HRT_BUILD_VIEWER OFF)
+  set(HRT_TOOLS_OUTPUT_DIR ${CMAKE_BINARY_DIR}/bin)   # not beside the generated hrt/ folder
+else()
+  set(HRT_TOOLS_OUTPUT_DIR ${PROJECT_BINARY_DIR})
 endif()
 
 # tools/report: JSON (the conformance schema) and text summaries of poses, for `hrt pose`,
@@ -48,7 +51,7 @@ target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_report hrt_core)
 target_compile_options(hrt PRIVATE ${HRT_WARNINGS})
 # build/hrt, as scripts and docs name it (and not build/tools/hrt, which is a folder here).
-set_target_properties(hrt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_target_properties(hrt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${HRT_TOOLS_OUTPUT_DIR})
 
 if(TARGET hrt_gl AND SDL2_FOUND AND IMGUI_FOUND)
   add_executable(hrt-viewer viewer/main.cpp viewer/export_watcher.cpp viewer/gl_window.cpp viewer/inspector.cpp
@@ -60,7 +63,7 @@ if(TARGET hrt_gl AND SDL2_FOUND AND IMGUI_FOUND)
   target_include_directories(hrt-viewer SYSTEM PRIVATE ${CLI11_INCLUDE_DIR} ${SDL2_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
   target_link_libraries(hrt-viewer PRIVATE hrt_gl hrt_core ${IMGUI_LINK_LIBRARIES} ${SDL2_LINK_LIBRARIES} ${CMAKE_DL_LIBS})
   target_compile_options(hrt-viewer PRIVATE ${HRT_WARNINGS} ${SDL2_CFLAGS_OTHER})
-  set_target_properties(hrt-viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_target_properties(hrt-viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${HRT_TOOLS_OUTPUT_DIR})
 elseif(HRT_BUILD_VIEWER)
   message(STATUS "hrt: SDL2 or Dear ImGui not found: no hrt-viewer")
 endif()

@@ -64,7 +64,7 @@ struct DrawnItem {
   Index prop = kNoIndex;     // set by ClipInstance for its props' draws
 };
 
-struct DrawData {
+struct HRT_API DrawData {
   std::vector<RenderVertex> vertices;
   std::vector<uint32_t> indices;     // triangles, counter-clockwise in world space
   std::vector<RenderBatch> batches;
@@ -148,7 +148,7 @@ class HRT_API SoftwareRasterizer {
 };
 
 // The world rectangle covered by the vertices of `data` (empty: x0 > x1).
-struct Bounds {
+struct HRT_API Bounds {
   double x0 = 1, y0 = 1, x1 = 0, y1 = 0;
   bool empty() const { return x0 > x1 || y0 > y1; }
   void add(const Bounds& b);

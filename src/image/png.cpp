@@ -125,10 +125,9 @@ Result<std::string> encodePng(const Image& image) {
   if (image.width <= 0 || image.height <= 0 || image.width > INT_MAX / 4 ||
       image.rgba.size() !=
           static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
-    return makeError(ErrorCode::InvalidArgument, "<image>", 0,
-                     "cannot encode PNG: invalid image " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height) + " with " +
-                         std::to_string(image.rgba.size()) + " bytes");
+    return runtimeError(ErrorCode::InvalidArgument, "cannot encode PNG: invalid image " + std::to_string(image.width) +
+                                                        "x" + std::to_string(image.height) + " with " +
+                                                        std::to_string(image.rgba.size()) + " bytes");
   }
   std::vector<uint8_t> straight = image.rgba;
   for (size_t i = 0; i < straight.size(); i += 4) {
@@ -145,7 +144,7 @@ Result<std::string> encodePng(const Image& image) {
   std::string out;
   if (stbi_write_png_to_func(appendToString, &out, image.width, image.height, 4, straight.data(),
                              image.width * 4) == 0) {
-    return makeError(ErrorCode::OutOfMemory, "<image>", 0, "cannot encode PNG (out of memory)");
+    return runtimeError(ErrorCode::OutOfMemory, "cannot encode PNG (out of memory)");
   }
   return out;
 }

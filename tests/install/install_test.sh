@@ -112,10 +112,10 @@ cmake -S "$src/tools" -B "$work/tools" "${generator[@]}" -DCMAKE_BUILD_TYPE=Debu
       -DCMAKE_PREFIX_PATH="$prefix" >"$work/tools.configure.log" || { cat "$work/tools.configure.log"; fail "configuring tools/"; }
 cmake --build "$work/tools" --parallel "${HRT_JOBS:-2}" --target hrt >"$work/tools.build.log" \
   || { cat "$work/tools.build.log"; fail "building the CLI against the installed package"; }
-loaded=$(ldd "$work/tools/hrt")
+loaded=$(ldd "$work/tools/bin/hrt")
 [[ "$loaded" == *"$prefix/$libdir/libhrt_import.so"* && "$loaded" == *"$prefix/$libdir/libhrt_runtime.so"* ]] \
   || fail "the CLI built from tools/ does not load the installed libraries"
-"$work/tools/hrt" info "$demo" >"$work/tools_hrt_info.txt" || fail "the CLI built from tools/ failed"
+"$work/tools/bin/hrt" info "$demo" >"$work/tools_hrt_info.txt" || fail "the CLI built from tools/ failed"
 cmp -s "$work/hrt_info.txt" "$work/tools_hrt_info.txt" || fail "the CLI built from tools/ prints another 'hrt info'"
 
 step "pkg-config consumers: examples/c_minimal with hrt_runtime.pc, hrt.pc, and statically"
