@@ -6,7 +6,8 @@
 # SECONDS (default 30) is the run time of each target; TARGET is a name such as stage_xml or
 # fuzz_stage_xml (default: every target). For each target the inputs in fuzz/regressions/<target>/
 # are first replayed once each; then the target fuzzes its own scratch corpus,
-# build-fuzz/corpus/<target>/, which starts as a copy of fuzz/corpus/<target>/ plus the
+# build-fuzz/corpus/<target>/, which starts as a copy of fuzz/corpus/<target>/ and
+# fuzz/corpus-found/<target>/ plus the
 # regressions that no longer crash, and keeps what the fuzzer adds between runs (the repository's
 # corpus is never written). Crash, timeout, leak and out-of-memory inputs go to
 # build-fuzz/crashes/<target>/, logs to build-fuzz/logs/. Prints, per target, the seconds run, the
@@ -101,7 +102,9 @@ for t in "${targets[@]}"; do
       fi
     done < <(find "fuzz/regressions/$t" -maxdepth 1 -type f -print0 | sort -z)
   fi
-  [[ -d fuzz/corpus/$t ]] && find "fuzz/corpus/$t" -maxdepth 1 -type f -exec cp -n {} "$corpus/" \;
+  for seeds in "fuzz/corpus/$t" "fuzz/corpus-found/$t"; do
+    [[ -d $seeds ]] && find "$seeds" -maxdepth 1 -type f -exec cp -n {} "$corpus/" \;
+  done
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$(max_len "$t")"
         -print_final_stats=1 -artifact_prefix="$crashes/")
   d=$(dict "$t")
