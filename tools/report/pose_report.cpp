@@ -1,5 +1,6 @@
 #include "report/pose_report.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -95,7 +96,8 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
   }
   // Meshes come from the draw-data builder, so that they are the vertices a game draws (one
   // skinning path): each deformed draw is appended alone to `drawn`.
-  DrawDataBuilder builder(pose, DrawSettings{options.meshStep, Color{}, false});
+  const int32_t step = std::clamp(options.meshStep, kMinMeshStep, kMaxMeshStep);   // as the builder does
+  DrawDataBuilder builder(pose, DrawSettings{step, Color{}, false});
   DrawData drawn;
   const std::vector<double> frames = options.frames.empty() ? defaultFrames(clip.length) : options.frames;
   const bool prefixed = clip.plays.count > 1;
@@ -198,7 +200,7 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
       w.raw(",");
       w.key("mesh");
       const Sprite& s = pr.sprites[d.sprite];
-      const MeshGrid grid = meshGrid(s.w, s.h, options.meshStep);
+      const MeshGrid grid = meshGrid(s.w, s.h, step);
       if (d.bones.count != 0) {
         drawn.clear();
         builder.append(pose, di, 1, drawn);
@@ -209,7 +211,7 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
       } else {
         w.raw("{");
         w.key("step");
-        w.number(options.meshStep);
+        w.number(step);
         w.raw(",");
         w.key("cols");
         w.number(grid.cols);
