@@ -35,14 +35,19 @@ struct BoneMatrices {
 HRT_API BoneMatrices boneMatrices(const BonePose& bone);
 
 // Grid vertices of a draw in world space, before skinning: row-major from the top-left corner
-// (−w/2, +h/2) of the sprite quad, left to right, then downwards. out.size() == cols·rows.
+// (−w/2, +h/2) of the sprite quad, left to right, then downwards. out.size() == cols·rows (a
+// shorter span gets the first out.size() vertices; an empty grid writes nothing).
 HRT_API void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std::span<Vec2> out);
 
-// Weights of the grid vertices of `draw` against the bones of `pose` (both at the same frame).
+// Weights of the grid vertices of `draw` against the bones of `pose` (both at the same frame), for
+// the first min(out.size(), cols·rows) vertices; a draw that is not the pose's (sprite or bone
+// range out of bounds) gets no influences.
 HRT_API void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
                     std::span<VertexWeight> out);
 
-// Skinned positions: (w1·M1 + w2·M2)·v for the grid vertices of `draw` at `pose`'s frame.
+// Skinned positions: (w1·M1 + w2·M2)·v for the grid vertices of `draw` at `pose`'s frame; a vertex
+// without weights, or with a bone the pose does not have, keeps its rest position. Writes nothing
+// for a sprite index the project does not have.
 HRT_API void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
                   std::span<const VertexWeight> weights, std::span<Vec2> out);
 

@@ -41,17 +41,26 @@ BoneMatrices boneMatrices(const BonePose& bone) {
   return m;
 }
 
+namespace {
+
+// Vertex i of the grid, row-major (gridVertices); i < gridCount(grid).
+Vec2 gridVertex(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, size_t i) {
+  const auto cols = static_cast<size_t>(grid.cols);
+  const int c = static_cast<int>(i % cols), r = static_cast<int>(i / cols);
+  Vec2 v;
+  apply(draw.matrix, gridX(sprite.w, c, grid.cols - 1), gridY(sprite.h, r, grid.rows - 1), v.x, v.y);
+  return v;
+}
+
+size_t gridCount(MeshGrid grid) {
+  return grid.cols > 0 && grid.rows > 0 ? size_t(grid.cols) * size_t(grid.rows) : 0;
+}
+
+}  // namespace
+
 void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std::span<Vec2> out) {
-  const double w = sprite.w, h = sprite.h;
-  const int xs = grid.cols - 1, ys = grid.rows - 1;
-  for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) {
-      const double x = gridX(w, c, xs);
-      const double y = gridY(h, r, ys);
-      Vec2& v = out[static_cast<size_t>(r * grid.cols + c)];
-      apply(draw.matrix, x, y, v.x, v.y);
-    }
-  }
+  const size_t n = std::min(out.size(), gridCount(grid));
+  for (size_t i = 0; i < n; ++i) out[i] = gridVertex(draw, sprite, grid, i);
 }
 
 namespace {
@@ -99,17 +108,22 @@ void blend(VertexWeight& out, Index own, BoneRegion ownRegion, double w, Index o
 void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, std::span<VertexWeight> out) {
   const Project& pr = pose.project();
   const auto bones = pose.bones();
-  const auto list = pose.boneIndices().subspan(draw.bones.first, draw.bones.count);
-  std::vector<Vec2> verts(static_cast<size_t>(grid.cols * grid.rows));
-  gridVertices(draw, pr.sprites[draw.sprite], grid, verts);
-  for (size_t i = 0; i < verts.size(); ++i) {
+  const size_t n = std::min(out.size(), gridCount(grid));
+  const auto all = pose.boneIndices();
+  if (draw.sprite >= pr.sprites.size() || draw.bones.first > all.size() || draw.bones.count > all.size() - draw.bones.first) {
+    for (size_t i = 0; i < n; ++i) out[i] = VertexWeight{};   // not a draw of this pose: no influences
+    return;
+  }
+  const auto list = all.subspan(draw.bones.first, draw.bones.count);
+  for (size_t i = 0; i < n; ++i) {
     VertexWeight& vw = out[i];
     vw = VertexWeight{};
     if (list.empty()) continue;
+    const Vec2 vertex = gridVertex(draw, pr.sprites[draw.sprite], grid, i);
     Index best = list[0];
-    Influence bi = influence(bones[best], verts[i]);
+    Influence bi = influence(bones[best], vertex);
     for (Index b : list.subspan(1)) {
-      Influence inf = influence(bones[b], verts[i]);
+      Influence inf = influence(bones[b], vertex);
       if (inf.distSq < bi.distSq) {
         best = b;
         bi = inf;
@@ -122,7 +136,7 @@ void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, s
     } else if (bi.region == BoneRegion::Pre) {
       const Index parent = bones[best].parentBone;
       if (parent != kNoIndex && std::find(list.begin(), list.end(), parent) != list.end()) {
-        const Influence pi = influence(bones[parent], verts[i]);
+        const Influence pi = influence(bones[parent], vertex);
         blend(vw, best, BoneRegion::Pre, bi.w, parent, pi.region, pi.w);
       } else {
         vw.bone[0] = best;
@@ -134,7 +148,7 @@ void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, s
       Influence ci{};
       for (Index b : list) {
         if (bones[b].parentBone != best) continue;
-        Influence inf = influence(bones[b], verts[i]);
+        Influence inf = influence(bones[b], vertex);
         if (child == kNoIndex || inf.distSq < ci.distSq) {
           child = b;
           ci = inf;
@@ -154,11 +168,14 @@ void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, s
 void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
                   std::span<const VertexWeight> weights, std::span<Vec2> out) {
   const Project& pr = pose.project();
+  if (draw.sprite >= pr.sprites.size()) return;
   gridVertices(draw, pr.sprites[draw.sprite], grid, out);
   const auto bones = pose.bones();
-  for (size_t i = 0; i < out.size() && i < weights.size(); ++i) {
+  const size_t n = std::min({out.size(), weights.size(), gridCount(grid)});
+  for (size_t i = 0; i < n; ++i) {
     const VertexWeight& vw = weights[i];
     if (vw.bone[0] == kNoIndex) continue;
+    if (vw.bone[0] >= bones.size() || (vw.bone[1] != kNoIndex && vw.bone[1] >= bones.size())) continue;   // at rest
     BoneMatrices scratch;
     const Affine m = blendedMatrix(vw, [&](Index b) -> const BoneMatrices& {
       return scratch = boneMatrices(bones[b]);   // recomputed per vertex: see NOTES.md

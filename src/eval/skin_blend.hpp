@@ -1,5 +1,5 @@
-// Linear blend skinning of one vertex, shared by skinVertices and the draw-data builder so that
-// both give bit-identical positions.
+// Linear blend skinning of one vertex: the region matrices (also the draw-data builder's skin
+// plans') and their blend as skinVertices computes it.
 #pragma once
 
 #include "hrt/deform.hpp"

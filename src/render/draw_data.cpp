@@ -12,14 +12,13 @@
 #include "model/affine.hpp"
 #include "eval/skin_blend.hpp"
 #include "hrt/render.hpp"
-#include "render/draw_data_internal.hpp"
 #include "render/mesh_append.hpp"
 #include "render/skin_kernels.hpp"
 #include "render/skin_plans.hpp"
 
 namespace hrt {
 
-namespace render {
+namespace {
 
 void poseBoneMatrices(const ClipPose& pose, std::span<BoneMatrices> out) {
   const auto bones = pose.bones();
@@ -27,30 +26,14 @@ void poseBoneMatrices(const ClipPose& pose, std::span<BoneMatrices> out) {
   for (size_t i = 0; i < n; ++i) out[i] = boneMatrices(bones[i]);
 }
 
-// skinVertices with each bone's matrices computed once per frame (eval::blendedMatrix keeps the
-// arithmetic, and so the results, identical).
-void skinGrid(std::span<const BoneMatrices> bones, std::span<const VertexWeight> weights,
-              std::span<const Vec2> rest, std::span<Vec2> out) {
-  const size_t n = std::min(rest.size(), out.size());
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 v = rest[i];
-    if (i >= weights.size() || weights[i].bone[0] == kNoIndex) {
-      out[i] = v;
-      continue;
-    }
-    const Affine m = eval::blendedMatrix(weights[i], [&](Index b) -> const BoneMatrices& { return bones[b]; });
-    model::apply(m, v.x, v.y, out[i].x, out[i].y);
-  }
-}
-
-}  // namespace render
+}  // namespace
 
 using render::addIndices;
-using render::appendMesh;
 using render::appendQuad;
 using render::Cursor;
 using render::fitsIndices;
 using render::kRestSlot;
+using render::MatteMap;
 using render::offsetRows;
 using render::recordItem;
 using render::Rgba8;
@@ -63,7 +46,8 @@ struct DrawDataBuilder::Impl {
   Impl(const ClipPose& configured, const DrawSettings& s)
       : settings(s), skin(render::sharedDrawPlans(configured, std::clamp(s.step, kMinMeshStep, kMaxMeshStep))) {}
 
-  void appendPlanned(const SkinPlan& plan, const DrawItem& d, DrawData& out);
+  void appendPlanned(const SkinPlan& plan, const DrawItem& d, const MatteMap& matte, std::span<const Vec2> rest,
+                     DrawData& out);
   // Draw data that has never held a frame of this clip gets room for its largest at once.
   void reserve(DrawData& out) const {
     if (vertexEnd != 0 || out.vertices.capacity() >= skin->vertexBound) return;
@@ -76,8 +60,10 @@ struct DrawDataBuilder::Impl {
 
   DrawSettings settings;
   std::shared_ptr<const render::DrawPlans> skin;   // the clip's, for these looks and step
-  std::vector<VertexWeight> scratchWeights;
-  std::vector<Vec2> scratchVertices;
+  std::vector<VertexWeight> scratchWeights;       // a drawing's weights at the current frame
+  render::SkinPlan scratchPlan;                    // and its plan (fillPlan)
+  std::vector<uint32_t> scratchSlotOf;
+  std::vector<Vec2> scratchVertices;               // a drawing's rest positions
   std::vector<BoneMatrices> scratchBones;          // per bone of the pose, computed once per frame
   std::vector<uint32_t> scratchSlots;              // per bone of the pose: its place in a draw's bone list
   std::vector<Affine> scratchSlotMatrices;         // per frame and draw: region matrix · draw matrix
@@ -103,14 +89,18 @@ const DrawSettings& DrawDataBuilder::settings() const { return impl_->settings; 
 size_t DrawDataBuilder::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   const Impl& m = *impl_;
-  return sizeof(*this) + sizeof(Impl) + bytes(m.scratchWeights) + bytes(m.scratchVertices) + bytes(m.scratchBones) +
-         bytes(m.scratchSlots) + bytes(m.scratchSlotMatrices);
+  const render::SkinPlan& p = m.scratchPlan;
+  const size_t plan = bytes(p.gx) + bytes(p.gy) + bytes(p.u) + bytes(p.v) + bytes(p.rowIndices[0]) +
+                      bytes(p.rowIndices[1]) + bytes(p.slots) + bytes(p.runs) + bytes(p.w0) + bytes(p.w1);
+  return sizeof(*this) + sizeof(Impl) + bytes(m.scratchWeights) + plan + bytes(m.scratchSlotOf) +
+         bytes(m.scratchVertices) + bytes(m.scratchBones) + bytes(m.scratchSlots) + bytes(m.scratchSlotMatrices);
 }
 
-// A deformed drawing without a mask from its plan: the cached vertices, indices and runs, with
-// only the positions computed. Position = Σ wₖ · (Mₖ · D) · (gx, gy), the linear blend of
-// appendSpriteMesh(skinGrid(gridVertices)) regrouped (double precision, within rounding of it).
-void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& d, DrawData& out) {
+// A deformed drawing from its plan: the plan's UVs and indices, with only the positions (and a
+// masked drawing's matte UVs, from its `rest` positions) computed. Position = Σ wₖ · (Mₖ · D) · (gx, gy):
+// skinVertices' Σ wₖ · Mₖ · (D · (gx, gy)) regrouped, within rounding of it.
+void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& d, const MatteMap& matte,
+                                          std::span<const Vec2> rest, DrawData& out) {
   Cursor cur{out, vertexEnd, indexEnd};
   const uint32_t cols = plan.cols, rows = plan.rows;
   const size_t count = size_t{cols} * rows;
@@ -141,6 +131,9 @@ void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& 
   RenderVertex* vx = cur.vertices(count);
   skinRuns(plan.runs.data(), plan.runs.size(), n, plan.gx.data(), plan.gy.data(), plan.u.data(), plan.v.data(),
            plan.w0.data(), plan.w1.data(), cols, rgba, vx);
+  if (matte.mode != MaskMode::None) {
+    for (size_t i = 0; i < count; ++i) matte.uv(rest[i], vx[i].mu, vx[i].mv);
+  }
 
   // Triangles: the first row's, moved down one row of vertices at a time.
   const auto first = static_cast<uint32_t>(cur.ni);
@@ -148,10 +141,8 @@ void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& 
   const size_t perRow = row.size();
   uint32_t* idx = cur.indices(perRow * (rows - 1));
   offsetRows(row.data(), perRow, rows - 1, base, cols, idx);
-  const float noRect[4] = {0, 0, 0, 0};
-  addIndices(out, plan.texture, MaskMode::None, kNoIndex, noRect, first, static_cast<uint32_t>(perRow * (rows - 1)));
+  addIndices(out, plan.texture, matte.mode, matte.sheet, matte.rect, first, static_cast<uint32_t>(perRow * (rows - 1)));
 }
-
 
 DrawDataBuilder::DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings)
     : impl_(std::make_unique<Impl>(configured, settings)) {}
@@ -206,7 +197,7 @@ void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, 
     // A deformed drawing (§10): the tessellated quad, skinned with the bones' matrices of this frame.
     if (!bonesReady) {
       if (scratchBones.size() < boneCount) scratchBones.resize(boneCount);
-      render::poseBoneMatrices(pose, std::span(scratchBones).first(boneCount));
+      poseBoneMatrices(pose, std::span(scratchBones).first(boneCount));
       bonesReady = true;
     }
     const Sprite& s = pr.sprites[d.sprite];
@@ -221,27 +212,26 @@ void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, 
       const std::span<VertexWeight> w = std::span(scratchWeights).first(count);
       computeWeights(pose, d, grid, w);
       weights = w;
-    } else if (mask.mode == MaskMode::None) {
+    } else {
       const SkinPlan& p = skin->skin[entry];
       if (p.cols > 0 && p.sprite == d.sprite && p.sheet == d.sheet) plan = &p;
     }
-    const size_t firstVertex = cur.nv;
-    if (scratchVertices.size() < 2 * count) scratchVertices.resize(2 * std::max(count, skin->gridBound));
-    const std::span<Vec2> rest = std::span(scratchVertices).first(count);
-    if (plan) {
-      if (scratchSlotMatrices.size() < plan->slots.size()) scratchSlotMatrices.resize(skin->maxSlots);
-      appendPlanned(*plan, d, out);
-      recordItem(d, firstIndex, cur);
-      if (!settings.gpuSkinning || cur.nv == firstVertex) continue;
-      gridVertices(d, s, grid, rest);
-    } else {
-      const std::span<Vec2> skinned = std::span(scratchVertices).subspan(count, count);
-      gridVertices(d, s, grid, rest);
-      render::skinGrid(std::span(scratchBones).first(boneCount), weights, rest, skinned);
-      appendMesh(pr, d.sheet, d.sprite, grid, skinned, rest, d.opacity, settings.tint, mask, cur);
-      recordItem(d, firstIndex, cur);
-      if (!settings.gpuSkinning || cur.nv == firstVertex) continue;
+    if (!plan) {   // weighed now, or the table's weights on another sprite of the same grid
+      if (!render::fillPlan(scratchPlan, pr, d.sprite, d.sheet, weights, table.step, boneCount, scratchSlotOf)) continue;
+      plan = &scratchPlan;
     }
+    const MatteMap matte = render::matteMap(pr, d.sheet, mask);
+    if (matte.hidden) continue;
+    if (scratchVertices.size() < count) scratchVertices.resize(std::max(count, skin->gridBound));
+    const std::span<Vec2> rest = std::span(scratchVertices).first(count);
+    if (matte.mode != MaskMode::None || settings.gpuSkinning) gridVertices(d, s, grid, rest);
+    if (scratchSlotMatrices.size() < plan->slots.size()) {
+      scratchSlotMatrices.resize(std::max(plan->slots.size(), skin->maxSlots));
+    }
+    const size_t firstVertex = cur.nv;
+    appendPlanned(*plan, d, matte, rest, out);
+    recordItem(d, firstIndex, cur);
+    if (!settings.gpuSkinning || cur.nv == firstVertex) continue;
 
     // What a GPU needs to skin the same vertices: slot 0 identity, bone k of the draw's list at
     // 1 + 3k + region (pre, mid, post), two influences and the rest position per vertex.

@@ -31,31 +31,8 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
   sheetSize(project.sheets[texture], sheetW, sheetH);
   const UvRect uv = uvRect(s, sheetW, sheetH);
 
-  // Mask (§11): a cutter without a matte drawing cuts nothing; an inverse cutter without one hides
-  // everything.
-  MaskMode mode = mask.mode;
-  const bool hasMatte = mask.matteSprite != kNoIndex && mask.matteSprite < project.sprites.size();
-  if (mode != MaskMode::None && !hasMatte) {
-    if (mode == MaskMode::InverseCutter) return;
-    mode = MaskMode::None;
-  }
-  float matteRect[4] = {0, 0, 0, 0};
-  Index matteSheet = kNoIndex;
-  Affine toMatte{0, 0, 0, 0, 0, 0};
-  double uc = 0, vc = 0, matteW = 1, matteH = 1;
-  if (mode != MaskMode::None) {
-    // The matte is in the drawing's sheet (§11), though a split sheet may hold it on another page.
-    matteSheet = project.textureOf(sheet, mask.matteSprite);
-    sheetSize(project.sheets[matteSheet], matteW, matteH);
-    const UvRect m = uvRect(project.sprites[mask.matteSprite], matteW, matteH);
-    matteRect[0] = static_cast<float>(m.u0);
-    matteRect[1] = static_cast<float>(m.v0);
-    matteRect[2] = static_cast<float>(m.u1);
-    matteRect[3] = static_cast<float>(m.v1);
-    toMatte = model::inverse(mask.matteMatrix);
-    uc = (m.u0 + m.u1) * 0.5;
-    vc = (m.v0 + m.v1) * 0.5;
-  }
+  const MatteMap matte = matteMap(project, sheet, mask);
+  if (matte.hidden) return;
 
   const Rgba8 color = vertexColor(tint, opacity);
   const auto cols = static_cast<uint32_t>(grid.cols), rows = static_cast<uint32_t>(grid.rows);
@@ -71,12 +48,7 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
       vx->v = v;
       vx->mu = 0;
       vx->mv = 0;
-      if (mode != MaskMode::None) {
-        double mx, my;
-        model::apply(toMatte, rest[i].x, rest[i].y, mx, my);
-        vx->mu = static_cast<float>(uc + mx / matteW);
-        vx->mv = static_cast<float>(vc - my / matteH);
-      }
+      if (matte.mode != MaskMode::None) matte.uv(rest[i], vx->mu, vx->mv);
       vx->r = color.r;
       vx->g = color.g;
       vx->b = color.b;
@@ -99,10 +71,41 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
       idx[5] = flip ? br : tr;
     }
   }
-  addIndices(out, texture, mode, matteSheet, matteRect, first, static_cast<uint32_t>(indexCount));
+  addIndices(out, texture, matte.mode, matte.sheet, matte.rect, first, static_cast<uint32_t>(indexCount));
 }
 
 }  // namespace
+
+// Mask (§11): a cutter without a matte drawing cuts nothing; an inverse cutter without one hides
+// everything.
+MatteMap matteMap(const Project& project, Index sheet, const MaskSpec& mask) {
+  MatteMap m;
+  const bool hasMatte = mask.matteSprite != kNoIndex && mask.matteSprite < project.sprites.size();
+  if (mask.mode == MaskMode::None || !hasMatte) {
+    m.hidden = mask.mode == MaskMode::InverseCutter;
+    return m;
+  }
+  m.mode = mask.mode;
+  // The matte is in the drawing's sheet (§11), though a split sheet may hold it on another page.
+  m.sheet = project.textureOf(sheet, mask.matteSprite);
+  sheetSize(project.sheets[m.sheet], m.w, m.h);
+  const UvRect r = uvRect(project.sprites[mask.matteSprite], m.w, m.h);
+  m.rect[0] = static_cast<float>(r.u0);
+  m.rect[1] = static_cast<float>(r.v0);
+  m.rect[2] = static_cast<float>(r.u1);
+  m.rect[3] = static_cast<float>(r.v1);
+  m.toMatte = model::inverse(mask.matteMatrix);
+  m.uc = (r.u0 + r.u1) * 0.5;
+  m.vc = (r.v0 + r.v1) * 0.5;
+  return m;
+}
+
+void MatteMap::uv(Vec2 rest, float& mu, float& mv) const {
+  double mx, my;
+  model::apply(toMatte, rest.x, rest.y, mx, my);
+  mu = static_cast<float>(uc + mx / w);
+  mv = static_cast<float>(vc - my / h);
+}
 
 // Straight tint × opacity, premultiplied, rounded to the nearest byte (reference §12).
 Rgba8 vertexColor(const Color& tint, float opacity) {
@@ -166,8 +169,6 @@ void appendMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid
   appendGrid(project, sheet, sprite, grid, skinnedVertices, rest, flip, opacity, tint, mask, cur);
 }
 
-// The inner loops of appendPlanned, also compiled for AVX2 and chosen at run time (no FMA: the
-// results are the same bit for bit on every x86-64). Not under ThreadSanitizer: the clones' ifunc
 }  // namespace hrt::render
 
 namespace hrt {

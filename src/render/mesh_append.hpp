@@ -39,6 +39,20 @@ struct Cursor {
   }
 };
 
+// How a masked draw's vertices map into its matte (§11), worked out once per draw. A cutter without
+// a matte drawing cuts nothing (mode None); an inverse cutter without one hides the draw.
+struct MatteMap {
+  MaskMode mode = MaskMode::None;
+  bool hidden = false;
+  Index sheet = kNoIndex;              // the texture holding the matte
+  float rect[4] = {0, 0, 0, 0};        // its UV rect
+  Affine toMatte{0, 0, 0, 0, 0, 0};
+  double uc = 0, vc = 0, w = 1, h = 1; // the rect's centre in UVs, the texture's size
+  // The matte UVs of a vertex at `rest` (its unskinned position).
+  void uv(Vec2 rest, float& mu, float& mv) const;
+};
+MatteMap matteMap(const Project& project, Index sheet, const MaskSpec& mask);
+
 // Appends `count` indices to the last batch when it has the same texture and mask, else starts one.
 void addIndices(DrawData& out, Index sheet, MaskMode mode, Index matteSheet, const float rect[4], uint32_t first,
                 uint32_t count);

@@ -8,23 +8,28 @@
 
 namespace hrt::render {
 
-namespace {
-
-// The plan of one weight entry; cols stays 0 when the entry cannot have one (a degenerate grid,
-// weights that do not fit it, bones out of range, too many slots for 16-bit indices).
-SkinPlan buildPlan(const Project& pr, const eval::WeightEntry& entry, std::span<const VertexWeight> weights,
-                   int32_t step, size_t boneCount) {
-  SkinPlan plan;
-  const Sprite& s = pr.sprites[entry.sprite];
+bool fillPlan(SkinPlan& plan, const Project& pr, Index sprite, Index sheet, std::span<const VertexWeight> weights,
+              int32_t step, size_t boneCount, std::vector<uint32_t>& slotOf) {
+  plan.cols = plan.rows = 0;
+  plan.slots.clear();
+  plan.runs.clear();
+  for (auto& idx : plan.rowIndices) idx.clear();
+  if (sprite >= pr.sprites.size() || sheet >= pr.sheets.size()) return false;
+  const Sprite& s = pr.sprites[sprite];
   const MeshGrid grid = meshGrid(s.w, s.h, step);
-  if (grid.cols < 2 || grid.rows < 2) return {};
+  if (grid.cols < 2 || grid.rows < 2) return false;
   const auto cols = static_cast<uint32_t>(grid.cols), rows = static_cast<uint32_t>(grid.rows);
   const size_t count = size_t{cols} * rows;
-  if (weights.size() != count) return {};
+  if (weights.size() != count) return false;
+  for (const VertexWeight& vw : weights) {
+    for (int k = 0; k < 2; ++k) {
+      if (vw.bone[k] != kNoIndex && (vw.bone[k] >= boneCount || static_cast<int>(vw.region[k]) > 2)) return false;
+    }
+  }
 
-  plan.sprite = entry.sprite;
-  plan.sheet = entry.sheet;
-  plan.texture = pr.textureOf(entry.sheet, entry.sprite);
+  plan.sprite = sprite;
+  plan.sheet = sheet;
+  plan.texture = pr.textureOf(sheet, sprite);
   // gridVertices' grid, so that D · (gx, gy) is its rest position bit for bit.
   const int xs = grid.cols - 1, ys = grid.rows - 1;
   plan.gx.resize(cols);
@@ -44,41 +49,39 @@ SkinPlan buildPlan(const Project& pr, const eval::WeightEntry& entry, std::span<
   for (int f = 0; f < 2; ++f) {
     const bool flip = f == 1;
     std::vector<uint32_t>& idx = plan.rowIndices[f];
-    idx.reserve(6 * size_t{cols - 1});
     for (uint32_t c = 0; c + 1 < cols; ++c) {
       const uint32_t tl = c, tr = tl + 1, bl = tl + cols, br = bl + 1;
       idx.insert(idx.end(), {tl, flip ? br : bl, flip ? bl : br, tl, flip ? tr : br, flip ? br : tr});
     }
   }
 
-  // Influences → local slots and runs.
-  auto slotOf = [&](uint32_t global) -> uint16_t {
-    for (size_t k = 0; k < plan.slots.size(); ++k) {
-      if (plan.slots[k] == global) return static_cast<uint16_t>(k);
+  // Influences → local slots and runs. Global slot 3 · bone + region, the last one the rest slot.
+  const size_t restGlobal = 3 * boneCount;
+  slotOf.assign(restGlobal + 1, kRestSlot);
+  auto slot = [&](size_t global) -> uint32_t {
+    if (slotOf[global] == kRestSlot) {
+      slotOf[global] = static_cast<uint32_t>(plan.slots.size());
+      plan.slots.push_back(global == restGlobal ? kRestSlot : static_cast<uint32_t>(global));
     }
-    plan.slots.push_back(global);
-    return static_cast<uint16_t>(plan.slots.size() - 1);
+    return slotOf[global];
   };
+  auto globalOf = [](const VertexWeight& vw, int k) { return 3 * size_t{vw.bone[k]} + static_cast<size_t>(vw.region[k]); };
   plan.w0.assign(count, 0);
   plan.w1.assign(count, 0);
   for (uint32_t r = 0; r < rows; ++r) {
     for (uint32_t c = 0; c < cols; ++c) {
       const size_t i = size_t{r} * cols + c;
       const VertexWeight& vw = weights[i];
-      uint16_t s0, s1;
+      uint32_t s0, s1;
       bool blend = false;
-      for (int k = 0; k < 2; ++k) {
-        if (vw.bone[k] != kNoIndex && (vw.bone[k] >= boneCount || static_cast<int>(vw.region[k]) > 2)) return {};
-      }
-      if (plan.slots.size() > 0xfff0) return {};
       if (vw.bone[0] == kNoIndex) {
-        s0 = s1 = slotOf(kRestSlot);
+        s0 = s1 = slot(restGlobal);
       } else if (vw.bone[1] == kNoIndex && vw.weight[0] == 1.0f) {
-        s0 = s1 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
+        s0 = s1 = slot(globalOf(vw, 0));
       } else {
         blend = true;
-        s0 = slotOf(3 * vw.bone[0] + static_cast<uint32_t>(vw.region[0]));
-        s1 = vw.bone[1] == kNoIndex ? s0 : slotOf(3 * vw.bone[1] + static_cast<uint32_t>(vw.region[1]));
+        s0 = slot(globalOf(vw, 0));
+        s1 = vw.bone[1] == kNoIndex ? s0 : slot(globalOf(vw, 1));
         plan.w0[i] = vw.weight[0];
         plan.w1[i] = vw.bone[1] == kNoIndex ? 0.0 : double{vw.weight[1]};
       }
@@ -92,8 +95,10 @@ SkinPlan buildPlan(const Project& pr, const eval::WeightEntry& entry, std::span<
   }
   plan.cols = cols;
   plan.rows = rows;
-  return plan;
+  return true;
 }
+
+namespace {
 
 // Vertices, indices and draws of a frame at most: each node that can be drawn, with the largest
 // grid among the sprites its exposures show.
@@ -130,11 +135,13 @@ std::shared_ptr<const DrawPlans> sharedDrawPlans(const ClipPose& configured, int
         auto plans = std::make_shared<DrawPlans>();
         plans->weights = eval::sharedWeights(configured, step);
         const eval::WeightTable& table = *plans->weights;
-        plans->skin.reserve(table.entries.size());
+        plans->skin.resize(table.entries.size());
+        std::vector<uint32_t> slotOf;
         for (Index e = 0; e < table.entries.size(); ++e) {
-          plans->skin.push_back(buildPlan(configured.project(), table.entries[e], table.weightsOf(e), step,
-                                          configured.bones().size()));
-          plans->maxSlots = std::max(plans->maxSlots, plans->skin.back().slots.size());
+          SkinPlan& plan = plans->skin[e];
+          fillPlan(plan, configured.project(), table.entries[e].sprite, table.entries[e].sheet, table.weightsOf(e),
+                   step, configured.bones().size(), slotOf);
+          plans->maxSlots = std::max(plans->maxSlots, plan.slots.size());
         }
         frameBounds(configured, step, *plans);
         return plans;

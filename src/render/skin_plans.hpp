@@ -22,14 +22,14 @@ struct SkinRun {
   uint32_t first;      // vertex index (row · cols + first column)
   uint32_t count;
   uint32_t row;
-  uint16_t slot0, slot1;   // into SkinPlan::slots
+  uint32_t slot0, slot1;   // into SkinPlan::slots
   bool blend;          // two weights per vertex (SkinPlan::w0 / w1), else weight 1 on slot0
 };
 
 struct SkinPlan {
   Index sprite = kNoIndex, sheet = kNoIndex;
   Index texture = kNoIndex;                // the sheet or page holding the sprite (Project::textureOf)
-  uint32_t cols = 0, rows = 0;             // 0: no plan (the builder skins the mesh the general way)
+  uint32_t cols = 0, rows = 0;             // 0: no plan (a degenerate grid, or weights that do not fit it)
   std::vector<double> gx, gy;              // sprite-space grid: x per column, y per row (gridVertices)
   std::vector<float> u, v;                 // texture coordinates per column / row (appendGrid's)
   std::vector<uint32_t> rowIndices[2];     // the triangles of the first row of cells; [1] mirrored
@@ -51,5 +51,13 @@ struct DrawPlans {
 
 // The plans for `configured`'s looks at `step`, from the Project's ClipData (built on first use).
 std::shared_ptr<const DrawPlans> sharedDrawPlans(const ClipPose& configured, int32_t step);
+
+// Makes `plan` the plan of `sprite` of `sheet` skinned with `weights` (one per vertex of its grid at
+// `step`, bones below `boneCount`), reusing the plan's storage: the builder plans a drawing met with
+// other weights than its weight frame's (another skin) this way, frame by frame, without allocating
+// after warm-up. `slotOf` is scratch, grown to 3 · boneCount + 1 entries. Returns false, and leaves
+// plan.cols 0, when the grid is degenerate or the weights do not fit it.
+bool fillPlan(SkinPlan& plan, const Project& project, Index sprite, Index sheet, std::span<const VertexWeight> weights,
+              int32_t step, size_t boneCount, std::vector<uint32_t>& slotOf);
 
 }  // namespace hrt::render

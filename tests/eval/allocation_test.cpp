@@ -10,6 +10,7 @@
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
 #include "hrt/playback.hpp"
+#include "hrt/render.hpp"
 #include "hrt/thread_pool.hpp"
 
 #include "allocation_counter.hpp"
@@ -39,6 +40,38 @@ void expectNoAllocationPerFrame(const std::string& path) {
         const Sprite& s = p.sprites[d.sprite];
         skinVertices(pose, d, meshGrid(s.w, s.h, 20), w, std::span(mesh).first(w.size()));
       }
+    }
+    EXPECT_EQ(cli::allocationCount() - before, 0) << "clip " << p.str(p.clips[c].name);
+  }
+}
+
+// A draw-data builder whose pose changed looks (the sd resolution where it planned hd) weighs and
+// plans the deformed drawings at every frame: in its scratch space, with nothing allocated after
+// the first pass.
+TEST(EvalAllocation, DrawsWeighedAtTheirFrameAllocateNothingAfterWarmUp) {
+  if (!cli::countingAllocations()) GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+  auto loaded = loadProject(demoExport());
+  ASSERT_TRUE(loaded) << loaded.error().toString();
+  const Project& p = *loaded->project;
+  for (Index c = 0; c < p.clips.size(); ++c) {
+    ClipPose pose(p, c);
+    DrawDataBuilder builder(pose, DrawSettings{4, Color{}, true});
+    ASSERT_TRUE(pose.setResolution("sd"));
+    DrawData out;
+    const size_t planned = builder.scratchBytes();
+    bool deformed = false;
+    for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
+      pose.evaluate(f);
+      builder.build(pose, out);
+      deformed = deformed || !out.skinned.empty();
+    }
+    if (deformed) {
+      EXPECT_GT(builder.scratchBytes(), planned) << "the sd antenna was planned on the spot";
+    }
+    const long before = cli::allocationCount();
+    for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
+      pose.evaluate(f);
+      builder.build(pose, out);
     }
     EXPECT_EQ(cli::allocationCount() - before, 0) << "clip " << p.str(p.clips[c].name);
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,7 +16,6 @@
 #include "hrt/evaluate.hpp"
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
-#include "render/draw_data_internal.hpp"
 #include "report/pose_report.hpp"
 #include "support/mini_export.hpp"
 
@@ -535,25 +535,26 @@ TEST(RenderDrawDataMask, CutterWithoutMatteCutsNothingAndInverseCutterHides) {
 // ---- deformation --------------------------------------------------------------------------------
 
 // For every deformed draw of every frame of every clip: the builder's vertices equal
-// skinVertices (floats), and the internal skinning path equals it in double precision.
-void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t& deformedDraws) {
-  double worstFloatAll = 0, worstDoubleAll = 0;
+// skinVertices (floats) and their UVs span the drawn sprite. `relook`, when given, changes the
+// pose's looks after the builder was made for them, so that draws show sprites the builder's plans
+// are not for.
+void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t& deformedDraws,
+                                          const std::function<void(ClipPose&)>& relook = {}) {
+  double worstFloatAll = 0;
   for (Index clip = 0; clip < p.clips.size(); ++clip) {
     ClipPose pose(p, clip);
     DrawDataBuilder builder(pose, DrawSettings{step, Color{}, false});
     const DeformWeights weights(pose, step);
+    if (relook) relook(pose);
     DrawData out;
-    std::vector<Vec2> expected, rest, fast;
+    std::vector<Vec2> expected;
     std::vector<VertexWeight> fallback;
-    std::vector<BoneMatrices> bones;
-    double worstFloat = 0, worstDouble = 0;
+    double worstFloat = 0;
     forFrames(p, clip, [&](double frame) {
       pose.evaluate(frame);
       builder.build(pose, out);
       const auto spans = drawSpans(pose, step);
       ASSERT_EQ(spans.empty() ? 0 : spans.back().firstVertex + spans.back().vertexCount, out.vertices.size());
-      bones.resize(pose.bones().size());
-      render::poseBoneMatrices(pose, bones);
       for (size_t i = 0; i < pose.draws().size(); ++i) {
         const DrawItem& d = pose.draws()[i];
         if (d.bones.count == 0) continue;
@@ -569,16 +570,11 @@ void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t
           w = fallback;
         }
         expected.resize(n);
-        rest.resize(n);
-        fast.resize(n);
         skinVertices(pose, d, grid, w, expected);
-        gridVertices(d, s, grid, rest);
-        render::skinGrid(bones, w, rest, fast);
         for (size_t k = 0; k < n; ++k) {
           const RenderVertex& v = out.vertices[spans[i].firstVertex + k];
           const double tol = 1e-4 * std::max(1.0, std::abs(expected[k].x) + std::abs(expected[k].y)) / 8;
           worstFloat = std::max({worstFloat, std::abs(v.x - expected[k].x), std::abs(v.y - expected[k].y)});
-          worstDouble = std::max({worstDouble, std::abs(fast[k].x - expected[k].x), std::abs(fast[k].y - expected[k].y)});
           ASSERT_NEAR(v.x, expected[k].x, std::max(tol, 1e-4)) << nodeName(p, d) << " frame " << frame << " vertex " << k;
           ASSERT_NEAR(v.y, expected[k].y, std::max(tol, 1e-4)) << nodeName(p, d) << " frame " << frame << " vertex " << k;
         }
@@ -592,13 +588,11 @@ void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t
         EXPECT_FLOAT_EQ(br.v, float((s.y + s.h) / H));
       }
     });
-    EXPECT_LE(worstDouble, 1e-9) << p.str(p.clips[clip].name);
     worstFloatAll = std::max(worstFloatAll, worstFloat);
-    worstDoubleAll = std::max(worstDoubleAll, worstDouble);
   }
   std::printf("[ RenderDrawData ] step %d, %zu deformed draws: max |builder − skinVertices| %.3g (float "
-              "vertices), %.3g (internal path, double)\n",
-              step, deformedDraws, worstFloatAll, worstDoubleAll);
+              "vertices)\n",
+              step, deformedDraws, worstFloatAll);
 }
 
 TEST(RenderDrawDataDeform, DemoAntennaVerticesEqualSkinVertices) {
@@ -628,6 +622,22 @@ TEST(RenderDrawDataDeform, DemoAntennaVerticesEqualSkinVertices) {
     }
   });
   EXPECT_GT(maxMove, 1.0);
+}
+
+// A pose whose looks changed after its builder was made (here its resolution: the builder planned
+// the hd antenna, the pose shows the sd one, from another sheet) is drawn through a plan made on the
+// spot: skinVertices' vertices, with the sd sprite's UVs (the hd plan's would fail the UV checks).
+TEST(RenderDrawDataDeform, DrawsOutsideTheBuildersPlansArePlannedOnTheSpot) {
+  auto p = loadDemo();
+  ASSERT_TRUE(p);
+  for (int32_t step : {20, 4}) {
+    size_t deformed = 0;
+    expectDeformedDrawsMatchSkinVertices(*p, step, deformed, [](ClipPose& pose) {
+      ASSERT_TRUE(pose.setResolution("sd"));
+      ASSERT_EQ(pose.project().str(pose.project().sheets[pose.sheetOfPlay(0)].resolution), "sd");
+    });
+    EXPECT_GT(deformed, 0u) << "step " << step;
+  }
 }
 
 TEST(RenderDrawDataDeform, SamplesVerticesEqualSkinVertices) {
