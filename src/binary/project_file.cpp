@@ -29,7 +29,6 @@ Error fileError(const std::string& path, const std::string& what) {
 
 bool isProjectFile(const std::string& path) { return kindOfPath(path) == InputKind::Compiled; }
 
-
 namespace {
 
 // A regular file read with pread (the descriptor is owned and closed by the reader).

@@ -121,15 +121,14 @@ Result<Image> decodePng(std::string_view bytes, const std::string& file, const L
   return image;
 }
 
-Result<std::string> encodePng(const Image& image) {
-  if (image.width <= 0 || image.height <= 0 || image.width > INT_MAX / 4 ||
-      image.rgba.size() !=
-          static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
-    return runtimeError(ErrorCode::InvalidArgument, "cannot encode PNG: invalid image " + std::to_string(image.width) +
-                                                        "x" + std::to_string(image.height) + " with " +
-                                                        std::to_string(image.rgba.size()) + " bytes");
+Result<std::string> encodePng(int32_t width, int32_t height, std::span<const uint8_t> rgba) {
+  if (width <= 0 || height <= 0 || width > INT_MAX / 4 ||
+      rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {
+    return runtimeError(ErrorCode::InvalidArgument, "cannot encode PNG: invalid image " + std::to_string(width) +
+                                                        "x" + std::to_string(height) + " with " +
+                                                        std::to_string(rgba.size()) + " bytes");
   }
-  std::vector<uint8_t> straight = image.rgba;
+  std::vector<uint8_t> straight(rgba.begin(), rgba.end());
   for (size_t i = 0; i < straight.size(); i += 4) {
     const uint8_t a = straight[i + 3];
     if (a == 255) continue;
@@ -142,8 +141,7 @@ Result<std::string> encodePng(const Image& image) {
     straight[i + 2] = unpremultiply(straight[i + 2], a);
   }
   std::string out;
-  if (stbi_write_png_to_func(appendToString, &out, image.width, image.height, 4, straight.data(),
-                             image.width * 4) == 0) {
+  if (stbi_write_png_to_func(appendToString, &out, width, height, 4, straight.data(), width * 4) == 0) {
     return runtimeError(ErrorCode::OutOfMemory, "cannot encode PNG (out of memory)");
   }
   return out;

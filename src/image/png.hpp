@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,7 +34,9 @@ HRT_INTERNAL_API Result<ImageSize> readPngSize(std::string_view bytes, const std
 // more than the image needs (a zlib bomb in IDAT is an error, not gigabytes).
 HRT_INTERNAL_API Result<Image> decodePng(std::string_view bytes, const std::string& file, const LoadLimits& limits);
 
-// Encodes a premultiplied image as a straight-alpha RGBA PNG (what viewers and editors expect).
-HRT_INTERNAL_API Result<std::string> encodePng(const Image& image);
+// Encodes a premultiplied image as a straight-alpha RGBA PNG (what viewers and editors expect);
+// rgba.size() must be width * height * 4.
+HRT_INTERNAL_API Result<std::string> encodePng(int32_t width, int32_t height, std::span<const uint8_t> rgba);
+inline Result<std::string> encodePng(const Image& image) { return encodePng(image.width, image.height, image.rgba); }
 
 }  // namespace hrt::image

@@ -6,7 +6,7 @@
 namespace hrt {
 
 Result<std::string> encodePng(const RasterImage& image) {
-  return image::encodePng(image::Image{image.width, image.height, image.rgba});
+  return image::encodePng(image.width, image.height, image.rgba);
 }
 
 }  // namespace hrt
