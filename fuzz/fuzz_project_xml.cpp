@@ -5,10 +5,10 @@
 // drawingAnimation.xml, spriteSheets.xml, and further files named by "--8<-- PATH" separators.
 // The files go into a MemorySource that the loader proper reads (hrt::loadProject and
 // hrt::validateExport over an ExportSource, compile/load_source.hpp), so the fuzzer runs exactly
-// the pipeline a folder or a .tbg goes through. Validation runs first (it decodes every sheet PNG
-// and assembles every packed loose-sprite sheet); then every project that loads must verify as a
-// compiled image (checkImageRoundTrip), and every clip is evaluated (exerciseProject): evaluation
-// must not fail on anything that loads.
+// the pipeline a folder or a .tbg goes through. An input of odd size is validated (which decodes
+// every sheet PNG and assembles every packed loose-sprite sheet); one of even size is loaded, and
+// a project that loads must verify as a compiled image (checkImageRoundTrip) and every clip is
+// evaluated (exerciseProject): evaluation must not fail on anything that loads.
 //
 // LLVMFuzzerCustomMutator makes most mutations structural (xml_mutator.hpp): whole exports are
 // large, and byte flips mostly stop at the XML parser, so the loader and compiler behind it
@@ -45,13 +45,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return o;
   }();
   const std::string_view input = fuzz::asText(data, size);
-  {
-    fuzz::MemorySource source(options.limits);   // a source counts what it read: one per pass
-    fuzz::splitContainer(input, source);
-    fuzz::keep(static_cast<double>(validateExport(source, options).size()));
-  }
   fuzz::MemorySource source(options.limits);
   fuzz::splitContainer(input, source);
+  // An input takes one of the two passes, chosen by its size (so always the same one): each parses
+  // and compiles the whole export, and doing both halved the executions per second.
+  if (size % 2 == 1) {
+    fuzz::keep(static_cast<double>(validateExport(source, options).size()));
+    return 0;
+  }
   Result<LoadedProject> loaded = loadProject(source, options);
   if (!loaded) return 0;
   fuzz::checkImageRoundTrip(*loaded->project, options.limits, true);
