@@ -27,12 +27,7 @@ target_include_directories(hrt_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hrt_report PUBLIC hrt_core)
 target_compile_options(hrt_report PRIVATE ${HRT_WARNINGS})
 
-# tools/common: option parsing and view framing shared by the CLI and hrt-viewer. The counting
-# operator new (allocation_counter.cpp) is linked only into what reports allocations (hrt bench,
-# the tests).
-set(HRT_TOOLS_COMMON_SOURCES common/model_names.cpp common/png_output.cpp common/render_framing.cpp
-    common/text_label.cpp)
-list(TRANSFORM HRT_TOOLS_COMMON_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+include(sources.cmake)   # HRT_TOOLS_COMMON_SOURCES, HRT_CLI_SOURCES
 
 # `hrt --version` names the git revision the tree was configured from, when it is a git tree.
 find_package(Git QUIET)
@@ -43,9 +38,7 @@ if(GIT_FOUND)
 endif()
 configure_file(hrt/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/hrt/build_info.hpp @ONLY)
 
-add_executable(hrt hrt/main.cpp hrt/commands.cpp hrt/bench_command.cpp hrt/convert_command.cpp hrt/info_command.cpp
-               hrt/output_name.cpp hrt/play_command.cpp hrt/pose_command.cpp hrt/progress.cpp hrt/render_command.cpp
-               hrt/validate_command.cpp hrt/version.cpp common/gif.cpp ${HRT_TOOLS_COMMON_SOURCES} common/allocation_counter.cpp)
+add_executable(hrt ${HRT_CLI_SOURCES})
 target_include_directories(hrt PRIVATE common ${CMAKE_CURRENT_BINARY_DIR}/hrt)
 target_include_directories(hrt SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(hrt PRIVATE hrt_report hrt_core)

@@ -8,7 +8,7 @@
 #   hrt_web          dist/hrt.mjs + hrt.wasm: runtime and importer (folders, .tbg, .hrt)
 #   hrt_web_runtime  dist/hrt-runtime.mjs + .wasm: the runtime alone, reading compiled .hrt files
 #   hrt_cli_node     hrt-cli.mjs: the hrt CLI under node (NODERAWFS), for the pose comparison test
-#   hrt_tests_node   hrt_tests.mjs: the unit tests under node (tests/web/run-wasm-tests.sh)
+#   hrt_tests   hrt_tests.mjs: the unit tests under node (tests/web/run-wasm-tests.sh)
 cmake_minimum_required(VERSION 3.20)
 project(hrt_web LANGUAGES C CXX)
 
@@ -42,19 +42,27 @@ target_include_directories(hrt_web_deps SYSTEM INTERFACE ${HRT_WEB_DEPS}/include
 target_link_libraries(hrt_web_deps INTERFACE ${HRT_WEB_DEPS}/lib/libzip.a ${HRT_WEB_DEPS}/lib/libz.a
                       ${HRT_WEB_DEPS}/lib/libpugixml.a ${HRT_WEB_DEPS}/lib/libpolyclipping.a)
 
-file(GLOB_RECURSE HRT_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/src/*.cpp)
-list(FILTER HRT_SOURCES EXCLUDE REGEX "/src/render/gl/")
 configure_file(${HRT_ROOT}/capi/hrt.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt.h COPYONLY)
 configure_file(${HRT_ROOT}/capi/hrt_import.h ${CMAKE_CURRENT_BINARY_DIR}/include/hrt/hrt_import.h COPYONLY)
 
-# The library once; the two modules differ in the C API's parts they link: the runtime's
-# (capi/hrt_c.cpp: hrt_project_open* read compiled .hrt files only) or both (capi/hrt_import_c.cpp
-# adds hrt_import_open*, folders and .tbg archives), and wasm-ld drops whatever the exported
-# functions do not reach.
-add_library(hrt_web_core STATIC ${HRT_SOURCES})
-target_include_directories(hrt_web_core PUBLIC ${HRT_ROOT}/include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE ${HRT_ROOT}/src)
-target_link_libraries(hrt_web_core PUBLIC hrt_web_deps)
-target_compile_options(hrt_web_core PUBLIC ${HRT_WEB_FLAGS} -Os PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
+# The library once, from the same per-folder source lists as the native build (../src/*/
+# CMakeLists.txt add theirs to these two object libraries); the two modules differ in the C API's
+# parts they link: the runtime's (capi/hrt_c.cpp: hrt_project_open* read compiled .hrt files
+# only) or both (capi/hrt_import_c.cpp adds hrt_import_open*, folders and .tbg archives), and
+# wasm-ld drops whatever the exported functions do not reach.
+add_library(hrt_web_usage INTERFACE)   # what every user of the library compiles with
+target_include_directories(hrt_web_usage INTERFACE ${HRT_ROOT}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(hrt_web_usage INTERFACE hrt_web_deps)
+target_compile_options(hrt_web_usage INTERFACE ${HRT_WEB_FLAGS} -Os)
+foreach(objects IN ITEMS hrt_runtime_objects hrt_import_objects)
+  add_library(${objects} OBJECT)
+  target_include_directories(${objects} PRIVATE ${HRT_ROOT}/src)
+  target_link_libraries(${objects} PRIVATE hrt_web_usage)
+  target_compile_options(${objects} PRIVATE ${HRT_WEB_WARNINGS} ${HRT_WEB_OPT})
+endforeach()
+add_subdirectory(${HRT_ROOT}/src ${CMAKE_CURRENT_BINARY_DIR}/src)
+add_library(hrt_web_core STATIC $<TARGET_OBJECTS:hrt_runtime_objects> $<TARGET_OBJECTS:hrt_import_objects>)
+target_link_libraries(hrt_web_core PUBLIC hrt_web_usage)
 
 add_library(hrt_web_capi_runtime STATIC ${HRT_ROOT}/capi/hrt_c.cpp)
 target_link_libraries(hrt_web_capi_runtime PUBLIC hrt_web_core)
@@ -103,11 +111,10 @@ set_target_properties(hrt_web_runtime PROPERTIES OUTPUT_NAME hrt-runtime SUFFIX 
 # The CLI under node: NODERAWFS gives it the real file system, so `hrt pose` reads the demo folder
 # as the native CLI does. Synchronous instantiation: node 18+ has a global fetch, which
 # emscripten 3.1.6 would try on the .wasm file's path.
-file(GLOB HRT_CLI_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tools/hrt/*.cpp ${HRT_ROOT}/tools/common/*.cpp
-     ${HRT_ROOT}/tools/report/*.cpp)
+include(${HRT_ROOT}/tools/sources.cmake)   # HRT_CLI_SOURCES, as the native CLI's
 set(HRT_GIT_DESCRIBE "")   # hrt --version under node names no git revision
 configure_file(${HRT_ROOT}/tools/hrt/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/tools/hrt/build_info.hpp @ONLY)
-add_executable(hrt_cli_node ${HRT_CLI_SOURCES})
+add_executable(hrt_cli_node ${HRT_CLI_SOURCES} ${HRT_ROOT}/tools/report/pose_report.cpp)
 target_include_directories(hrt_cli_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tools ${HRT_ROOT}/tools/common
                            ${CMAKE_CURRENT_BINARY_DIR}/tools/hrt)
 target_link_libraries(hrt_cli_node PRIVATE hrt_web_capi hrt_web_core)
@@ -117,25 +124,29 @@ set_target_properties(hrt_cli_node PROPERTIES OUTPUT_NAME hrt-cli SUFFIX .js)
 
 option(HRT_WEB_TESTS "Build the unit tests for node" ON)
 if(HRT_WEB_TESTS)
-  # Every test file except those that start processes or need what node's file system emulation
-  # lacks (tests/web/README.md lists them and why).
-  file(GLOB_RECURSE HRT_TEST_SOURCES CONFIGURE_DEPENDS ${HRT_ROOT}/tests/*.cpp)
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/(capi|cli|viewer|install)/")
-  # A program of its own natively: it replaces operator new to fail the k-th allocation.
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/oom/")
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/io/(atomic_write|partial_write)_test\\.cpp$")
-  # The test itself calls std::from_chars / std::to_chars for double, which libc++ 13 lacks.
-  list(FILTER HRT_TEST_SOURCES EXCLUDE REGEX "/tests/xml/number_parsing_test\\.cpp$")
-  # The CLI's GIF encoder is tested without a process.
-  list(APPEND HRT_TEST_SOURCES ${HRT_ROOT}/tests/cli/gif_test.cpp ${HRT_ROOT}/tools/common/gif.cpp)
-  add_executable(hrt_tests_node ${HRT_TEST_SOURCES} ${HRT_ROOT}/fuzz/fuzz_support.cpp
-                 ${HRT_ROOT}/tools/common/allocation_counter.cpp ${HRT_ROOT}/tools/report/pose_report.cpp)
-  target_include_directories(hrt_tests_node PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tests ${HRT_ROOT}/fuzz ${HRT_ROOT}/tools
+  # The native test folders' own lists (../tests/*/CMakeLists.txt add to a target named hrt_tests),
+  # except the folders whose tests start processes or need what node's file system emulation
+  # lacks (docs/web.md, "Tests", lists them and why): cli (but its GIF test, which needs no
+  # process), viewer, capi, oom (a program of its own natively: it replaces operator new) and
+  # install.
+  add_executable(hrt_tests ${HRT_ROOT}/tests/cli/gif_test.cpp ${HRT_ROOT}/tools/common/gif.cpp
+                 ${HRT_ROOT}/fuzz/fuzz_support.cpp ${HRT_ROOT}/tools/common/allocation_counter.cpp
+                 ${HRT_ROOT}/tools/report/pose_report.cpp)
+  foreach(folder IN ITEMS binary compile conformance errors eval image io playback render xml capi_threads capi_import)
+    add_subdirectory(${HRT_ROOT}/tests/${folder} ${CMAKE_CURRENT_BINARY_DIR}/tests/${folder})
+  endforeach()
+  # Listed there but not built here: atomic and partial writes need a real disk's permissions and
+  # rename; number_parsing_test itself calls std::from_chars / to_chars for double, which libc++ 13
+  # lacks.
+  set_source_files_properties(${HRT_ROOT}/tests/io/atomic_write_test.cpp ${HRT_ROOT}/tests/io/partial_write_test.cpp
+                              ${HRT_ROOT}/tests/xml/number_parsing_test.cpp
+                              TARGET_DIRECTORY hrt_tests PROPERTIES HEADER_FILE_ONLY ON)
+  target_include_directories(hrt_tests PRIVATE ${HRT_ROOT}/src ${HRT_ROOT}/tests ${HRT_ROOT}/fuzz ${HRT_ROOT}/tools
                              ${HRT_ROOT}/tools/common)
-  target_link_libraries(hrt_tests_node PRIVATE hrt_web_capi hrt_web_core ${HRT_WEB_DEPS}/lib/libgtest_main.a
+  target_link_libraries(hrt_tests PRIVATE hrt_web_capi hrt_web_core ${HRT_WEB_DEPS}/lib/libgtest_main.a
                         ${HRT_WEB_DEPS}/lib/libgtest.a)
-  target_compile_definitions(hrt_tests_node PRIVATE HRT_SOURCE_DIR="${HRT_ROOT}" HRT_CLI_PATH="")
-  target_link_options(hrt_tests_node PRIVATE -fwasm-exceptions -Os -sNODERAWFS=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
+  target_compile_definitions(hrt_tests PRIVATE HRT_SOURCE_DIR="${HRT_ROOT}" HRT_CLI_PATH="")
+  target_link_options(hrt_tests PRIVATE -fwasm-exceptions -Os -sNODERAWFS=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
                       -sALLOW_MEMORY_GROWTH=1 -sTOTAL_STACK=8388608 -sMAXIMUM_MEMORY=4294967296)
-  set_target_properties(hrt_tests_node PROPERTIES OUTPUT_NAME hrt_tests SUFFIX .js)
+  set_target_properties(hrt_tests PROPERTIES OUTPUT_NAME hrt_tests SUFFIX .js)
 endif()
