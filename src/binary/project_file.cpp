@@ -5,11 +5,11 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 
+#include "binary/file_reader.hpp"
 #include "binary/format.hpp"
 #include "binary/input_kind.hpp"
 #include "binary/project_image.hpp"
@@ -17,44 +17,9 @@
 
 namespace hrt::binary {
 
-namespace {
-
-Error fileError(const std::string& path, const std::string& what) {
-  const int error = errno;   // before anything below can change it
-  return Error{error == ENOENT ? ErrorCode::NotFound : ErrorCode::Io, Location{path, 0, -1},
-               what + ": " + std::strerror(error)};
-}
-
-}  // namespace
-
 bool isProjectFile(const std::string& path) { return kindOfPath(path) == InputKind::Compiled; }
 
 namespace {
-
-// A regular file read with pread (the descriptor is owned and closed by the reader).
-class FileReader final : public ByteReader {
- public:
-  FileReader(int fd, uint64_t size) : fd_(fd), size_(size) {}
-  ~FileReader() override { ::close(fd_); }
-  FileReader(const FileReader&) = delete;
-  FileReader& operator=(const FileReader&) = delete;
-  uint64_t size() const override { return size_; }
-  Status read(uint64_t offset, std::span<std::byte> out) override {
-    size_t done = 0;
-    while (done < out.size()) {
-      const ssize_t n = ::pread(fd_, out.data() + done, out.size() - done, static_cast<off_t>(offset + done));
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) return Error{ErrorCode::Io, Location{{}, 0, static_cast<int64_t>(offset + done)}, std::strerror(errno)};
-      if (n == 0) return Error{ErrorCode::Io, Location{{}, 0, static_cast<int64_t>(offset + done)}, "the file ended early"};
-      done += static_cast<size_t>(n);
-    }
-    return {};
-  }
-
- private:
-  int fd_;
-  uint64_t size_;
-};
 
 // Pieces small enough for any reader's buffer and for a size_t on 32-bit targets.
 constexpr uint64_t kReadPiece = 1u << 20;
@@ -95,15 +60,9 @@ Result<Project> readProject(ByteReader& reader, const std::string& name, const L
 }
 
 Result<Project> readProjectFile(const std::string& path, const LoadLimits& limits) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return fileError(path, "cannot open");
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    return Error{ErrorCode::Io, Location{path, 0, -1}, "not a regular file"};
-  }
-  FileReader reader(fd, static_cast<uint64_t>(st.st_size));
-  Result<Project> project = readProject(reader, path, limits);
+  Result<std::unique_ptr<ByteReader>> reader = openFileReader(path);
+  if (!reader) return reader.error();
+  Result<Project> project = readProject(**reader, path, limits);
   if (!project) return project;
   Project p = std::move(project.value());
   if (!p.textureRoot.empty()) {

@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 
+#include "binary/file_reader.hpp"
 #include "model/relative_path.hpp"
 #include "io/zip_layout.hpp"
 
@@ -313,11 +313,8 @@ Result<std::unique_ptr<ExportSource>> openZipFile(const std::string& path,
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size <= kInMemoryArchiveBytes && size <= limits.maxTotalBytes) {
-    std::ifstream in(path, std::ios::binary);
-    std::string bytes(static_cast<size_t>(size), '\0');
-    if (in.read(bytes.data(), static_cast<std::streamsize>(size)) && looksLikeZip(bytes)) {
-      return openZipMemory(std::move(bytes), path, limits);
-    }
+    Result<std::string> bytes = binary::readFileBytes(path, path, kInMemoryArchiveBytes);
+    if (bytes && looksLikeZip(*bytes)) return openZipMemory(std::move(*bytes), path, limits);
   }
   auto zip = std::make_unique<ZipSource>(path, std::string(), limits);
   if (Status s = zip->openFile(path); !s) return s.error();

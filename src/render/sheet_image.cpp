@@ -1,33 +1,12 @@
 #include "render/sheet_image.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
+#include "binary/file_reader.hpp"
 #include "model/relative_path.hpp"
 
 namespace hrt::render {
-
-namespace {
-
-// The file's bytes, or an error; at most limits.maxFileBytes.
-Result<std::string> readSheetFile(const std::filesystem::path& path, const std::string& name, const LoadLimits& limits) {
-  std::error_code ec;
-  const uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return makeError(ErrorCode::Io, name, 0, "cannot read the sheet's image " + path.string() + ": " + ec.message());
-  if (size > limits.maxFileBytes) {
-    return makeError(ErrorCode::Limit, name, 0, "file of " + std::to_string(size) + " bytes exceeds the limit of " +
-                                  std::to_string(limits.maxFileBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes(static_cast<size_t>(size), '\0');
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) {
-    return makeError(ErrorCode::Io, name, 0, "cannot read the sheet's image " + path.string());
-  }
-  return bytes;
-}
-
-}  // namespace
 
 Result<image::Image> sheetImage(const Project& project, Index sheet, const LoadLimits& limits) {
   const Sheet& s = project.sheets[sheet];
@@ -44,7 +23,8 @@ Result<image::Image> sheetImage(const Project& project, Index sheet, const LoadL
                                   " has no image the runtime can read: open the project with the importer "
                                   "(hrt::loadSheetPixels, libhrt_import) or convert it with --embed-textures");
   }
-  Result<std::string> bytes = readSheetFile(std::filesystem::path(project.origin) / *relative, name, limits);
+  const std::string path = (std::filesystem::path(project.origin) / *relative).string();
+  Result<std::string> bytes = binary::readFileBytes(path, name, limits.maxFileBytes);
   if (!bytes) return bytes.error();
   return image::decodePng(*bytes, name, limits);
 }
