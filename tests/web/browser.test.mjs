@@ -73,8 +73,13 @@ test('the page loads the demo from ?src= and draws a first frame', async () => {
   const fresh = await browser.newPage();
   await fresh.goto(`${base}?src=/data/demo.tbg`, { waitUntil: 'load' });
   await fresh.waitForFunction(() => window.hrtPlayer?.state.firstFrameAt != null, { timeout: 30000 });
-  const ms = await fresh.evaluate(() => window.hrtPlayer.state.firstFrameAt);
-  console.log(`[web] page load -> first frame of the demo: ${ms.toFixed(0)} ms (navigation start = 0)`);
+  const at = await fresh.evaluate(() => {
+    const s = window.hrtPlayer.state;
+    return { script: s.scriptAt, module: s.moduleAt, opened: s.openedAt, first: s.firstFrameAt };
+  });
+  console.log(`[web] page load -> first frame of the demo: ${at.first.toFixed(0)} ms (navigation start = 0; ` +
+              `player script ${at.script.toFixed(0)}, module ready ${at.module.toFixed(0)}, ` +
+              `demo.tbg opened ${at.opened.toFixed(0)})`);
   await fresh.close();
 });
 

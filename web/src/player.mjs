@@ -13,8 +13,10 @@ const ui = {
   bounds: $('show-bounds'), anchors: $('show-anchors'), hull: $('show-hull'), events: $('events'), error: $('error'),
 };
 
+// The *At times (performance.now(), from navigation start) split a page load's way to its first
+// frame for the browser test: this script running, the module compiled, the export opened.
 const state = { hrt: null, project: null, instances: [], paused: false, view: null, eventCount: 0, lastTime: 0,
-  frameTimes: [], firstFrameAt: null };
+  frameTimes: [], scriptAt: performance.now(), moduleAt: null, openedAt: null, firstFrameAt: null };
 const renderer = new WebGLRenderer(ui.view, {
   preserveDrawingBuffer: true,
   onContextLost: () => setStatus('WebGL context lost; waiting for it to come back…'),
@@ -41,7 +43,10 @@ function logEvent(e, index) {
 }
 
 async function hrt() {
-  if (!state.hrt) state.hrt = await createHrt();
+  if (!state.hrt) {
+    state.hrt = await createHrt();
+    state.moduleAt ??= performance.now();
+  }
   return state.hrt;
 }
 
@@ -52,6 +57,7 @@ async function open(source, name) {
   let project;
   try {
     project = await (await hrt()).load(source, { name });
+    state.openedAt = performance.now();
   } catch (e) {
     showError(e);
     setStatus(`could not open ${name ?? 'the export'}`);
