@@ -305,4 +305,8 @@ window.hrtPlayer = {
 
 requestAnimationFrame(tick);
 const params = new URLSearchParams(location.search);
-if (params.get('src')) open(params.get('src'), params.get('src').split('/').pop());
+if (params.get('src')) {
+  open(params.get('src'), params.get('src').split('/').pop());
+} else {
+  hrt().catch(showError);   // compiled while the user picks a file, so a drop opens at once
+}
