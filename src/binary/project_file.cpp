@@ -1,7 +1,6 @@
 #include "binary/project_file.hpp"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>

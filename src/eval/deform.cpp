@@ -43,24 +43,29 @@ BoneMatrices boneMatrices(const BonePose& bone) {
 
 namespace {
 
-// Vertex i of the grid, row-major (gridVertices); i < gridCount(grid).
-Vec2 gridVertex(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, size_t i) {
-  const auto cols = static_cast<size_t>(grid.cols);
-  const int c = static_cast<int>(i % cols), r = static_cast<int>(i / cols);
-  Vec2 v;
-  apply(draw.matrix, gridX(sprite.w, c, grid.cols - 1), gridY(sprite.h, r, grid.rows - 1), v.x, v.y);
-  return v;
-}
-
 size_t gridCount(MeshGrid grid) {
   return grid.cols > 0 && grid.rows > 0 ? size_t(grid.cols) * size_t(grid.rows) : 0;
+}
+
+// Calls f(i, vertex) for the first n vertices of the grid, row-major (gridVertices' order).
+template <class F>
+void forGridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, size_t n, F&& f) {
+  const int xs = grid.cols - 1, ys = grid.rows - 1;
+  size_t i = 0;
+  for (int r = 0; r < grid.rows && i < n; ++r) {
+    const double y = gridY(sprite.h, r, ys);
+    for (int c = 0; c < grid.cols && i < n; ++c, ++i) {
+      Vec2 v;
+      apply(draw.matrix, gridX(sprite.w, c, xs), y, v.x, v.y);
+      f(i, v);
+    }
+  }
 }
 
 }  // namespace
 
 void gridVertices(const DrawItem& draw, const Sprite& sprite, MeshGrid grid, std::span<Vec2> out) {
-  const size_t n = std::min(out.size(), gridCount(grid));
-  for (size_t i = 0; i < n; ++i) out[i] = gridVertex(draw, sprite, grid, i);
+  forGridVertices(draw, sprite, grid, std::min(out.size(), gridCount(grid)), [&](size_t i, Vec2 v) { out[i] = v; });
 }
 
 namespace {
@@ -115,11 +120,10 @@ void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, s
     return;
   }
   const auto list = all.subspan(draw.bones.first, draw.bones.count);
-  for (size_t i = 0; i < n; ++i) {
+  forGridVertices(draw, pr.sprites[draw.sprite], grid, n, [&](size_t i, Vec2 vertex) {
     VertexWeight& vw = out[i];
     vw = VertexWeight{};
-    if (list.empty()) continue;
-    const Vec2 vertex = gridVertex(draw, pr.sprites[draw.sprite], grid, i);
+    if (list.empty()) return;
     Index best = list[0];
     Influence bi = influence(bones[best], vertex);
     for (Index b : list.subspan(1)) {
@@ -162,7 +166,7 @@ void computeWeights(const ClipPose& pose, const DrawItem& draw, MeshGrid grid, s
         vw.weight[0] = 1;
       }
     }
-  }
+  });
 }
 
 void skinVertices(const ClipPose& pose, const DrawItem& draw, MeshGrid grid,
