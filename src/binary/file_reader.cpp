@@ -48,7 +48,9 @@ class FileReader final : public ByteReader {
 }  // namespace
 
 Result<std::unique_ptr<ByteReader>> openFileReader(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer before fstat could
+  // refuse it (it changes nothing for regular files).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return fileError(path, "cannot open");
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {

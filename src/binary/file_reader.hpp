@@ -13,7 +13,8 @@
 namespace hrt::binary {
 
 // A reader over a regular file; errors name `path` (NotFound when it does not exist, Io when it
-// cannot be opened or is not a regular file).
+// cannot be opened or is not a regular file: a folder, a FIFO or a device is refused without
+// reading from it).
 HRT_INTERNAL_API Result<std::unique_ptr<ByteReader>> openFileReader(const std::string& path);
 
 // The whole file, at most maxBytes (a Limit error beyond); errors name `name`.

@@ -1,8 +1,5 @@
 #include "binary/project_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -87,16 +84,13 @@ namespace hrt {
 FormatVersion compiledFormatVersion() { return {binary::kMajorVersion, binary::kMinorVersion}; }
 
 std::optional<FormatVersion> compiledFileVersion(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
+  Result<std::unique_ptr<ByteReader>> reader = binary::openFileReader(path);
   binary::FileHeader h{};
-  std::optional<FormatVersion> v;
-  if (::read(fd, &h, sizeof h) == static_cast<ssize_t>(sizeof h) &&
-      std::memcmp(h.magic, binary::kMagic, sizeof binary::kMagic) == 0) {
-    v = FormatVersion{h.major, h.minor};
+  if (!reader || (*reader)->size() < sizeof h || !(*reader)->read(0, std::as_writable_bytes(std::span(&h, 1))) ||
+      std::memcmp(h.magic, binary::kMagic, sizeof binary::kMagic) != 0) {
+    return std::nullopt;
   }
-  ::close(fd);
-  return v;
+  return FormatVersion{h.major, h.minor};
 }
 
 }  // namespace hrt

@@ -58,21 +58,21 @@ TEST(EvalAllocation, DrawsWeighedAtTheirFrameAllocateNothingAfterWarmUp) {
     DrawDataBuilder builder(pose, DrawSettings{4, Color{}, true});
     ASSERT_TRUE(pose.setResolution("sd"));
     DrawData out;
-    const size_t planned = builder.scratchBytes();
     bool deformed = false;
-    for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
-      pose.evaluate(f);
-      builder.build(pose, out);
-      deformed = deformed || !out.skinned.empty();
-    }
+    auto everyFrame = [&] {
+      for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
+        pose.evaluate(f);
+        builder.build(pose, out);
+        deformed = deformed || !out.skinned.empty();
+      }
+    };
+    const size_t planned = builder.scratchBytes();
+    everyFrame();
     if (deformed) {
       EXPECT_GT(builder.scratchBytes(), planned) << "the sd antenna was planned on the spot";
     }
     const long before = cli::allocationCount();
-    for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
-      pose.evaluate(f);
-      builder.build(pose, out);
-    }
+    everyFrame();
     EXPECT_EQ(cli::allocationCount() - before, 0) << "clip " << p.str(p.clips[c].name);
   }
 }

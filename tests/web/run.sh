@@ -42,9 +42,10 @@ count() {   # count NAME PASSED FAILED
 #                     with the same images instead);
 #    *Thread*         starts std::thread itself, or asks the pool for several threads: the web
 #                     build has none (every other test runs on the single-threaded pool);
-#    IoDirectorySource.ReadingAFolderOrFifoIsAnError   makes a FIFO, which node's file system
-#                     emulation cannot open as the test expects.
-WASM_SKIPPED='*RenderGolden*:*Thread*:IoDirectorySource.ReadingAFolderOrFifoIsAnError'
+#    IoDirectorySource.ReadingAFolderOrFifoIsAnError and
+#    BinaryFileReader.MissingFilesFoldersAndFifosAreErrors   make a FIFO, which node's file system
+#                     emulation cannot open as the tests expect.
+WASM_SKIPPED='*RenderGolden*:*Thread*:IoDirectorySource.ReadingAFolderOrFifoIsAnError:BinaryFileReader.MissingFilesFoldersAndFifosAreErrors'
 log=$(mktemp)
 if node build-web/hrt_tests.js --gtest_filter="-$WASM_SKIPPED" >"$log" 2>&1; then :; fi
 tail -n 25 "$log" | grep -E '^\[  (PASSED|FAILED)  \]|^\[  FAILED  \] [A-Za-z]' || true
