@@ -386,6 +386,27 @@ typedef struct {
 HRT_API hrt_status hrt_instance_bounds(hrt_instance* instance, hrt_bounds* out_bounds);
 /* Convex hull of what is drawn, counter-clockwise (the instance's buffer). */
 HRT_API hrt_status hrt_instance_convex_hull(hrt_instance* instance, const hrt_point** out_points, size_t* out_count);
+/* A node of the current clip's skeletons, for drawing them (the player's and viewer's overlay). */
+typedef struct {
+  double x, y;       /* the node's pivot in world units this frame (hrt_instance_locator's x, y) */
+  const char* name;  /* the node's name */
+  uint32_t parent;   /* its parent's index in the same array, or HRT_NO_INDEX for a root */
+  int32_t in_matte;  /* 1 inside a cutter's matte or a deformation's bone chain: never drawn
+                      * itself (a chain's bones are in hrt_instance_bones) */
+} hrt_joint;
+/* Every node of every play of the current clip, in pose order (the index hrt_node_hit.pose_index
+ * gives), in the instance's buffer: valid until the instance next changes. Props are not included. */
+HRT_API hrt_status hrt_instance_skeleton(hrt_instance* instance, const hrt_joint** out_joints, size_t* out_count);
+/* A deformation bone of the current clip, at rest and as the frame bends it. */
+typedef struct {
+  hrt_point rest_start, rest_end; /* where the bone lies at rest, world units */
+  hrt_point start, end;           /* where it lies this frame */
+  uint32_t joint;                 /* its node, as an index into hrt_instance_skeleton's array */
+  uint32_t parent;                /* its parent bone's index in the same array, or HRT_NO_INDEX */
+} hrt_bone;
+/* The current clip's deformation bones (none for a clip without deformers), in the instance's
+ * buffer: valid until the instance next changes. Props are not included. */
+HRT_API hrt_status hrt_instance_bones(hrt_instance* instance, const hrt_bone** out_bones, size_t* out_count);
 /* What hrt_instance_node_at found. */
 typedef struct {
   const char* node_name; /* the node whose drawing it is, or null when nothing is drawn there */

@@ -79,6 +79,8 @@ struct hrt_instance {
   hrt::ClipInstance clip;
   std::vector<hrt_event> events;                    // reused: no allocation once grown
   std::vector<hrt::Vec2> hull;
+  std::vector<hrt_joint> joints;
+  std::vector<hrt_bone> bones;
   std::vector<std::vector<hrt::Vec2>> polygons;
 };
 
@@ -830,6 +832,54 @@ hrt_status hrt_instance_convex_hull(hrt_instance* in, const hrt_point** outPoint
     in->clip.convexHull(in->hull);
     *outPoints = reinterpret_cast<const hrt_point*>(in->hull.data());
     *outCount = in->hull.size();
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_skeleton(hrt_instance* in, const hrt_joint** outJoints, size_t* outCount) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && outJoints && outCount, "null argument");
+    *outJoints = nullptr;
+    *outCount = 0;
+    if (hrt_status s = requireClip(in)) return s;
+    const hrt::ClipPose& pose = in->clip.pose();
+    const hrt::Project& m = pose.project();
+    in->joints.resize(pose.nodes().size());
+    for (size_t k = 0; k < in->joints.size(); ++k) {
+      const hrt::Index poseIndex = static_cast<hrt::Index>(k);
+      const hrt::Index node = pose.skeletonNodeOf(poseIndex);
+      const hrt::SkeletonNode& n = m.nodes[node];
+      // Parents are skeleton nodes of the same play, whose nodes sit together in skeleton order.
+      const hrt::Index parent = n.parent == hrt::kNoIndex ? hrt::kNoIndex : poseIndex - (node - n.parent);
+      const hrt::Locator pivot = pose.locatorOf(poseIndex);
+      in->joints[k] = hrt_joint{pivot.x, pivot.y, in->owner->cstr(n.name), parent, n.inMatte ? 1 : 0};
+    }
+    *outJoints = in->joints.data();
+    *outCount = in->joints.size();
+    return HRT_OK;
+  });
+}
+
+hrt_status hrt_instance_bones(hrt_instance* in, const hrt_bone** outBones, size_t* outCount) {
+  return guarded([&]() -> hrt_status {
+    HRT_REQUIRE(in && outBones && outCount, "null argument");
+    *outBones = nullptr;
+    *outCount = 0;
+    if (hrt_status s = requireClip(in)) return s;
+    const hrt::ClipPose& pose = in->clip.pose();
+    const hrt::Project& m = pose.project();
+    const std::span<const hrt::BonePose> bones = pose.bones();
+    in->bones.resize(bones.size());
+    for (size_t k = 0; k < bones.size(); ++k) {
+      const hrt::BonePose& b = bones[k];
+      const hrt::Index skeleton = m.bindings[m.plays[m.clips[pose.clip()].plays.first + b.play].binding].skeleton;
+      const hrt::Index joint = pose.playNodeOffset(b.play) + (b.node - m.skeletons[skeleton].nodes.first);
+      in->bones[k] = hrt_bone{{b.restStart.tx, b.restStart.ty}, {b.restEnd.tx, b.restEnd.ty},
+                              {b.deformStart.tx, b.deformStart.ty}, {b.deformEnd.tx, b.deformEnd.ty},
+                              joint, b.parentBone};
+    }
+    *outBones = in->bones.data();
+    *outCount = in->bones.size();
     return HRT_OK;
   });
 }

@@ -20,7 +20,7 @@ bool ok(hrt_status s) {
   return s == HRT_OK;
 }
 
-// One frame through the C API: update, draw data, bounds, hull, a locator.
+// One frame through the C API: update, draw data, bounds, hull, a locator, the skeleton overlay's data.
 bool frameC(hrt_instance* in) {
   const hrt_event* events;
   size_t count;
@@ -29,9 +29,12 @@ bool frameC(hrt_instance* in) {
   const hrt_point* hull;
   size_t hullCount;
   hrt_locator hand;
+  const hrt_joint* joints;
+  const hrt_bone* bones;
   return ok(hrt_instance_update(in, kStep, &events, &count)) && ok(hrt_instance_draw_data(in, &draw)) &&
          ok(hrt_instance_bounds(in, &bounds)) && ok(hrt_instance_convex_hull(in, &hull, &hullCount)) &&
-         ok(hrt_instance_locator(in, "Hop_Hand_R", &hand));
+         ok(hrt_instance_locator(in, "Hop_Hand_R", &hand)) && ok(hrt_instance_skeleton(in, &joints, &count)) &&
+         ok(hrt_instance_bones(in, &bones, &count));
 }
 
 // The same frame through ClipInstance.

@@ -137,6 +137,8 @@ static void test_errors(void) {
   snprintf(not_export, sizeof not_export, "%s/README.md", demo_folder);
   const hrt_point* points = NULL;
   hrt_node_hit hit;
+  const hrt_joint* joints = NULL;
+  const hrt_bone* bones = NULL;
 
   CHECK(strcmp(hrt_status_name(HRT_OK), "HRT_OK") == 0);
   CHECK(strcmp(hrt_status_name(HRT_ERROR_NOT_FOUND), "HRT_ERROR_NOT_FOUND") == 0);
@@ -227,6 +229,8 @@ static void test_errors(void) {
   CHECK_FAILS(hrt_instance_outline_polygons(NULL, &u), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_instance_outline_polygon(NULL, 0, &points, &count), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_instance_node_at(NULL, 0, 0, &hit), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_skeleton(NULL, &joints, &count), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_bones(NULL, &bones, &count), HRT_ERROR_INVALID_ARGUMENT);
 
   /* Null out-pointers and names, unknown names and indices, bad values, on live handles. */
   project = open_demo(demo_folder);
@@ -258,6 +262,8 @@ static void test_errors(void) {
   CHECK_FAILS(hrt_instance_locator(instance, "Hop_Hand_R", &locator), HRT_ERROR_STATE);
   CHECK_FAILS(hrt_instance_bounds(instance, &bounds), HRT_ERROR_STATE);
   CHECK_FAILS(hrt_instance_node_at(instance, 0, 0, &hit), HRT_ERROR_STATE);
+  CHECK_FAILS(hrt_instance_skeleton(instance, &joints, &count), HRT_ERROR_STATE);
+  CHECK_FAILS(hrt_instance_bones(instance, &bones, &count), HRT_ERROR_STATE);
 
   CHECK_FAILS(hrt_instance_play(instance, "Hop_Dance", NULL), HRT_ERROR_NOT_FOUND);
   CHECK_FAILS(hrt_instance_play(instance, NULL, NULL), HRT_ERROR_INVALID_ARGUMENT);
@@ -300,6 +306,8 @@ static void test_errors(void) {
   CHECK_FAILS(hrt_instance_outline_polygon(instance, 1000, &points, &count), HRT_ERROR_NOT_FOUND);
   CHECK_FAILS(hrt_instance_node_at(instance, NAN, 0, &hit), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_instance_node_at(instance, 0, 0, NULL), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_skeleton(instance, NULL, &count), HRT_ERROR_INVALID_ARGUMENT);
+  CHECK_FAILS(hrt_instance_bones(instance, &bones, NULL), HRT_ERROR_INVALID_ARGUMENT);
   CHECK_FAILS(hrt_instance_attach_prop(instance, "Hop_Dance", "Hop_Balloon", "Hop_Hand_R", NULL, &u),
               HRT_ERROR_NOT_FOUND);
   CHECK_FAILS(hrt_instance_attach_prop(instance, "Hop_Idle", "Hop_Balloon", "Hop_Hand_R", NULL, &u),
@@ -910,6 +918,9 @@ static void test_queries(void) {
   double area = 0;
   const hrt_event* events = NULL;
   size_t count = 0;
+  const hrt_joint* joints = NULL;
+  const hrt_bone* bones = NULL;
+  size_t joint_count = 0, bone_count = 0, roots = 0, mattes = 0, mouth = HRT_NO_INDEX;
 
   REQUIRE(hrt_instance_create(project, &instance) == HRT_OK);
   CHECK_OK(hrt_instance_play(instance, "Hop_Idle", NULL));
@@ -944,6 +955,35 @@ static void test_queries(void) {
             ring[k].y <= bounds.y1 + 1);
     }
   }
+
+  /* Skeleton: one joint per pose node, parents in range, the mouth where node_at found it; the
+   * demo's three bones, the antenna's at rest from (0, 150) to (0, 168) on frame 1. */
+  CHECK_OK(hrt_instance_skeleton(instance, &joints, &joint_count));
+  CHECK(joint_count > 10 && joints != NULL);
+  for (k = 0; k < joint_count; ++k) {
+    CHECK(joints[k].name != NULL && isfinite(joints[k].x) && isfinite(joints[k].y));
+    CHECK(joints[k].parent == HRT_NO_INDEX || (joints[k].parent < joint_count && joints[k].parent != k));
+    roots += joints[k].parent == HRT_NO_INDEX;
+    mattes += joints[k].in_matte;
+    if (strcmp(joints[k].name, "Hop_Mouth") == 0) mouth = k;
+  }
+  CHECK(roots >= 1 && roots < joint_count && mattes >= 1);
+  CHECK_OK(hrt_instance_node_at(instance, 0, 58, &hit));
+  REQUIRE(mouth == hit.pose_index);
+  CHECK_OK(hrt_instance_bones(instance, &bones, &bone_count));
+  REQUIRE(bone_count == 3 && bones != NULL);
+  for (k = 0; k < bone_count; ++k) {
+    CHECK(bones[k].joint < joint_count);
+    CHECK(bones[k].parent == HRT_NO_INDEX || bones[k].parent < bone_count);
+  }
+  CHECK(strcmp(joints[bones[0].joint].name, "Hop_Antenna_Bone") == 0 && bones[0].parent == HRT_NO_INDEX);
+  CHECK(bones[1].parent == 0 && bones[2].parent == 1); /* one chain: each bone starts where its parent ends */
+  CHECK(bones[1].start.x == bones[0].end.x && bones[1].start.y == bones[0].end.y);
+  CHECK(fabs(bones[0].rest_start.x) < 1e-6 && fabs(bones[0].rest_start.y - 150) < 1e-6);
+  CHECK(fabs(bones[0].rest_end.x) < 1e-5 && fabs(bones[0].rest_end.y - 168) < 1e-6);
+  CHECK_OK(hrt_instance_locator(instance, "Hop_Mouth", &hand));
+  CHECK(joints[mouth].x == hand.x && joints[mouth].y == hand.y);
+  for (k = 0; k < bone_count; ++k) CHECK(joints[bones[k].joint].in_matte == 1); /* inside the deformation */
 
   /* Which drawing is in front: the mouth at (0, 58) in Idle frame 1, nothing far away. */
   CHECK_OK(hrt_instance_node_at(instance, 0, 58, &hit));

@@ -287,6 +287,13 @@ TEST_F(HostileValues, TheCApi) {
     ASSERT_EQ(hrt_instance_draw_data(in, &draw), HRT_OK);
     hrt_node_hit hit;
     (void)hrt_instance_node_at(in, v, v, &hit);
+    // Whatever was refused above, the overlay's skeleton and bones stay finite.
+    const hrt_joint* joints = nullptr;
+    const hrt_bone* bones = nullptr;
+    ASSERT_EQ(hrt_instance_skeleton(in, &joints, &count), HRT_OK);
+    for (size_t k = 0; k < count; ++k) EXPECT_TRUE(std::isfinite(joints[k].x) && std::isfinite(joints[k].y)) << v;
+    ASSERT_EQ(hrt_instance_bones(in, &bones, &count), HRT_OK);
+    for (size_t k = 0; k < count; ++k) EXPECT_TRUE(std::isfinite(bones[k].end.x) && std::isfinite(bones[k].end.y)) << v;
     hrt_locator loc;
     expectFailure(hrt_instance_locator(in, kLong.c_str(), &loc), "locator");
   }

@@ -112,6 +112,16 @@ test('bounds, hit tests, hull, locators, draw data and sheet pixels', async () =
   assert.equal(px.pixels.length, px.width * px.height * 4);
   assert.ok((await p.soundData('hop.wav')).length > 44, 'the sound inside the .tbg');
   assert.throws(() => i.locator('No_Such_Node'), (e) => e.statusName === 'HRT_ERROR_NOT_FOUND');
+  // The skeleton overlay's data: pivots in pose order, and the antenna's chain of three bones.
+  const joints = i.skeleton();
+  const mouth = joints.findIndex((j) => j.name === 'Hop_Mouth'), at = i.locator('Hop_Mouth');
+  assert.deepEqual([joints[mouth].x, joints[mouth].y], [at.x, at.y]);
+  assert.ok(joints.every((j, k) => j.parent === null || (j.parent < joints.length && j.parent !== k)));
+  const bones = i.bones();
+  assert.deepEqual(bones.map((b) => joints[b.joint].name), ['Hop_Antenna_Bone', 'Hop_Antenna_Bone_1', 'Hop_Antenna_Bone_2']);
+  assert.deepEqual(bones.map((b) => b.parent), [null, 0, 1]);
+  assert.deepEqual(bones[0].restStart, [0, 150]);
+  assert.deepEqual(bones[1].start, bones[0].end);
   p.dispose();
 });
 

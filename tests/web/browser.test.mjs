@@ -223,6 +223,28 @@ test('<hrt-player src clip> plays a character in another page', async () => {
   await embed.close();
 });
 
+test('the bones overlay draws the pivots and the antenna\'s bones', async () => {
+  const counts = await page.evaluate(() => {
+    const h = window.hrtPlayer, overlay = document.getElementById('overlay');
+    h.setCount(1);
+    const count = () => {
+      h.run(0.1, 1);
+      const px = overlay.getContext('2d').getImageData(0, 0, overlay.width, overlay.height).data;
+      let orange = 0, blue = 0;
+      for (let i = 0; i < px.length; i += 4) {
+        if (px[i] > 200 && px[i + 1] > 110 && px[i + 1] < 190 && px[i + 2] < 100 && px[i + 3] > 150) orange++;
+        if (px[i] < 120 && px[i + 1] > 180 && px[i + 2] > 200 && px[i + 3] > 100) blue++;
+      }
+      return { orange, blue };
+    };
+    const off = count();
+    document.getElementById('show-bones').click();
+    return { off, on: count() };
+  });
+  assert.deepEqual(counts.off, { orange: 0, blue: 0 });
+  assert.ok(counts.on.orange > 30 && counts.on.blue > 30, JSON.stringify(counts.on));
+});
+
 test('page screenshot (docs/images/web-player.png) and Wishling crowd timing', async () => {
   await page.evaluate(() => {
     const view = document.getElementById('view');

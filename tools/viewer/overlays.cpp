@@ -25,11 +25,12 @@ void drawSkeleton(const ClipPose& pose, const Affine& m, ImDrawList* dl) {
     for (Index k = 0; k < sk.nodes.count; ++k) {
       const SkeletonNode& n = p.nodes[sk.nodes.first + k];
       if (n.inMatte) continue;
-      const Affine& w = pose.nodes()[offset + k].world;
-      const ImVec2 at = screen(m, w.tx, w.ty);
+      // At the pivots, where Harmony shows a node (most pegs keep their origin at 0, 0).
+      const Locator l = pose.locatorOf(offset + k);
+      const ImVec2 at = screen(m, l.x, l.y);
       if (n.parent != kNoIndex) {
-        const Affine& pw = pose.nodes()[offset + (n.parent - sk.nodes.first)].world;
-        dl->AddLine(screen(m, pw.tx, pw.ty), at, IM_COL32(80, 220, 255, 160), 1.0f);
+        const Locator pl = pose.locatorOf(offset + (n.parent - sk.nodes.first));
+        dl->AddLine(screen(m, pl.x, pl.y), at, IM_COL32(80, 220, 255, 160), 1.0f);
       }
       dl->AddCircleFilled(at, 2.5f, IM_COL32(80, 220, 255, 220));
     }
@@ -95,11 +96,12 @@ void drawOverlays(const ClipPose& pose, const DrawData& data, const OverlayFlags
   if (flags.drawOrder) drawOrder(pose, m, dl);
   if (selectedNode < pose.nodes().size()) {
     const Affine& w = pose.nodes()[selectedNode].world;
-    const ImVec2 at = screen(m, w.tx, w.ty);
+    const Locator l = pose.locatorOf(selectedNode);
+    const ImVec2 at = screen(m, l.x, l.y);
     dl->AddCircle(at, 9.0f, IM_COL32(255, 60, 200, 255), 0, 2.0f);
     // The node's local axes: x red, y green, 40 world units long.
-    dl->AddLine(at, screen(m, w.tx + 40 * w.a, w.ty + 40 * w.b), IM_COL32(255, 60, 60, 255), 2.0f);
-    dl->AddLine(at, screen(m, w.tx + 40 * w.c, w.ty + 40 * w.d), IM_COL32(60, 255, 60, 255), 2.0f);
+    dl->AddLine(at, screen(m, l.x + 40 * w.a, l.y + 40 * w.b), IM_COL32(255, 60, 60, 255), 2.0f);
+    dl->AddLine(at, screen(m, l.x + 40 * w.c, l.y + 40 * w.d), IM_COL32(60, 255, 60, 255), 2.0f);
   }
 }
 

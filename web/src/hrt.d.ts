@@ -156,6 +156,13 @@ export interface Instance {
   nodeAt(x: number, y: number): { node: string; nodeIndex: number; prop: number | null } | null;
   hitTest(x: number, y: number): boolean;
   convexHull(): Array<[number, number]>;
+  /** Every node of the current clip's skeletons in pose order: pivot, name, parent index (null
+   *  for a root), inMatte for nodes never drawn themselves (mattes, bone chains). */
+  skeleton(): Array<{ x: number; y: number; name: string; parent: number | null; inMatte: boolean }>;
+  /** Deformation bones of the current clip: ends at rest and this frame, their node (an index
+   *  into skeleton()) and parent bone. */
+  bones(): Array<{ restStart: [number, number]; restEnd: [number, number]; start: [number, number];
+    end: [number, number]; joint: number; parent: number | null }>;
   locator(node: string): Locator;
   anchors(): Array<{ node: string; play: string }>;
   attachProp(propsClip: string, prop: string, anchorNode: string, parentPlay?: string | null): number;

@@ -456,6 +456,33 @@ class Instance {
     for (let i = 0; i < n; i++) out.push([h.f64(p + 16 * i), h.f64(p + 16 * i + 8)]);
     return out;
   }
+  // Every node of the current clip's skeletons, in pose order: its pivot, name, parent (an index
+  // into the same array, or null) and inMatte (never drawn itself: mattes and bone chains).
+  skeleton() {
+    const h = this.hrt, s = h.scratch, J = L.JOINT;
+    h.check(h.m._hrt_instance_skeleton(this.live, s, s + 4));
+    const p = h.u32(s), n = h.u32(s + 4), out = [];
+    for (let i = 0, at = p; i < n; i++, at += J.size) {
+      const parent = h.u32(at + J.parent);
+      out.push({ x: h.f64(at + J.x), y: h.f64(at + J.y), name: h.str(h.u32(at + J.name)),
+        parent: parent === NO_INDEX ? null : parent, inMatte: h.i32(at + J.inMatte) !== 0 });
+    }
+    return out;
+  }
+  // The current clip's deformation bones: [x, y] ends at rest and this frame, the joint (index into
+  // skeleton()) and the parent bone (or null).
+  bones() {
+    const h = this.hrt, s = h.scratch, B = L.BONE;
+    h.check(h.m._hrt_instance_bones(this.live, s, s + 4));
+    const p = h.u32(s), n = h.u32(s + 4), out = [];
+    const point = (at) => [h.f64(at), h.f64(at + 8)];
+    for (let i = 0, at = p; i < n; i++, at += B.size) {
+      const parent = h.u32(at + B.parent);
+      out.push({ restStart: point(at + B.restStart), restEnd: point(at + B.restEnd), start: point(at + B.start),
+        end: point(at + B.end), joint: h.u32(at + B.joint), parent: parent === NO_INDEX ? null : parent });
+    }
+    return out;
+  }
   locator(node) {
     const h = this.hrt, s = h.scratch, O = L.LOCATOR;
     h.withStrings([node], (n) => h.check(h.m._hrt_instance_locator(this.live, n, s)));

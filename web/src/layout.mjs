@@ -17,3 +17,5 @@ export const LOCATOR = { size: 48, x: 0, y: 8, z: 16, rotation: 24, scaleX: 32, 
 export const NODE_HIT = { size: 16, nodeName: 0, node: 4, poseIndex: 8, prop: 12 };
 export const ANCHOR_INFO = { size: 8, node: 0, play: 4 };
 export const DRAW_SETTINGS = { size: 20, meshStep: 0, tint: 4 };
+export const JOINT = { size: 32, x: 0, y: 8, name: 16, parent: 20, inMatte: 24 };
+export const BONE = { size: 72, restStart: 0, restEnd: 16, start: 32, end: 48, joint: 64, parent: 68 };

@@ -81,3 +81,15 @@ HRT_AT(hrt_node_hit, prop, 12);
 static_assert(sizeof(hrt_anchor_info) == 8);
 static_assert(sizeof(hrt_draw_settings) == 20);
 HRT_AT(hrt_draw_settings, tint, 4);
+
+static_assert(sizeof(hrt_joint) == 32);
+HRT_AT(hrt_joint, name, 16);
+HRT_AT(hrt_joint, parent, 20);
+HRT_AT(hrt_joint, in_matte, 24);
+
+static_assert(sizeof(hrt_bone) == 72);
+HRT_AT(hrt_bone, rest_end, 16);
+HRT_AT(hrt_bone, start, 32);
+HRT_AT(hrt_bone, end, 48);
+HRT_AT(hrt_bone, joint, 64);
+HRT_AT(hrt_bone, parent, 68);

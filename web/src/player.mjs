@@ -10,7 +10,8 @@ const ui = {
   file: $('file'), status: $('status'), view: $('view'), overlay: $('overlay'), clip: $('clip'), play: $('play'),
   step: $('step'), speed: $('speed'), scrub: $('scrub'), frame: $('frame'), mode: $('mode'), fade: $('fade'),
   resolution: $('resolution'), skin: $('skin'), background: $('background'), count: $('count'),
-  bounds: $('show-bounds'), anchors: $('show-anchors'), hull: $('show-hull'), events: $('events'), error: $('error'),
+  bounds: $('show-bounds'), anchors: $('show-anchors'), hull: $('show-hull'), bones: $('show-bones'),
+  events: $('events'), error: $('error'),
 };
 
 // The *At times (performance.now(), from navigation start) split a page load's way to its first
@@ -187,6 +188,7 @@ function drawOverlays(o, inst, m) {
     hull.forEach(([x, y], i) => (i ? o.lineTo(...px(x, y)) : o.moveTo(...px(x, y))));
     o.closePath(); o.stroke();
   }
+  if (ui.bones.checked) drawSkeleton(o, inst, px);
   if (ui.anchors.checked) {
     o.fillStyle = '#e44';
     for (const a of inst.anchors()) {
@@ -196,6 +198,34 @@ function drawOverlays(o, inst, m) {
       } catch { /* an anchor of another play: not in this frame */ }
     }
   }
+}
+
+// The pegs and drawings as a tree of pivots (blue), and the deformation bones: grey at rest,
+// orange as this frame bends them.
+function drawSkeleton(o, inst, px) {
+  const joints = inst.skeleton();
+  o.strokeStyle = 'rgba(80, 220, 255, 0.65)'; o.fillStyle = 'rgba(80, 220, 255, 0.85)'; o.lineWidth = 1;
+  o.beginPath();
+  for (const j of joints) {
+    if (j.inMatte || j.parent === null) continue;
+    const p = joints[j.parent];
+    o.moveTo(...px(p.x, p.y)); o.lineTo(...px(j.x, j.y));
+  }
+  o.stroke();
+  for (const j of joints) {
+    if (j.inMatte) continue;
+    const [x, y] = px(j.x, j.y);
+    o.fillRect(x - 2, y - 2, 4, 4);
+  }
+  for (const b of inst.bones()) {
+    o.strokeStyle = 'rgba(160, 160, 160, 0.55)'; o.lineWidth = 1;
+    o.beginPath(); o.moveTo(...px(...b.restStart)); o.lineTo(...px(...b.restEnd)); o.stroke();
+    o.strokeStyle = 'rgba(255, 150, 40, 0.9)'; o.fillStyle = o.strokeStyle; o.lineWidth = 3;
+    const [sx, sy] = px(...b.start);
+    o.beginPath(); o.moveTo(sx, sy); o.lineTo(...px(...b.end)); o.stroke();
+    o.beginPath(); o.arc(sx, sy, 4, 0, 2 * Math.PI); o.fill();
+  }
+  o.lineWidth = 1;
 }
 
 function tick(now) {
