@@ -184,7 +184,9 @@ HRT_API hrt_status hrt_project_sheet_count(const hrt_project* project, uint32_t*
 HRT_API hrt_status hrt_project_sheet_info(const hrt_project* project, uint32_t sheet, hrt_sheet_info* out_info);
 /* Decodes sheet `sheet` (whatever its source) into `rgba`: premultiplied RGBA8, rows top to
  * bottom, width·height·4 bytes. *out_width and *out_height are set even when the buffer is too
- * small (HRT_ERROR_BUFFER_TOO_SMALL), so a first call with a null buffer asks the size. */
+ * small (HRT_ERROR_BUFFER_TOO_SMALL), so a first call with a null buffer asks the size; the
+ * project keeps what that call decoded for the next call on the same sheet, which then only
+ * copies it. */
 HRT_API hrt_status hrt_project_sheet_pixels(const hrt_project* project, uint32_t sheet, uint8_t* rgba,
                                             size_t capacity, int32_t* out_width, int32_t* out_height);
 

@@ -11,6 +11,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <string>
 #include <string_view>
@@ -59,6 +60,11 @@ struct hrt_project {
   // Where sheet pixels come from: the importer's for projects it opened (archives, loose
   // sprites), else the runtime's (embedded PNGs, PNG files of a folder).
   hrt::capi::SheetImageSource sheetImage = nullptr;
+  // The image a size query (buffer too small) decoded, kept for the call with a buffer that
+  // follows, so that asking the size and then filling decodes once. At most one sheet is kept.
+  mutable std::mutex pendingLock;
+  mutable uint32_t pendingSheet = hrt::kNoIndex;
+  mutable hrt::image::Image pendingImage;
 
   const char* cstr(hrt::StringRef s) const {
     if (s.size == 0) return "";
@@ -461,12 +467,26 @@ hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(p && outWidth && outHeight, "null argument");
     if (sheet >= p->project->sheets.size()) return fail(HRT_ERROR_NOT_FOUND, "sheet index out of range");
-    hrt::Result<hrt::image::Image> pixels = p->sheetImage ? p->sheetImage(*p->project, sheet)
-                                                          : hrt::render::sheetImage(*p->project, sheet, hrt::LoadLimits{});
+    hrt::Result<hrt::image::Image> pixels = hrt::image::Image{};
+    {
+      const std::lock_guard<std::mutex> lock(p->pendingLock);
+      if (p->pendingSheet == sheet) {
+        *pixels = std::move(p->pendingImage);
+        p->pendingSheet = hrt::kNoIndex;
+        p->pendingImage = {};
+      }
+    }
+    if (pixels->rgba.empty()) {
+      pixels = p->sheetImage ? p->sheetImage(*p->project, sheet)
+                             : hrt::render::sheetImage(*p->project, sheet, hrt::LoadLimits{});
+    }
     if (!pixels) return fail(pixels.error());
     *outWidth = pixels->width;
     *outHeight = pixels->height;
     if (!rgba || capacity < pixels->rgba.size()) {
+      const std::lock_guard<std::mutex> lock(p->pendingLock);
+      p->pendingSheet = sheet;
+      p->pendingImage = std::move(*pixels);
       return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than width * height * 4 bytes");
     }
     std::memcpy(rgba, pixels->rgba.data(), pixels->rgba.size());

@@ -1,6 +1,9 @@
 // The C API adds no allocation per frame to what hrt::ClipInstance does: the same frames played
-// through hrt.h and through ClipInstance, after warm-up, allocate equally often (never).
+// through hrt.h and through ClipInstance, after warm-up, allocate equally often (never). And a
+// sheet's size query followed by the fill decodes once.
 //   capi_allocation_test DEMO_FOLDER   (exit 77: skipped, allocation counting is off under ASan)
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -69,6 +72,22 @@ int main(int argc, char** argv) {
   long before = hrt::cli::allocationCount();
   for (int i = 0; i < kMeasured; ++i) frameC(instance);
   const long viaC = hrt::cli::allocationCount() - before;
+
+  // Asking a sheet's size and then filling a buffer decodes once: the fill only copies what the
+  // query decoded. A fill on its own decodes anew.
+  int32_t w = 0, h = 0;
+  if (hrt_project_sheet_pixels(project, 0, nullptr, 0, &w, &h) != HRT_ERROR_BUFFER_TOO_SMALL || w <= 0 || h <= 0) return 1;
+  std::vector<uint8_t> pixels(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
+  before = hrt::cli::allocationCount();
+  if (!ok(hrt_project_sheet_pixels(project, 0, pixels.data(), pixels.size(), &w, &h))) return 1;
+  const long fillAfterQuery = hrt::cli::allocationCount() - before;
+  const std::vector<uint8_t> first = pixels;
+  std::fill(pixels.begin(), pixels.end(), uint8_t{0});
+  before = hrt::cli::allocationCount();
+  if (!ok(hrt_project_sheet_pixels(project, 0, pixels.data(), pixels.size(), &w, &h))) return 1;
+  const long fillAlone = hrt::cli::allocationCount() - before;
+  std::printf("sheet pixels: %ld allocations filling after a size query, %ld filling alone\n", fillAfterQuery, fillAlone);
+  if (fillAfterQuery != 0 || fillAlone == 0 || pixels != first) return 1;
   hrt_instance_destroy(instance);
   hrt_project_release(project);
 

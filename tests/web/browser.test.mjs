@@ -30,6 +30,8 @@ function zipFolder(folder, out) {
 
 before(async () => {
   zipFolder(path.join(ROOT, 'examples/demo'), path.join(data, 'demo.tbg'));
+  execFileSync('node', [path.join(ROOT, 'build-web/hrt-cli.js'), 'convert', path.join(ROOT, 'examples/demo'),
+                        '-o', path.join(data, 'demo.hrt'), '--embed-textures'], { stdio: 'ignore' });
   fs.writeFileSync(path.join(data, 'broken.tbg'), Buffer.from('PK\x03\x04 this is not really an archive'));
   const wishling = path.join(ROOT, '../shared/samples/wishling');
   if (fs.existsSync(path.join(wishling, 'stage.xml'))) zipFolder(wishling, path.join(data, 'wishling.zip'));
@@ -69,18 +71,23 @@ test('the page loads the demo from ?src= and draws a first frame', async () => {
   assert.deepEqual(t.clips, ['Hop_Idle', 'Hop_Walk', 'Hop_Wave']);
   const csp = await page.evaluate(async () => (await fetch('/')).headers.get('content-security-policy'));
   assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
-  // Load → first frame, measured in a fresh page (the module comes from the server each time).
-  const fresh = await browser.newPage();
-  await fresh.goto(`${base}?src=/data/demo.tbg`, { waitUntil: 'load' });
-  await fresh.waitForFunction(() => window.hrtPlayer?.state.firstFrameAt != null, { timeout: 30000 });
-  const at = await fresh.evaluate(() => {
-    const s = window.hrtPlayer.state;
-    return { script: s.scriptAt, module: s.moduleAt, opened: s.openedAt, first: s.firstFrameAt };
-  });
-  console.log(`[web] page load -> first frame of the demo: ${at.first.toFixed(0)} ms (navigation start = 0; ` +
-              `player script ${at.script.toFixed(0)}, module ready ${at.module.toFixed(0)}, ` +
-              `demo.tbg opened ${at.opened.toFixed(0)})`);
-  await fresh.close();
+  // Load → first frame, measured in fresh pages (the module comes from the server each time): the
+  // .tbg through the full module, the .hrt through the runtime-only one.
+  for (const file of ['demo.tbg', 'demo.hrt']) {
+    const fresh = await browser.newPage();
+    await fresh.goto(`${base}?src=/data/${file}`, { waitUntil: 'load' });
+    await fresh.waitForFunction(() => window.hrtPlayer?.state.firstFrameAt != null, { timeout: 30000 });
+    const at = await fresh.evaluate(() => {
+      const s = window.hrtPlayer.state;
+      return { script: s.scriptAt, module: s.moduleAt, opened: s.openedAt, first: s.firstFrameAt,
+        modules: performance.getEntriesByType('resource').map((e) => e.name).filter((n) => n.endsWith('.wasm')) };
+    });
+    console.log(`[web] page load -> first frame of ${file}: ${at.first.toFixed(0)} ms (navigation start = 0; ` +
+                `player script ${at.script.toFixed(0)}, module ready ${at.module.toFixed(0)}, ` +
+                `${file} opened ${at.opened.toFixed(0)})`);
+    assert.deepEqual(at.modules.map((n) => n.split('/').pop()), [file.endsWith('.hrt') ? 'hrt-runtime.wasm' : 'hrt.wasm']);
+    await fresh.close();
+  }
 });
 
 const goldens = [

@@ -21,11 +21,32 @@ export class HrtError extends Error {
 // Loads the module. options.runtimeOnly picks hrt-runtime (reads .hrt only, smaller);
 // options.moduleUrl overrides where the module's .mjs is.
 export async function createHrt(options = {}) {
-  const file = options.runtimeOnly ? 'hrt-runtime.mjs' : 'hrt.mjs';
-  const url = options.moduleUrl ?? new URL(`../dist/${file}`, import.meta.url).href;
-  const factory = (await import(url)).default;
-  const module = await factory(options.moduleOptions ?? {});
-  return new Hrt(module);
+  const file = options.runtimeOnly ? 'hrt-runtime' : 'hrt';
+  const url = options.moduleUrl ?? new URL(`../dist/${file}.mjs`, import.meta.url).href;
+  const moduleOptions = { ...options.moduleOptions };
+  // In a browser the .wasm downloads and compiles (off the main thread) while its loader is
+  // fetched and run, not after: Emscripten's loader would only start on it once it runs.
+  const early = !moduleOptions.wasmBinary && !moduleOptions.instantiateWasm && typeof fetch === 'function' &&
+    typeof WebAssembly.compileStreaming === 'function' && !globalThis.process?.versions?.node;
+  const [factory, wasm] = await Promise.all([import(url).then((m) => m.default),
+    early ? compileWasm(new URL(`${file}.wasm`, url).href) : null]);
+  let failed = () => {};
+  const instantiateFailed = new Promise((_, reject) => { failed = reject; });
+  if (wasm) {
+    moduleOptions.instantiateWasm = (imports, receive) => {
+      WebAssembly.instantiate(wasm, imports).then((instance) => receive(instance, wasm), failed);
+      return {};   // the exports come later, through receive
+    };
+  }
+  return new Hrt(await Promise.race([factory(moduleOptions), instantiateFailed]));
+}
+
+function compileWasm(url) {
+  return WebAssembly.compileStreaming(fetch(url)).catch(async () => {
+    const response = await fetch(url);   // a server that does not say application/wasm
+    if (!response.ok) throw new HrtError(`${url}: HTTP ${response.status}`);
+    return WebAssembly.compile(await response.arrayBuffer());
+  });
 }
 
 class Hrt {

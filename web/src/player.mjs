@@ -16,14 +16,22 @@ const ui = {
 
 // The *At times (performance.now(), from navigation start) split a page load's way to its first
 // frame for the browser test: this script running, the module compiled, the export opened.
-const state = { hrt: null, project: null, instances: [], paused: false, view: null, eventCount: 0, lastTime: 0,
+const state = { project: null, instances: [], paused: false, view: null, eventCount: 0, lastTime: 0,
   frameTimes: [], scriptAt: performance.now(), moduleAt: null, openedAt: null, firstFrameAt: null };
+// The modules, each compiled at most once: the runtime-only one (a third of the size) for a .hrt
+// when the full one, with the importer, is not there already; the full one for anything else.
+const modules = { runtime: null, full: null };
+// ?src= starts downloading and compiling before the WebGL context is made below (SwiftShader takes
+// tens of milliseconds to make one), so the two overlap.
+const params = new URLSearchParams(location.search);
+const early = params.get('src') ? startFetch(params.get('src')) : null;
 const renderer = new WebGLRenderer(ui.view, {
   preserveDrawingBuffer: true,
   onContextLost: () => setStatus('WebGL context lost; waiting for it to come back…'),
   onContextRestored: () => setStatus('WebGL context restored'),
 });
 const sounds = new SoundPlayer();
+const overlay = ui.overlay.getContext('2d');   // made now, while the module compiles, not at the first frame
 
 function setStatus(text) { ui.status.textContent = text; }
 function showError(e) {
@@ -43,21 +51,40 @@ function logEvent(e, index) {
   ui.events.scrollTop = ui.events.scrollHeight;
 }
 
-async function hrt() {
-  if (!state.hrt) {
-    state.hrt = await createHrt();
+function moduleFor(name) { return /\.hrt$/i.test(name ?? '') && !modules.full ? 'runtime' : 'full'; }
+
+function hrt(kind = 'full') {
+  modules[kind] ??= createHrt({ runtimeOnly: kind === 'runtime' }).then((h) => {
     state.moduleAt ??= performance.now();
-  }
-  return state.hrt;
+    return h;
+  }, (e) => {
+    modules[kind] = null;   // the next open tries again
+    throw e;
+  });
+  return modules[kind];
 }
 
-// Loads a source (anything Hrt.load takes) and replaces what is shown. Errors go to the page.
+// Starts loading a URL's export and its module; gives its name and a promise of its bytes.
+function startFetch(url) {
+  const name = decodeURIComponent(url.split('/').pop() || 'export');
+  hrt(moduleFor(name)).catch(() => {});   // open() reports a failure
+  const bytes = fetch(url).then(async (r) => {
+    if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
+    return new Uint8Array(await r.arrayBuffer());
+  });
+  bytes.catch(() => {});   // handled when open() awaits it, not an unhandled rejection before
+  return { name, bytes };
+}
+
+// Loads a source (anything Hrt.load takes, or a promise of bytes) and replaces what is shown.
+// Errors go to the page.
 async function open(source, name) {
   clearError();
   const started = performance.now();
   let project;
   try {
-    project = await (await hrt()).load(source, { name });
+    const module = await hrt(moduleFor(name));
+    project = await module.load(await source, { name });
     state.openedAt = performance.now();
   } catch (e) {
     showError(e);
@@ -161,12 +188,11 @@ function drawFrame() {
   const t0 = performance.now();
   if (!renderer.begin(hexColour(ui.background.value))) return;
   const grid = layout(state.instances.length);
-  const o = ui.overlay.getContext('2d');
-  o.clearRect(0, 0, ui.overlay.width, ui.overlay.height);
+  overlay.clearRect(0, 0, ui.overlay.width, ui.overlay.height);
   state.instances.forEach((inst, k) => {
     const m = cellTransform(k, grid);
     renderer.draw(inst, m);
-    drawOverlays(o, inst, m);
+    drawOverlays(overlay, inst, m);
   });
   state.frameTimes.push(performance.now() - t0);
   if (state.frameTimes.length > 120) state.frameTimes.shift();
@@ -334,9 +360,8 @@ window.hrtPlayer = {
 };
 
 requestAnimationFrame(tick);
-const params = new URLSearchParams(location.search);
-if (params.get('src')) {
-  open(params.get('src'), params.get('src').split('/').pop());
+if (early) {
+  open(early.bytes, early.name);
 } else {
   hrt().catch(showError);   // compiled while the user picks a file, so a drop opens at once
 }
