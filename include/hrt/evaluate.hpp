@@ -23,6 +23,10 @@ struct Vec2 {
   double x = 0, y = 0;
 };
 
+// A point through an affine matrix (column vectors): (a·x + c·y + tx, b·x + d·y + ty), e.g. a
+// node's world matrix applied to a point in its local space.
+inline Vec2 apply(const Affine& m, Vec2 p) { return {m.a * p.x + m.c * p.y + m.tx, m.b * p.x + m.d * p.y + m.ty}; }
+
 struct Vec3 {
   double x = 0, y = 0, z = 0;
 };

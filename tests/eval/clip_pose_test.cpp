@@ -112,6 +112,16 @@ TEST(EvalClipPose, LocalMatrixIsPivotOffsetRotateSkewScale) {
   EXPECT_NEAR(a.ty, 0, kFloatTolerance);
 }
 
+TEST(EvalClipPose, ApplyTakesAPointThroughAMatrixWithColumnVectors) {
+  const Affine quarterTurnThenMove{0, 1, -1, 0, 10, 20};   // x axis → y axis, then (10, 20)
+  const Vec2 p = apply(quarterTurnThenMove, {2, 3});
+  EXPECT_EQ(p.x, 10 - 3);
+  EXPECT_EQ(p.y, 20 + 2);
+  const Vec2 same = apply(Affine{}, {-4.5, 1e300});
+  EXPECT_EQ(same.x, -4.5);
+  EXPECT_EQ(same.y, 1e300);
+}
+
 TEST(EvalClipPose, TimedValuesBeforeAttrlinksAreNotBoundAndSameNamedNodesShareChannels) {
   TempDir dir;
   MiniExport e = twoDrawings();

@@ -11,7 +11,8 @@ namespace hrt::viewer {
 namespace {
 
 ImVec2 screen(const Affine& m, double x, double y) {
-  return ImVec2(static_cast<float>(m.a * x + m.c * y + m.tx), static_cast<float>(m.b * x + m.d * y + m.ty));
+  const Vec2 p = apply(m, {x, y});
+  return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
 }
 
 void drawSkeleton(const ClipPose& pose, const Affine& m, ImDrawList* dl) {

@@ -1,9 +1,10 @@
 // <hrt-player src="hop.tbg" clip="Hop_Walk" width="320" height="400" background="#f4f1ea" mode="loop">:
-// one character in any page. It loads the module once for every element of the page.
+// one character in any page. A page loads each module (full, or runtime-only for a .hrt) once
+// for all its elements.
 import { createHrt } from './hrt.mjs';
 import { WebGLRenderer, viewTransform } from './webgl-renderer.mjs';
 
-let shared = null;   // one module for every element
+const shared = { runtime: null, full: null };   // the modules every element shares
 
 class HrtPlayerElement extends HTMLElement {
   static get observedAttributes() { return ['src', 'clip', 'mode', 'speed']; }
@@ -43,8 +44,11 @@ class HrtPlayerElement extends HTMLElement {
     if (!src || src === this.loadedSrc) return;
     this.loadedSrc = src;
     try {
-      shared ??= createHrt();
-      const project = await (await shared).load(new URL(src, document.baseURI).href);
+      const url = new URL(src, document.baseURI);
+      // The runtime-only module for a .hrt, as the player page does; each is compiled once per page.
+      const kind = /\.hrt$/i.test(url.pathname) ? 'runtime' : 'full';
+      shared[kind] ??= createHrt({ runtimeOnly: kind === 'runtime' });
+      const project = await (await shared[kind]).load(url.href);
       this.release();
       this.project = project;
       this.restart();
