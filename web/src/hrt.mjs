@@ -29,7 +29,7 @@ export async function createHrt(options = {}) {
   const early = !moduleOptions.wasmBinary && !moduleOptions.instantiateWasm && typeof fetch === 'function' &&
     typeof WebAssembly.compileStreaming === 'function' && !globalThis.process?.versions?.node;
   const [factory, wasm] = await Promise.all([import(url).then((m) => m.default),
-    early ? compileWasm(new URL(`${file}.wasm`, url).href) : null]);
+    early ? compileWasm(new URL(`${file}.wasm`, new URL(url, import.meta.url)).href) : null]);
   let failed = () => {};
   const instantiateFailed = new Promise((_, reject) => { failed = reject; });
   if (wasm) {
