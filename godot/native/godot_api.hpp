@@ -40,6 +40,7 @@ class Var {
   explicit Var(godot_pool_string_array&& a) { api->godot_variant_new_pool_string_array(&v_, &a); api->godot_pool_string_array_destroy(&a); }
   explicit Var(const godot_rect2& r) { api->godot_variant_new_rect2(&v_, &r); }
   explicit Var(const godot_transform2d& t) { api->godot_variant_new_transform2d(&v_, &t); }
+  explicit Var(const godot_vector2& t) { api->godot_variant_new_vector2(&v_, &t); }
   explicit Var(const godot_vector3& t) { api->godot_variant_new_vector3(&v_, &t); }
   explicit Var(const godot_rid& r) { api->godot_variant_new_rid(&v_, &r); }
   Var(Var&& o) noexcept : v_(o.v_), owned_(o.owned_) { o.owned_ = false; }

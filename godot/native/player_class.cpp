@@ -514,6 +514,50 @@ godot_variant anchors(godot_object*, void*, void* user, int, godot_variant**) {
   return out.take().release();
 }
 
+// skeleton() -> Array of Dictionaries {name, position (Vector2, engine coordinates: the node's
+// pivot), parent (index in the same Array, or -1), in_matte}, one per node of the current clip.
+godot_variant skeleton(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  List out;
+  const hrt_joint* joints = nullptr;
+  size_t n = 0;
+  if (p->instance && hrt_instance_skeleton(p->instance, &joints, &n) == HRT_OK) {
+    for (size_t i = 0; i < n; ++i) {
+      const hrt_joint& j = joints[i];
+      Dict d;
+      d.set("name", j.name)
+          .set("position", vec2(j.x, -j.y))
+          .set("parent", j.parent == HRT_NO_INDEX ? int64_t{-1} : int64_t{j.parent})
+          .set("in_matte", j.in_matte != 0);
+      out.append(d.take());
+    }
+  }
+  return out.take().release();
+}
+
+// bones() -> Array of Dictionaries {rest_start, rest_end, start, end (Vector2, engine
+// coordinates), joint (index into skeleton()), parent (bone index or -1)}: the deformation bones.
+godot_variant bones(godot_object*, void*, void* user, int, godot_variant**) {
+  PlayerData* p = self(user);
+  List out;
+  const hrt_bone* bones = nullptr;
+  size_t n = 0;
+  if (p->instance && hrt_instance_bones(p->instance, &bones, &n) == HRT_OK) {
+    for (size_t i = 0; i < n; ++i) {
+      const hrt_bone& b = bones[i];
+      Dict d;
+      d.set("rest_start", vec2(b.rest_start.x, -b.rest_start.y))
+          .set("rest_end", vec2(b.rest_end.x, -b.rest_end.y))
+          .set("start", vec2(b.start.x, -b.start.y))
+          .set("end", vec2(b.end.x, -b.end.y))
+          .set("joint", int64_t{b.joint})
+          .set("parent", b.parent == HRT_NO_INDEX ? int64_t{-1} : int64_t{b.parent});
+      out.append(d.take());
+    }
+  }
+  return out.take().release();
+}
+
 // bounds() -> Rect2 of what the current frame draws (engine coordinates); empty when nothing.
 godot_variant bounds(godot_object*, void*, void* user, int, godot_variant**) {
   PlayerData* p = self(user);
@@ -597,6 +641,7 @@ void registerPlayerClass(void* handle) {
       {"frame", frame},           {"clip", clip},
       {"playing", playing},       {"crossfading", crossfading},
       {"locator", locator},       {"anchors", anchors},
+      {"skeleton", skeleton},     {"bones", bones},
       {"bounds", bounds},         {"set_resolution", setResolution},
       {"set_skin", setSkin},      {"attach_prop", attachProp},
       {"play_prop", playProp},    {"detach_prop", detachProp},

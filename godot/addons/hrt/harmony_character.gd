@@ -162,6 +162,18 @@ func locator(node_name):
 	return _player.locator(node_name) if _ensure_loaded() else null
 
 
+# Every node of the current clip: Dictionaries {name, position (its pivot, this node's
+# coordinates), parent (index, or -1), in_matte}; for drawing a skeleton over the character.
+func skeleton():
+	return _player.skeleton() if _ensure_loaded() else []
+
+
+# The current clip's deformation bones: Dictionaries {rest_start, rest_end, start, end, joint
+# (index into skeleton()), parent (bone index, or -1)}.
+func bones():
+	return _player.bones() if _ensure_loaded() else []
+
+
 # What the current frame draws, in this node's coordinates.
 func get_bounds():
 	return _player.bounds() if _ensure_loaded() else Rect2()

@@ -147,6 +147,23 @@ func _check_transforms(file):
 				bad.append(node_name)
 		t.check(bad.empty() and f.locators.size() > 10, "%s: frame %s: %d locators as hrt pose" % [file, f.frame,
 				f.locators.size()], str(bad))
+		# The skeleton overlay's data: every node at its locator's origin (the first of each name, as
+		# locators find it); the antenna's three bones in one chain.
+		var joints = c.skeleton()
+		var seen = {}
+		var off = []
+		for j in joints:
+			if seen.has(j.name) or not f.locators.has(j.name):
+				continue
+			seen[j.name] = true
+			if (j.position - _expected(f.locators[j.name]).origin).length() > EPS:
+				off.append(j.name)
+		t.check(off.empty() and seen.size() > 10, "%s: frame %s: %d skeleton pivots at their locators" % [file, f.frame,
+				seen.size()], str(off))
+		var bones = c.bones()
+		t.check(bones.size() == 3 and bones[0].parent == -1 and bones[1].parent == 0 and bones[2].parent == 1
+				and joints[bones[0].joint].name == "Hop_Antenna_Bone" and bones[1].start.distance_to(bones[0].end) < EPS,
+				"%s: frame %s: the antenna's bone chain" % [file, f.frame], str(bones))
 		var hand = c.get_node_or_null("Hop_Hand_R")
 		var want_hand = _expected(f.locators["Hop_Hand_R"])
 		t.check(hand != null and _near(hand.transform, want_hand) and _near(hand.global_transform, c.global_transform * want_hand),
