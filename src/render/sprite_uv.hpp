@@ -18,11 +18,15 @@ inline UvRect uvRect(const Sprite& s, double sheetW, double sheetH) {
 
 // The texture coordinate of column c of `cols` (row r of `rows`): evenly spaced, the last one exactly
 // the rect's edge. The quads, meshes and skin plans all take their UVs from these.
+// The first one is u0 without the division: u0 + step · 0 is u0 for any finite step, and a rect
+// from integer pixels and a sheet size of at least 1 has one (a quad's UVs need no division).
 inline float gridU(const UvRect& uv, uint32_t c, uint32_t cols) {
-  return static_cast<float>(c + 1 == cols ? uv.u1 : uv.u0 + (uv.u1 - uv.u0) / (cols - 1) * c);
+  if (c + 1 == cols) return static_cast<float>(uv.u1);
+  return static_cast<float>(c == 0 ? uv.u0 : uv.u0 + (uv.u1 - uv.u0) / (cols - 1) * c);
 }
 inline float gridV(const UvRect& uv, uint32_t r, uint32_t rows) {
-  return static_cast<float>(r + 1 == rows ? uv.v1 : uv.v0 + (uv.v1 - uv.v0) / (rows - 1) * r);
+  if (r + 1 == rows) return static_cast<float>(uv.v1);
+  return static_cast<float>(r == 0 ? uv.v0 : uv.v0 + (uv.v1 - uv.v0) / (rows - 1) * r);
 }
 
 // A sheet's pixel size as divisors (a sheet without a size cannot produce finite UVs otherwise).
