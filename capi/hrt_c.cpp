@@ -13,9 +13,11 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "binary/input_kind.hpp"
@@ -62,9 +64,21 @@ struct hrt_project {
   hrt::capi::SheetImageSource sheetImage = nullptr;
   // The image a size query (buffer too small) decoded, kept for the call with a buffer that
   // follows, so that asking the size and then filling decodes once. At most one sheet is kept.
-  mutable std::mutex pendingLock;
-  mutable uint32_t pendingSheet = hrt::kNoIndex;
-  mutable hrt::image::Image pendingImage;
+  mutable std::mutex keptLock;
+  mutable uint32_t keptSheet = hrt::kNoIndex;
+  mutable hrt::image::Image keptImage;
+
+  void keep(uint32_t sheet, hrt::image::Image&& image) const {
+    const std::lock_guard<std::mutex> lock(keptLock);
+    keptSheet = sheet;
+    keptImage = std::move(image);
+  }
+  std::optional<hrt::image::Image> takeKept(uint32_t sheet) const {
+    const std::lock_guard<std::mutex> lock(keptLock);
+    if (keptSheet != sheet) return std::nullopt;
+    keptSheet = hrt::kNoIndex;
+    return std::exchange(keptImage, {});
+  }
 
   const char* cstr(hrt::StringRef s) const {
     if (s.size == 0) return "";
@@ -467,26 +481,16 @@ hrt_status hrt_project_sheet_pixels(const hrt_project* p, uint32_t sheet, uint8_
   return guarded([&]() -> hrt_status {
     HRT_REQUIRE(p && outWidth && outHeight, "null argument");
     if (sheet >= p->project->sheets.size()) return fail(HRT_ERROR_NOT_FOUND, "sheet index out of range");
-    hrt::Result<hrt::image::Image> pixels = hrt::image::Image{};
-    {
-      const std::lock_guard<std::mutex> lock(p->pendingLock);
-      if (p->pendingSheet == sheet) {
-        *pixels = std::move(p->pendingImage);
-        p->pendingSheet = hrt::kNoIndex;
-        p->pendingImage = {};
-      }
-    }
-    if (pixels->rgba.empty()) {
-      pixels = p->sheetImage ? p->sheetImage(*p->project, sheet)
-                             : hrt::render::sheetImage(*p->project, sheet, hrt::LoadLimits{});
-    }
+    std::optional<hrt::image::Image> kept = p->takeKept(sheet);
+    hrt::Result<hrt::image::Image> pixels =
+        kept ? std::move(*kept)
+        : p->sheetImage ? p->sheetImage(*p->project, sheet)
+                        : hrt::render::sheetImage(*p->project, sheet, hrt::LoadLimits{});
     if (!pixels) return fail(pixels.error());
     *outWidth = pixels->width;
     *outHeight = pixels->height;
     if (!rgba || capacity < pixels->rgba.size()) {
-      const std::lock_guard<std::mutex> lock(p->pendingLock);
-      p->pendingSheet = sheet;
-      p->pendingImage = std::move(*pixels);
+      p->keep(sheet, std::move(*pixels));
       return fail(HRT_ERROR_BUFFER_TOO_SMALL, "the buffer is smaller than width * height * 4 bytes");
     }
     std::memcpy(rgba, pixels->rgba.data(), pixels->rgba.size());

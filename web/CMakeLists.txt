@@ -7,8 +7,8 @@
 # Targets:
 #   hrt_web          dist/hrt.mjs + hrt.wasm: runtime and importer (folders, .tbg, .hrt)
 #   hrt_web_runtime  dist/hrt-runtime.mjs + .wasm: the runtime alone, reading compiled .hrt files
-#   hrt_cli_node     hrt-cli.mjs: the hrt CLI under node (NODERAWFS), for the pose comparison test
-#   hrt_tests   hrt_tests.mjs: the unit tests under node (tests/web/run-wasm-tests.sh)
+#   hrt_cli_node     hrt-cli.js: the hrt CLI under node (NODERAWFS), for the pose comparison test
+#   hrt_tests        hrt_tests.js: the unit tests under node (tests/web/run.sh)
 cmake_minimum_required(VERSION 3.20)
 project(hrt_web LANGUAGES C CXX)
 

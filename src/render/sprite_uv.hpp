@@ -16,10 +16,10 @@ inline UvRect uvRect(const Sprite& s, double sheetW, double sheetH) {
   return {s.x / sheetW, s.y / sheetH, (s.x + s.w) / sheetW, (s.y + s.h) / sheetH};
 }
 
-// The texture coordinate of column c of `cols` (row r of `rows`): evenly spaced, the last one exactly
-// the rect's edge. The quads, meshes and skin plans all take their UVs from these.
-// The first one is u0 without the division: u0 + step · 0 is u0 for any finite step, and a rect
-// from integer pixels and a sheet size of at least 1 has one (a quad's UVs need no division).
+// The texture coordinate of column c of `cols` (row r of `rows`): evenly spaced, the first and last
+// exactly the rect's edges. The quads, meshes and skin plans all take their UVs from these. The
+// first skips the division: u0 + step · 0 is u0 for the finite step of a rect from integer pixels
+// and a sheet of at least 1 pixel, so a quad's UVs need none.
 inline float gridU(const UvRect& uv, uint32_t c, uint32_t cols) {
   if (c + 1 == cols) return static_cast<float>(uv.u1);
   return static_cast<float>(c == 0 ? uv.u0 : uv.u0 + (uv.u1 - uv.u0) / (cols - 1) * c);
