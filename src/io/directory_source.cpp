@@ -128,7 +128,11 @@ class DirectorySource final : public ExportSource {
       std::error_code typeError;
       const bool isDir = it->is_directory(typeError);
       const bool isFile = it->is_regular_file(typeError);
-      if (wantDirs ? isDir : isFile) names.push_back(it->path().filename().string());
+      std::string name = it->path().filename().string();
+      // Only names the queries reach again: not "a\b" (read as a/b), nor "C:x" at the root.
+      const std::string path = model::joinPath(*rel, name);
+      if (model::normalizeRelativePath(path) != path) continue;
+      if (wantDirs ? isDir : isFile) names.push_back(std::move(name));
     }
     std::sort(names.begin(), names.end());
     return names;

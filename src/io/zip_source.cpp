@@ -207,6 +207,13 @@ class ZipSource final : public ExportSource {
     for (const auto& entry : all) {
       if (entry.first.compare(0, prefix.size(), prefix) != 0) continue;
       const std::string rel = entry.first.substr(prefix.size());
+      // "Manhole/C:x" is fine as an archive name, but inside the export it reads as a drive letter,
+      // which no query would accept: refuse it as a top-level "C:x" is refused.
+      if (rel.size() >= 2 && rel[1] == ':') {
+        return makeError(ErrorCode::Unsupported, description_, 0,
+                         "archive entry '" + entry.first + "' is '" + rel +
+                             "' inside the export, which starts with a drive letter; refused" + whereIs(entry.second));
+      }
       files_.emplace(rel, entry.second);
       // Folders are implied by file paths (archives need not have folder entries).
       for (size_t slash = rel.find('/'); slash != std::string::npos;

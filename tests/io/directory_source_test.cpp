@@ -81,6 +81,23 @@ TEST(IoDirectorySource, ListsFilesAndFoldersSorted) {
   EXPECT_TRUE(source->listDirs("../").empty());
 }
 
+// The source's contract, which the fuzzed archive reader broke: every listed file exists.
+TEST(IoDirectorySource, ListsOnlyNamesItCanOpenAgain) {
+  TempDir dir;
+  writeFile(dir.path() / "stage.xml", "s");
+  writeFile(dir.path() / "C:drive.png", "c");         // at the root, "C:" reads as a drive letter
+  writeFile(dir.path() / "sprites/C:fine.png", "f");  // below it, not
+  writeFile(dir.path() / "sprites/back\\slash.png", "b");  // read as back/slash.png
+  auto source = openOrDie(dir.str());
+  ASSERT_TRUE(source);
+  EXPECT_EQ(source->listFiles(""), (std::vector<std::string>{"stage.xml"}));
+  EXPECT_EQ(source->listFiles("sprites"), (std::vector<std::string>{"C:fine.png"}));
+  for (const std::string& folder : {std::string(), std::string("sprites")}) {
+    for (const std::string& file : source->listFiles(folder))
+      EXPECT_TRUE(source->exists(model::joinPath(folder, file))) << file;
+  }
+}
+
 TEST(IoDirectorySource, RefusesPathsOutsideTheExport) {
   TempDir dir;
   writeFile(dir.path() / "export/stage.xml", "s");

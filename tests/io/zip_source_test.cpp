@@ -112,6 +112,23 @@ TEST(IoZipSource, RefusesDotDotEntries) {
   EXPECT_FALSE(openZipMemory(inner, "evil.tbg", {}));
 }
 
+// Found by fuzz_tbg_zip: "Manhole/C:x" passed as an archive name, but inside the export it was
+// "C:x", listed by listFiles("") while exists() and read() refused it as a drive letter.
+TEST(IoZipSource, RefusesADriveLetterInsideTheExportFolder) {
+  const std::string bytes = buildZip({{"Manhole/stage.xml", "s"}, {"Manhole/C:x.png", "c"}});
+  auto r = openZipMemory(bytes, "drive.tbg", {});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().toString(),
+            "drive.tbg: archive entry 'Manhole/C:x.png' is 'C:x.png' inside the export, which starts with a "
+            "drive letter; refused; the entry starts at byte " + std::to_string(bytes.find("PK\x03\x04", 4)) +
+                " of the archive");
+  // Deeper down it is an ordinary name, and it is listed and read like one.
+  auto deep = openBytes(buildZip({{"Manhole/stage.xml", "s"}, {"Manhole/sprites/C:x.png", "c"}}));
+  ASSERT_TRUE(deep);
+  EXPECT_EQ(deep->listFiles("sprites"), (std::vector<std::string>{"C:x.png"}));
+  EXPECT_TRUE(deep->exists("sprites/C:x.png"));
+}
+
 TEST(IoZipSource, RefusesAbsoluteEntries) {
   const std::string bytes = replaceAll(buildZip({{"stage.xml", "s"}, {"xetc/passwd", "e"}}),
                                        "xetc/passwd", "/etc/passwd");
