@@ -91,6 +91,14 @@ typedef struct {
    * hrt_batch.sheet names the page. A compiled .hrt keeps the pages it was converted with; one
    * whose textures exceed this side fails with HRT_ERROR_LIMIT. */
   uint32_t max_texture_side;
+  /* The clips to load from an export (the hrt_import_open* calls), by name: `clip_count`
+   * NUL-terminated stage or props clip names at `clips`; 0 loads every clip. Only what those
+   * clips play is read and compiled (a game playing one clip of many skips most of the export).
+   * A name the export has no clip of fails with HRT_ERROR_NOT_FOUND, naming the clips it has; a
+   * null `clips` with a count, or a null name, with HRT_ERROR_INVALID_ARGUMENT. A compiled .hrt
+   * always opens whole (`hrt convert --clip` makes one with fewer clips). */
+  const char* const* clips;
+  size_t clip_count;
 } hrt_open_options;
 /* hrt_project_open with options. */
 HRT_API hrt_status hrt_project_open_with(const char* path, const hrt_open_options* options,

@@ -33,6 +33,18 @@ hrt::Result<hrt::image::Image> importedSheetImage(const hrt::Project& project, h
   return hrt::image::Image{pixels->width, pixels->height, std::move(pixels->rgba)};
 }
 
+// The caller's options with the clips to load, which only the importer reads.
+hrt_status importOptionsOf(const hrt_open_options* options, hrt::LoadOptions& out) {
+  out = hrt::capi::loadOptionsOf(options);
+  if (options == nullptr || options->clip_count == 0) return HRT_OK;
+  HRT_REQUIRE(options->clips, "options.clips is null but options.clip_count is not 0");
+  for (size_t i = 0; i < options->clip_count; ++i) {
+    HRT_REQUIRE(options->clips[i], "options.clips holds a null name");
+    out.clips.emplace_back(options->clips[i]);
+  }
+  return HRT_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -42,7 +54,9 @@ hrt_status hrt_import_open(const char* path, const hrt_open_options* options, hr
     HRT_REQUIRE(out, "out_project is null");
     *out = nullptr;
     HRT_REQUIRE(path, "path is null");
-    return hrt::capi::adoptOrFail(hrt::loadProject(path, hrt::capi::loadOptionsOf(options)), out, importedSheetImage);
+    hrt::LoadOptions loadOptions;
+    if (hrt_status s = importOptionsOf(options, loadOptions)) return s;
+    return hrt::capi::adoptOrFail(hrt::loadProject(path, loadOptions), out, importedSheetImage);
   });
 }
 
@@ -50,9 +64,11 @@ hrt_status hrt_import_open_memory(const void* data, size_t size, const char* nam
                                   hrt_project** out) {
   return guarded([&]() -> hrt_status {
     if (hrt_status s = hrt::capi::checkMemory(data, size, out)) return s;
+    hrt::LoadOptions loadOptions;
+    if (hrt_status s = importOptionsOf(options, loadOptions)) return s;
     const std::span<const std::byte> bytes(static_cast<const std::byte*>(data), size);
-    return hrt::capi::adoptOrFail(hrt::loadProject(bytes, hrt::capi::nameOr(name, "<memory>"), hrt::capi::loadOptionsOf(options)),
-                          out, importedSheetImage);
+    return hrt::capi::adoptOrFail(hrt::loadProject(bytes, hrt::capi::nameOr(name, "<memory>"), loadOptions), out,
+                                  importedSheetImage);
   });
 }
 
@@ -60,9 +76,11 @@ hrt_status hrt_import_open_reader(const hrt_reader* reader, const char* name, co
                                   hrt_project** out) {
   return guarded([&]() -> hrt_status {
     if (hrt_status s = hrt::capi::checkReader(reader, out)) return s;
+    hrt::LoadOptions loadOptions;
+    if (hrt_status s = importOptionsOf(options, loadOptions)) return s;
     hrt::capi::CallbackReader bytes(*reader);
-    return hrt::capi::adoptOrFail(hrt::loadProject(bytes, hrt::capi::nameOr(name, "<reader>"), hrt::capi::loadOptionsOf(options)),
-                          out, importedSheetImage);
+    return hrt::capi::adoptOrFail(hrt::loadProject(bytes, hrt::capi::nameOr(name, "<reader>"), loadOptions), out,
+                                  importedSheetImage);
   });
 }
 

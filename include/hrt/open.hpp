@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hrt/export.hpp"
 #include "hrt/byte_reader.hpp"
@@ -24,6 +25,12 @@ struct LoadOptions {
   // compiled .hrt keeps the pages it was converted with; opening one whose textures exceed this
   // side is an error that says to convert it with the side.
   uint32_t maxTextureSide = 0;
+  // The clips to load from an export, by name (stage or props clips); empty loads every clip.
+  // Only what they play is read and compiled: their skeletons, animations, drawing animations and
+  // sprite sheets, so a game that plays one clip of many skips most of animation.xml. A name the
+  // export has no clip of is an error (NotFound) listing the clips it has. A compiled .hrt always
+  // opens whole: `hrt convert --clip` makes one with fewer clips. Validation checks every clip.
+  std::vector<std::string> clips;
 };
 
 struct LoadedProject {

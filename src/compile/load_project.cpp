@@ -6,6 +6,7 @@
 #include "binary/input_kind.hpp"
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
+#include "compile/clip_selection.hpp"
 #include "compile/embed_sheets.hpp"
 #include "compile/export_checks.hpp"
 #include "compile/load_source.hpp"
@@ -27,6 +28,7 @@ struct Pipeline {
   const LoadLimits& limits;
   Diagnostics& diagnostics;
   bool thorough;   // validation: decode images, check sounds, keep going after errors
+  const std::vector<std::string>& clips;   // LoadOptions::clips: empty reads every clip
   std::optional<Error> firstError;
   bool documentsRead = true;   // false once a required XML file could not be read
 
@@ -59,7 +61,9 @@ struct Pipeline {
       if (sheet.packed) continue;
       const bool stated = sheet.width.value_or(0) > 0 && sheet.height.value_or(0) > 0;
       if (stated && !thorough) continue;
-      Result<std::string> bytes = source.read(sheet.filename);
+      // The size needs the PNG's first bytes only; validation decodes the whole image.
+      Result<std::string> bytes =
+          thorough ? source.read(sheet.filename) : source.readHead(sheet.filename, image::kPngSizeBytes);
       if (!bytes) {
         fail(makeError(bytes.error().code, sheets.file, sheet.line, "sheet '" + sheet.name + "' (" + sheet.resolution +
                                                     "): " + bytes.error().toString()));
@@ -88,13 +92,37 @@ struct Pipeline {
   std::optional<compile::ExportDocuments> readAll() {
     compile::ExportDocuments docs;
     bool ok = readRequired("stage.xml", xml::readStage, docs.stage);
-    ok = readRequired("skeleton.xml", xml::readSkeletons, docs.skeletons) && ok;
-    ok = readRequired("animation.xml", xml::readAnimations, docs.animations) && ok;
-    ok = readRequired("drawingAnimation.xml", xml::readDrawingAnimations, docs.drawingAnimations) && ok;
+    // A load naming its clips reads only what they play from the other files.
+    std::optional<compile::ClipSelection> selection;
+    if (ok && !clips.empty()) {
+      Result<compile::ClipSelection> selected = compile::selectClips(docs.stage, clips);
+      if (!selected) {
+        fail(selected.error());
+        return std::nullopt;
+      }
+      selection = std::move(selected.value());
+    }
+    const bool some = selection.has_value();
+    // The readers with the names to read (null: all of them).
+    const auto reading = [](auto reader, const xml::NameSet* names) {
+      return [reader, names](std::string_view text, const std::string& file, const LoadLimits& l, Diagnostics& d) {
+        return reader(text, file, l, d, names);
+      };
+    };
+    ok = readRequired("skeleton.xml", reading(xml::readSkeletons, some ? &selection->skeletons : nullptr),
+                      docs.skeletons) && ok;
+    ok = readRequired("animation.xml", reading(xml::readAnimations, some ? &selection->animations : nullptr),
+                      docs.animations) && ok;
+    ok = readRequired("drawingAnimation.xml",
+                      reading(xml::readDrawingAnimations, some ? &selection->drawingAnimations : nullptr),
+                      docs.drawingAnimations) && ok;
+    std::optional<xml::NameSet> sheets;
+    if (selection) sheets = compile::sheetsNamedBy(docs.drawingAnimations);
+    const xml::NameSet* sheetNames = sheets ? &*sheets : nullptr;
     if (source.exists("spriteSheets.xml")) {
-      ok = readRequired("spriteSheets.xml", xml::readSpriteSheets, docs.spriteSheets) && ok;
+      ok = readRequired("spriteSheets.xml", reading(xml::readSpriteSheets, sheetNames), docs.spriteSheets) && ok;
     } else {
-      Result<xml::SpriteSheetFile> loose = compile::readLooseSprites(source, limits, diagnostics);
+      Result<xml::SpriteSheetFile> loose = compile::readLooseSprites(source, limits, diagnostics, sheetNames);
       if (!loose) {
         fail(loose.error());
         ok = false;
@@ -136,7 +164,7 @@ void placeInExport(Diagnostics& diagnostics, const std::string& exportPath) {
 
 Result<LoadedProject> loadProject(io::ExportSource& source, const LoadOptions& options, SheetImages images) {
   LoadedProject loaded;
-  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, std::nullopt, true};
+  Pipeline pipeline{source, options.limits, loaded.diagnostics, false, options.clips, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
   const std::string exportPath = source.description();
   placeInExport(loaded.diagnostics, exportPath);
@@ -233,7 +261,8 @@ Result<LoadedProject> loadProject(std::span<const std::byte> bytes, std::string_
 
 Diagnostics validateExport(io::ExportSource& source, const LoadOptions& options) {
   Diagnostics diagnostics;
-  Pipeline pipeline{source, options.limits, diagnostics, true, std::nullopt, true};
+  const std::vector<std::string> everyClip;   // validation checks the whole export
+  Pipeline pipeline{source, options.limits, diagnostics, true, everyClip, std::nullopt, true};
   std::optional<compile::ExportDocuments> docs = pipeline.readAll();
   // Compiling without one of the files would only repeat its error as names it cannot resolve.
   if (!docs || !pipeline.documentsRead) {

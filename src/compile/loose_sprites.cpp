@@ -18,7 +18,6 @@ namespace {
 constexpr int32_t kBorder = 1;  // transparent pixels each sprite owns on every side (header)
 constexpr std::string_view kPngSuffix = ".png";
 constexpr std::string_view kCropSuffix = ".png.sprite";
-constexpr size_t kPngHeadBytes = 64;   // signature and IHDR (33 bytes) with room to spare
 
 bool endsWith(const std::string& s, std::string_view suffix) {
   return s.size() > suffix.size() &&
@@ -50,7 +49,7 @@ Result<std::optional<xml::SpriteDoc>> readSprite(io::ExportSource& source,
   xml::SpriteDoc sprite = std::move(*crop);
   if (!sprite.rectValid) return std::optional<xml::SpriteDoc>();  // the reader warned
 
-  Result<std::string> png = source.readHead(pngPath, kPngHeadBytes);
+  Result<std::string> png = source.readHead(pngPath, image::kPngSizeBytes);
   if (!png) return png.error();
   Result<image::ImageSize> size = image::readPngSize(*png, pngPath);
   if (!size) return size.error();
@@ -197,10 +196,11 @@ Result<xml::SpriteSheetDoc> readResolution(io::ExportSource& source, const std::
 }  // namespace
 
 Result<xml::SpriteSheetFile> readLooseSprites(io::ExportSource& source, const LoadLimits& limits,
-                                              Diagnostics& diagnostics) {
+                                              Diagnostics& diagnostics, const xml::NameSet* only) {
   xml::SpriteSheetFile out;
   out.file = "sprites";
   for (const std::string& sheetName : source.listDirs("sprites")) {
+    if (only != nullptr && !only->contains(sheetName)) continue;
     for (const std::string& resolution : source.listDirs("sprites/" + sheetName)) {
       Result<xml::SpriteSheetDoc> sheet =
           readResolution(source, sheetName, resolution, limits, diagnostics);

@@ -8,6 +8,7 @@
 #include "io/export_source.hpp"
 #include "image/png.hpp"
 #include "xml/documents.hpp"
+#include "xml/readers.hpp"
 
 namespace hrt::compile {
 
@@ -33,9 +34,10 @@ namespace hrt::compile {
 // Warnings: a PNG without .png.sprite (skipped: its offset and scale are unknown; Harmony's
 // "bake_" images are like that), a .png.sprite without its PNG (skipped: the Perry SDK sample
 // has one for an empty anchor drawing, and the export must still load), an empty crop rect,
-// an empty resolution folder. No sprites/ folder gives no sheets.
+// an empty resolution folder. No sprites/ folder gives no sheets. With `only`, sheet folders not
+// named in it are skipped unread.
 Result<xml::SpriteSheetFile> readLooseSprites(io::ExportSource& source, const LoadLimits& limits,
-                                              Diagnostics& diagnostics);
+                                              Diagnostics& diagnostics, const xml::NameSet* only = nullptr);
 
 // Builds the sheet image of a packed SpriteSheetDoc: transparent, with each sprite's
 // (sourceX, sourceY, w, h) region of its sourceImage copied to (x, y). Premultiplied RGBA.

@@ -26,7 +26,8 @@ struct Image {
 
 // Reads the size from the IHDR chunk without decoding. Errors (naming `file`) for a missing PNG
 // signature, a truncated header, a first chunk that is not a 13-byte IHDR, and zero or >2^31-1
-// sides.
+// sides. It reads at most the first kPngSizeBytes (a caller can read only those).
+inline constexpr size_t kPngSizeBytes = 64;   // signature and IHDR (33 bytes) with room to spare
 HRT_INTERNAL_API Result<ImageSize> readPngSize(std::string_view bytes, const std::string& file);
 
 // Decodes any PNG colour type and bit depth to premultiplied RGBA8. The declared size is checked

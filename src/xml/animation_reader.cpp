@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "xml/left_out_elements.hpp"
 #include "xml/readers.hpp"
 #include "xml/xml_support.hpp"
 
@@ -169,9 +170,10 @@ AnimationDoc readAnimation(Context& cx, pugi::xml_node node, uint64_t& curveCoun
 }  // namespace
 
 Result<AnimationFile> readAnimations(std::string_view text, const std::string& file,
-                                     const LoadLimits& limits, Diagnostics& diagnostics) {
+                                     const LoadLimits& limits, Diagnostics& diagnostics, const NameSet* only) {
   return detail::guarded<AnimationFile>([&]() {
-    Context cx(text, file, limits, diagnostics);
+    std::string cut;   // with `only`: the text without the elements it leaves out
+    Context cx(detail::textToParse(text, "animation", only, cut), file, limits, diagnostics);
     pugi::xml_document doc;
     const pugi::xml_node root = cx.parseRoot(doc, "animations");
     cx.checkAttributes(root, {"version"});
@@ -181,6 +183,7 @@ Result<AnimationFile> readAnimations(std::string_view text, const std::string& f
     uint64_t curveCount = 0;
     for (pugi::xml_node child : cx.children(root)) {
       if (is(child, "animation")) {
+        if (detail::leftOut(only, child)) continue;
         out.animations.push_back(readAnimation(cx, child, curveCount));
       } else {
         cx.warnUnknownElement(child);

@@ -2,6 +2,7 @@
 // <drawing node> → <drw name frame repeat> (reference-behaviour.md §7).
 #include <cstring>
 
+#include "xml/left_out_elements.hpp"
 #include "xml/readers.hpp"
 #include "xml/xml_support.hpp"
 
@@ -72,9 +73,10 @@ DrawingAnimationDoc readDrawingAnimation(Context& cx, pugi::xml_node node) {
 
 Result<DrawingAnimationFile> readDrawingAnimations(std::string_view text, const std::string& file,
                                                    const LoadLimits& limits,
-                                                   Diagnostics& diagnostics) {
+                                                   Diagnostics& diagnostics, const NameSet* only) {
   return detail::guarded<DrawingAnimationFile>([&]() {
-    Context cx(text, file, limits, diagnostics);
+    std::string cut;   // with `only`: the text without the elements it leaves out
+    Context cx(detail::textToParse(text, "drawingAnimation", only, cut), file, limits, diagnostics);
     pugi::xml_document doc;
     const pugi::xml_node root = cx.parseRoot(doc, "drawingAnimations");
     cx.checkAttributes(root, {"version"});
@@ -83,6 +85,7 @@ Result<DrawingAnimationFile> readDrawingAnimations(std::string_view text, const 
     out.version = cx.version(root);
     for (pugi::xml_node child : cx.children(root)) {
       if (is(child, "drawingAnimation")) {
+        if (detail::leftOut(only, child)) continue;
         out.drawingAnimations.push_back(readDrawingAnimation(cx, child));
       } else {
         cx.warnUnknownElement(child);

@@ -5,6 +5,9 @@
 // to `diagnostics` as warnings (file:line) and skipped.
 #pragma once
 
+#include <functional>
+#include <set>
+#include <string>
 #include <string_view>
 
 #include "hrt/error.hpp"
@@ -13,17 +16,22 @@
 
 namespace hrt::xml {
 
+// The names of the top-level elements a reader reads (<skeleton>, <animation>,
+// <drawingAnimation>, <spritesheet>), for a load that names its clips: the others are skipped
+// unread and unchecked. Null reads every one.
+using NameSet = std::set<std::string, std::less<>>;
+
 Result<StageFile> readStage(std::string_view text, const std::string& file, const LoadLimits& limits,
                             Diagnostics& diagnostics);
 Result<SkeletonFile> readSkeletons(std::string_view text, const std::string& file,
-                                   const LoadLimits& limits, Diagnostics& diagnostics);
+                                   const LoadLimits& limits, Diagnostics& diagnostics, const NameSet* only = nullptr);
 Result<AnimationFile> readAnimations(std::string_view text, const std::string& file,
-                                     const LoadLimits& limits, Diagnostics& diagnostics);
+                                     const LoadLimits& limits, Diagnostics& diagnostics, const NameSet* only = nullptr);
 Result<DrawingAnimationFile> readDrawingAnimations(std::string_view text, const std::string& file,
                                                    const LoadLimits& limits,
-                                                   Diagnostics& diagnostics);
+                                                   Diagnostics& diagnostics, const NameSet* only = nullptr);
 Result<SpriteSheetFile> readSpriteSheets(std::string_view text, const std::string& file,
-                                         const LoadLimits& limits, Diagnostics& diagnostics);
+                                         const LoadLimits& limits, Diagnostics& diagnostics, const NameSet* only = nullptr);
 
 // One loose-sprite crop file (`<crop centreX centreY pivotX pivotY scaleX scaleY angleDegrees
 // rectX rectY rectWidth rectHeight/>`), as a SpriteDoc: offset = −pivot (the PNG's centre relative

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 
+#include "xml/left_out_elements.hpp"
 #include "xml/readers.hpp"
 #include "xml/xml_support.hpp"
 
@@ -99,9 +100,10 @@ SkeletonDoc readSkeleton(Context& cx, pugi::xml_node node) {
 }  // namespace
 
 Result<SkeletonFile> readSkeletons(std::string_view text, const std::string& file,
-                                   const LoadLimits& limits, Diagnostics& diagnostics) {
+                                   const LoadLimits& limits, Diagnostics& diagnostics, const NameSet* only) {
   return detail::guarded<SkeletonFile>([&]() {
-    Context cx(text, file, limits, diagnostics);
+    std::string cut;   // with `only`: the text without the elements it leaves out
+    Context cx(detail::textToParse(text, "skeleton", only, cut), file, limits, diagnostics);
     pugi::xml_document doc;
     const pugi::xml_node root = cx.parseRoot(doc, "skeletons");
     cx.checkAttributes(root, {"version", "tgspath"});
@@ -111,6 +113,7 @@ Result<SkeletonFile> readSkeletons(std::string_view text, const std::string& fil
     out.tgsPath = cx.optText(root, "tgspath");
     for (pugi::xml_node child : cx.children(root)) {
       if (is(child, "skeleton")) {
+        if (detail::leftOut(only, child)) continue;
         out.skeletons.push_back(readSkeleton(cx, child));
       } else {
         cx.warnUnknownElement(child);

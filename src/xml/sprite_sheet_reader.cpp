@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 
+#include "xml/left_out_elements.hpp"
 #include "xml/readers.hpp"
 #include "xml/xml_support.hpp"
 
@@ -120,9 +121,10 @@ SpriteSheetDoc readSheet(Context& cx, pugi::xml_node node) {
 }  // namespace
 
 Result<SpriteSheetFile> readSpriteSheets(std::string_view text, const std::string& file,
-                                         const LoadLimits& limits, Diagnostics& diagnostics) {
+                                         const LoadLimits& limits, Diagnostics& diagnostics, const NameSet* only) {
   return detail::guarded<SpriteSheetFile>([&]() {
-    Context cx(text, file, limits, diagnostics);
+    std::string cut;   // with `only`: the text without the elements it leaves out
+    Context cx(detail::textToParse(text, "spritesheet", only, cut), file, limits, diagnostics);
     pugi::xml_document doc;
     const pugi::xml_node root = cx.parseRoot(doc, "spritesheets");
     // No export seen writes a version here; accept one for symmetry with the other files.
@@ -132,6 +134,7 @@ Result<SpriteSheetFile> readSpriteSheets(std::string_view text, const std::strin
     out.file = file;
     for (pugi::xml_node child : cx.children(root)) {
       if (is(child, "spritesheet")) {
+        if (detail::leftOut(only, child)) continue;
         out.sheets.push_back(readSheet(cx, child));
       } else {
         cx.warnUnknownElement(child);

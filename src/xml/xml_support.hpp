@@ -14,6 +14,7 @@
 
 #include "hrt/error.hpp"
 #include "hrt/limits.hpp"
+#include "xml/readers.hpp"
 
 namespace hrt::xml::detail {
 
@@ -105,6 +106,11 @@ class Context {
   mutable LineIndex lines_;
   uint32_t warnings_ = 0;
 };
+
+// True when `only` leaves this top-level element out: its name attribute is not in the set.
+inline bool leftOut(const NameSet* only, pugi::xml_node node) {
+  return only != nullptr && !only->contains(std::string_view(node.attribute("name").value()));
+}
 
 // Runs `body` (which returns T or throws ReadFailure) and wraps the outcome as a Result.
 template <class T, class Body>

@@ -17,7 +17,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/demo.hrt
 add_custom_target(capi_test_data ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/demo.tbg ${CMAKE_CURRENT_BINARY_DIR}/demo.hrt)
 add_dependencies(capi_test capi_test_data)
 
-foreach(case IN ITEMS errors project_folder project_tbg project_hrt events playback draw pages props queries skins instances prepare memory reader)
+foreach(case IN ITEMS errors project_folder project_tbg project_hrt events playback draw pages clips props queries skins instances prepare memory reader)
   add_test(NAME capi.${case}
            COMMAND capi_test ${case} ${demo} ${CMAKE_CURRENT_BINARY_DIR}/demo.tbg ${CMAKE_CURRENT_BINARY_DIR}/demo.hrt)
   set_tests_properties(capi.${case} PROPERTIES TIMEOUT 120)

@@ -748,6 +748,58 @@ static void test_pages(void) {
   CHECK(project == NULL);
 }
 
+/* hrt_open_options.clips: an export loaded with the clips a game plays, and hostile lists. */
+static void test_clips(void) {
+  const char* walk_and_props[] = {"Hop_Walk", "Hop_Props"};
+  const char* unknown[] = {"Hop_Walk", "%s%n"};
+  const char* with_null[] = {"Hop_Walk", NULL};
+  hrt_project* project = NULL;
+  hrt_instance* instance = NULL;
+  hrt_open_options options;
+  uint32_t count = 0, clip = 0;
+  const hrt_event* events = NULL;
+  size_t event_count = 0;
+  const char* paths[2];
+  int k;
+  paths[0] = demo_folder;
+  paths[1] = demo_tbg;
+
+  memset(&options, 0, sizeof options);
+  for (k = 0; k < 2; ++k) {
+    options.clips = walk_and_props;
+    options.clip_count = 2;
+    REQUIRE(hrt_import_open(paths[k], &options, &project) == HRT_OK);
+    CHECK_OK(hrt_project_clip_count(project, &count));
+    CHECK(count == 2);
+    CHECK_FAILS(hrt_project_find_clip(project, "Hop_Idle", &clip), HRT_ERROR_NOT_FOUND);
+    REQUIRE(hrt_instance_create(project, &instance) == HRT_OK);
+    CHECK_OK(hrt_instance_play(instance, "Hop_Walk", NULL));
+    CHECK_OK(hrt_instance_update(instance, 0.5, &events, &event_count));
+    CHECK_OK(hrt_instance_destroy(instance));
+    CHECK_OK(hrt_project_release(project));
+  }
+  options.clips = unknown;
+  CHECK_FAILS(hrt_import_open(demo_folder, &options, &project), HRT_ERROR_NOT_FOUND);
+  CHECK(project == NULL && strstr(hrt_last_error(), "no clip named '%s%n'") != NULL);
+  CHECK(strstr(hrt_last_error(), "'Hop_Idle', 'Hop_Walk'") != NULL);
+  options.clips = with_null;
+  CHECK_FAILS(hrt_import_open(demo_folder, &options, &project), HRT_ERROR_INVALID_ARGUMENT);
+  options.clips = NULL;
+  CHECK_FAILS(hrt_import_open(demo_folder, &options, &project), HRT_ERROR_INVALID_ARGUMENT);
+  options.clip_count = 0; /* a null list of no names: every clip */
+  REQUIRE(hrt_import_open(demo_folder, &options, &project) == HRT_OK);
+  CHECK_OK(hrt_project_clip_count(project, &count));
+  CHECK(count == 4);
+  CHECK_OK(hrt_project_release(project));
+  /* A compiled .hrt opens whole, whatever the list. */
+  options.clips = walk_and_props;
+  options.clip_count = 1;
+  REQUIRE(hrt_import_open(demo_hrt, &options, &project) == HRT_OK);
+  CHECK_OK(hrt_project_clip_count(project, &count));
+  CHECK(count == 4);
+  CHECK_OK(hrt_project_release(project));
+}
+
 static void test_draw(void) {
   hrt_project* project = open_demo(demo_folder);
   hrt_instance* instance = NULL;
@@ -1322,6 +1374,8 @@ int main(int argc, char** argv) {
     test_draw();
   } else if (strcmp(which, "pages") == 0) {
     test_pages();
+  } else if (strcmp(which, "clips") == 0) {
+    test_clips();
   } else if (strcmp(which, "props") == 0) {
     test_props();
   } else if (strcmp(which, "queries") == 0) {

@@ -155,6 +155,24 @@ TEST(Cli, ConvertedFileGivesByteIdenticalPoses) {
   EXPECT_NE(truncated.out.find("at byte"), std::string::npos) << truncated.out;
 }
 
+TEST(Cli, ConvertKeepsTheClipsNamed) {
+  testing::TempDir dir;
+  const std::string out = dir / "walk.hrt";
+  // --clip takes one name each time, before or after the export.
+  CliRun convert = hrt("convert --clip Hop_Walk " + quoted(kDemo) + " --clip Hop_Props -o " + quoted(out));
+  ASSERT_EQ(convert.status, 0) << convert.out;
+  EXPECT_NE(convert.out.find(": 2 clips,"), std::string::npos) << convert.out;
+  CliRun clips = hrt("info --clips " + quoted(out));
+  EXPECT_EQ(clips.out, "Hop_Walk\nHop_Props\n");
+  const std::string alone = hrt("pose " + quoted(out) + " --clip Hop_Walk").out;
+  const std::string whole = hrt("pose " + quoted(kDemo) + " --clip Hop_Walk").out;
+  ASSERT_NE(alone.find(",\"clip\""), std::string::npos) << alone;
+  EXPECT_EQ(alone.substr(alone.find(",\"clip\"")), whole.substr(whole.find(",\"clip\"")));   // "export" differs
+  CliRun unknown = hrt("convert " + quoted(kDemo) + " --clip 'Hop_%s%n' -o " + quoted(out), true);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.out.find("no clip named 'Hop_%s%n'; its clips are 'Hop_Idle'"), std::string::npos) << unknown.out;
+}
+
 TEST(Cli, TbgSamplesLoadFromTheirArchives) {
   const fs::path samples = testing::samplesDir();
   if (!fs::exists(samples)) GTEST_SKIP() << samples << " not found: sample tests skipped";
@@ -184,13 +202,16 @@ TEST(Cli, BenchPrintsEveryFigureAsJson) {
                           "load_page_faults", "nodes", "drawn_nodes", "eval_ns_per_frame", "eval_cpu_ns_per_frame",
                           "eval_ns_per_node", "frame_ns", "frame_cpu_ns", "vertices", "allocations_per_frame",
                           "instance_bytes", "crowd_instances_per_16ms", "crowd_threads",
-                          "crowd_instances_per_16ms_one_thread"}) {
+                          "crowd_instances_per_16ms_one_thread", "first_load_one_clip_ms",
+                          "first_load_one_clip_cpu_ms", "first_load_one_clip_page_faults"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   // A fresh process maps its memory anew: its first load faults in more pages than a repeated one.
   EXPECT_GT(j.value("first_load_ms", 0.0), 0);
   EXPECT_GT(j.value("first_load_cpu_ms", 0.0), 0);
   EXPECT_GT(j.value("first_load_page_faults", 0.0), j.value("load_page_faults", 0.0));
+  EXPECT_GT(j.value("first_load_one_clip_ms", 0.0), 0);   // Hop_Walk alone (LoadOptions::clips)
+  EXPECT_GT(j.value("first_load_one_clip_page_faults", 0.0), 0);
   EXPECT_GT(j.value("eval_cpu_ns_per_frame", 0.0), 0);
   EXPECT_GT(j.value("frame_cpu_ns", 0.0), 0);
   EXPECT_EQ(j.value("clip", ""), "Hop_Walk");

@@ -90,10 +90,10 @@ void replayReader(const char* target, const char* file, Reader read) {
 
 TEST(FuzzRegressions, ReaderInputsParseOrFailCleanly) {
   replayReader("stage_xml", "stage.xml", xml::readStage);
-  replayReader("skeleton_xml", "skeleton.xml", xml::readSkeletons);
-  replayReader("animation_xml", "animation.xml", xml::readAnimations);
-  replayReader("drawing_animation_xml", "drawingAnimation.xml", xml::readDrawingAnimations);
-  replayReader("sprite_sheets_xml", "spriteSheets.xml", xml::readSpriteSheets);
+  replayReader("skeleton_xml", "skeleton.xml", [](auto&&... a) { return xml::readSkeletons(a...); });
+  replayReader("animation_xml", "animation.xml", [](auto&&... a) { return xml::readAnimations(a...); });
+  replayReader("drawing_animation_xml", "drawingAnimation.xml", [](auto&&... a) { return xml::readDrawingAnimations(a...); });
+  replayReader("sprite_sheets_xml", "spriteSheets.xml", [](auto&&... a) { return xml::readSpriteSheets(a...); });
   replayReader("sprite_crop", "a.png.sprite",
                [](std::string_view text, const std::string& file, const LoadLimits& limits, Diagnostics& d) {
                  return xml::readSpriteCrop(text, file, "a.png", limits, d);

@@ -43,6 +43,24 @@ test('a .tbg, a zipped folder and a folder of files load the same clips', () => 
   for (const p of [a, b, c]) p.dispose();
 });
 
+test('options.clips loads only the clips named; an unknown name is an HrtError listing the clips', async () => {
+  const one = await hrt.load(tbg, { name: 'demo.tbg', clips: ['Hop_Walk'] });
+  assert.deepEqual(one.clips.map((c) => c.name), ['Hop_Walk']);
+  const walk = one.createInstance().play('Hop_Walk');
+  walk.update(0.5);
+  assert.ok(walk.drawData().vertexCount > 0);
+  one.dispose();
+  const two = hrt.loadFolder(folderFiles(demo, 'demo/'), 'demo', ['Hop_Props', 'Hop_Idle']);
+  assert.deepEqual(two.clips.map((c) => c.name), ['Hop_Idle', 'Hop_Props']);
+  two.dispose();
+  await assert.rejects(hrt.load(tbg, { name: 'demo.tbg', clips: ['Hop_%s'] }),
+    (e) => e.name === 'HrtError' && e.statusName === 'HRT_ERROR_NOT_FOUND' && /no clip named 'Hop_%s'; its clips are 'Hop_Idle'/.test(e.message));
+  await assert.rejects(hrt.load(tbg, { clips: 'Hop_Walk' }), (e) => e.name === 'HrtError' && /array/.test(e.message));
+  const every = await hrt.load(tbg, { name: 'demo.tbg', clips: [] });
+  assert.equal(every.clips.length, 4);
+  every.dispose();
+});
+
 test('a compiled .hrt loads in both modules; the runtime-only module refuses XML exports', async (t) => {
   if (!compiled) return t.skip('no native build/hrt to convert the demo with');
   const full = hrt.loadBytes(compiled, 'demo.hrt');

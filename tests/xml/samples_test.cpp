@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "xml/left_out_elements.hpp"
 #include "xml/readers.hpp"
 #include "xml/xml_test_support.hpp"
 
@@ -72,12 +73,33 @@ TEST(XmlSamples, EveryExportFileReadsCleanly) {
       }
     };
     readIf("stage.xml", readStage);
-    readIf("skeleton.xml", readSkeletons);
-    readIf("animation.xml", readAnimations);
-    readIf("drawingAnimation.xml", readDrawingAnimations);
-    readIf("spriteSheets.xml", readSpriteSheets);
+    readIf("skeleton.xml", [](auto&&... a) { return readSkeletons(a...); });
+    readIf("animation.xml", [](auto&&... a) { return readAnimations(a...); });
+    readIf("drawingAnimation.xml", [](auto&&... a) { return readDrawingAnimations(a...); });
+    readIf("spriteSheets.xml", [](auto&&... a) { return readSpriteSheets(a...); });
   }
   EXPECT_GE(filesRead, folders.size() * 4);
+}
+
+// A load naming its clips cuts the others out of these files before parsing (left_out_elements):
+// the scan must follow every real export, not fall back to parsing the file whole.
+TEST(XmlSamples, TheClipScanFollowsEveryExportFile) {
+  if (!fs::is_directory(samplesDir())) GTEST_SKIP() << "sample exports not found at " << samplesDir();
+  const NameSet none;
+  size_t files = 0;
+  for (const fs::path& folder : exportFolders()) {
+    for (const auto& [file, tag] : {std::pair{"skeleton.xml", "skeleton"}, {"animation.xml", "animation"},
+                                    {"drawingAnimation.xml", "drawingAnimation"}, {"spriteSheets.xml", "spritesheet"}}) {
+      if (!fs::exists(folder / file)) continue;
+      const std::string text = readWholeFile(folder / file);
+      const std::optional<std::string> cut = detail::withoutLeftOutElements(text, tag, none);
+      ASSERT_TRUE(cut) << folder.filename() << "/" << file;
+      EXPECT_EQ(std::count(cut->begin(), cut->end(), '\n'), std::count(text.begin(), text.end(), '\n'));
+      EXPECT_EQ(cut->find(std::string("<") + tag + " "), std::string::npos) << folder.filename() << "/" << file;
+      ++files;
+    }
+  }
+  EXPECT_GE(files, 30u);
 }
 
 TEST(XmlSamples, EveryCropFileReadsCleanly) {

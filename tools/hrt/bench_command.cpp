@@ -102,13 +102,24 @@ Timing timeEach(const BenchArgs& args, Once&& once) {
   return {median(std::move(wall)), median(std::move(cpu))};
 }
 
+Index chooseClip(const Project& p, const std::string& name) {
+  if (!name.empty()) return p.findClip(name);
+  for (Index c = 0; c < p.clips.size(); ++c) {
+    if (p.clips[c].kind == ClipKind::Stage && p.clips[c].plays.count > 0) return c;
+  }
+  return p.clips.empty() ? kNoIndex : 0;
+}
+
 // The first load of the export in a fresh process, as a game does it: a child forked before this
-// process loaded anything loads it once and reports its wall and CPU time and page faults.
+// process loaded anything loads it once and reports its wall and CPU time and page faults. With
+// `clipName`, the child also reports the name of the clip `clipArg` chooses (chooseClip), so the
+// clip can be loaded alone in fresh processes before this one loads anything.
 struct FirstLoad {
   double wallNs = 0, cpuNs = 0;
   long faults = 0;
 };
-std::optional<FirstLoad> firstLoadInFreshProcess(const std::string& input) {
+std::optional<FirstLoad> firstLoadInFreshProcess(const std::string& input, const LoadOptions& options,
+                                                 const std::string& clipArg = {}, std::string* clipName = nullptr) {
   int fds[2];
   if (pipe(fds) != 0) return std::nullopt;
   const pid_t child = fork();
@@ -122,18 +133,36 @@ std::optional<FirstLoad> firstLoadInFreshProcess(const std::string& input) {
     const long faults = minorFaults();
     const double cpu = threadCpuNs();
     const Clock::time_point start = Clock::now();
-    Result<LoadedProject> loaded = loadProject(input);
+    Result<LoadedProject> loaded = loadProject(input, options);
     FirstLoad r{elapsedNs(start), threadCpuNs() - cpu, minorFaults() - faults};
-    const bool ok = loaded.ok() && write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+    bool ok = loaded.ok() && write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+    if (ok && clipName != nullptr) {
+      const Project& p = *loaded->project;
+      const Index clip = chooseClip(p, clipArg);
+      const std::string name = clip == kNoIndex ? std::string() : std::string(p.str(p.clips[clip].name));
+      const auto size = static_cast<uint32_t>(name.size());
+      ok = write(fds[1], &size, sizeof size) == static_cast<ssize_t>(sizeof size) &&
+           write(fds[1], name.data(), name.size()) == static_cast<ssize_t>(name.size());
+    }
     _exit(ok ? 0 : 1);
   }
   close(fds[1]);
   FirstLoad r;
-  const ssize_t n = read(fds[0], &r, sizeof r);
+  ssize_t n = read(fds[0], &r, sizeof r);
+  bool ok = n == static_cast<ssize_t>(sizeof r);
+  if (ok && clipName != nullptr) {
+    uint32_t size = 0;
+    ok = read(fds[0], &size, sizeof size) == static_cast<ssize_t>(sizeof size);
+    clipName->assign(ok ? size : 0, '\0');
+    for (size_t got = 0; ok && got < clipName->size(); got += static_cast<size_t>(n)) {
+      n = read(fds[0], clipName->data() + got, clipName->size() - got);
+      ok = n > 0;
+    }
+  }
   close(fds[0]);
   int status = 0;
   waitpid(child, &status, 0);
-  if (n != static_cast<ssize_t>(sizeof r) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  if (!ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
   return r;
 }
 
@@ -194,14 +223,6 @@ std::vector<double> cycleFrames(double length) {
   return frames;
 }
 
-Index chooseClip(const Project& p, const std::string& name) {
-  if (!name.empty()) return p.findClip(name);
-  for (Index c = 0; c < p.clips.size(); ++c) {
-    if (p.clips[c].kind == ClipKind::Stage && p.clips[c].plays.count > 0) return c;
-  }
-  return p.clips.empty() ? kNoIndex : 0;
-}
-
 // Instances per 16.6 ms: `count` copies at phases spread over the clip, advanced by one frame per
 // update, evaluated and built on `threads` threads.
 double crowdPer16ms(const BenchArgs& args, const ClipPose& prototype, const DrawSettings& settings, double length,
@@ -227,12 +248,28 @@ int runBench(const BenchArgs& args) {
   // Load time: the whole export (every clip), first in fresh processes (before this one loads
   // anything), then repeated in this one.
   std::vector<double> firstWall, firstCpu, firstFaults;
+  std::string clipName;
   for (int r = 0; r < std::max(1, args.repetitions); ++r) {
-    const std::optional<FirstLoad> first = firstLoadInFreshProcess(args.input);
+    const std::optional<FirstLoad> first =
+        firstLoadInFreshProcess(args.input, {}, args.clip, r == 0 ? &clipName : nullptr);
     if (!first) break;   // the export does not load: loadOrReport below says why
     firstWall.push_back(first->wallNs);
     firstCpu.push_back(first->cpuNs);
     firstFaults.push_back(static_cast<double>(first->faults));
+  }
+  // The measured clip alone (LoadOptions::clips), as a game that plays one clip loads an export.
+  // A compiled .hrt always opens whole.
+  std::vector<double> aloneWall, aloneCpu, aloneFaults;
+  if (!clipName.empty() && !compiledFileVersion(args.input)) {
+    LoadOptions alone;
+    alone.clips = {clipName};
+    for (int r = 0; r < std::max(1, args.repetitions); ++r) {
+      const std::optional<FirstLoad> first = firstLoadInFreshProcess(args.input, alone);
+      if (!first) break;
+      aloneWall.push_back(first->wallNs);
+      aloneCpu.push_back(first->cpuNs);
+      aloneFaults.push_back(static_cast<double>(first->faults));
+    }
   }
   std::vector<double> loadNs, loadCpuNs, loadFaults;
   std::optional<LoadedProject> loaded;
@@ -296,6 +333,11 @@ int runBench(const BenchArgs& args) {
   j["first_load_ms"] = median(firstWall) / 1e6;
   j["first_load_cpu_ms"] = median(firstCpu) / 1e6;
   j["first_load_page_faults"] = median(firstFaults);
+  if (!aloneWall.empty()) {
+    j["first_load_one_clip_ms"] = median(aloneWall) / 1e6;
+    j["first_load_one_clip_cpu_ms"] = median(aloneCpu) / 1e6;
+    j["first_load_one_clip_page_faults"] = median(aloneFaults);
+  }
   j["load_ms"] = median(loadNs) / 1e6;
   j["load_cpu_ms"] = median(loadCpuNs) / 1e6;
   j["load_page_faults"] = median(loadFaults);
@@ -327,6 +369,10 @@ int runBench(const BenchArgs& args) {
   std::printf("  %-34s %12s %12s %12s\n", "", "wall", "CPU", "page faults");
   std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "first load in a fresh process", median(firstWall) / 1e6,
               median(firstCpu) / 1e6, median(firstFaults));
+  if (!aloneWall.empty()) {
+    std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "  that clip alone (LoadOptions::clips)", median(aloneWall) / 1e6,
+                median(aloneCpu) / 1e6, median(aloneFaults));
+  }
   std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "load repeated in one process", median(loadNs) / 1e6,
               median(loadCpuNs) / 1e6, median(loadFaults));
   std::printf("  %-34s %12.0f\n", "nodes", nodes);

@@ -20,7 +20,7 @@ void addResolutionOption(CLI::App& command, std::string& resolution) {
 }
 
 void addSkinOption(CLI::App& command, std::vector<std::string>& skins) {
-  command.add_option("--skin", skins, "GROUP=SKIN (repeatable)");
+  command.add_option("--skin", skins, "GROUP=SKIN (repeatable)")->allow_extra_args(false);   // "--skin a=b EXPORT"
 }
 
 void addStepOption(CLI::App& command, int& step) {

@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "hrt/convert.hpp"
@@ -14,11 +16,13 @@ struct ConvertArgs {
   std::string input, output;
   bool embedTextures = false;
   uint32_t maxTextureSide = 0;   // 0: sheets as they are
+  std::vector<std::string> clips;   // empty: every clip
 };
 
 int runConvert(const ConvertArgs& args) {
   LoadOptions loadOptions;
   loadOptions.maxTextureSide = args.maxTextureSide;
+  loadOptions.clips = args.clips;
   Progress progress;
   auto loaded = loadOrReport(args.input, loadOptions, &progress);
   if (!loaded) return kExitFailure;
@@ -44,6 +48,9 @@ const RegisterCommand kConvert{{40, "convert", "Compile an export into one verif
   cmd.add_option("-o,--output", args->output, "output .hrt file")->required();
   cmd.add_flag("--embed-textures", args->embedTextures, "store the sheet PNGs in the file");
   addMaxTextureSideOption(cmd, args->maxTextureSide, "repack sheets larger than N pixels a side into pages of at most N");
+  cmd.add_option("--clip", args->clips,
+                 "keep only this stage or props clip and what it plays (repeatable; default: every clip)")
+      ->allow_extra_args(false);   // one name per --clip: "--clip A EXPORT" leaves EXPORT alone
   return std::function<int()>([args] { return runConvert(*args); });
 }}};
 

@@ -31,7 +31,8 @@ export type Source = string | URL | ArrayBuffer | ArrayBufferView | Blob | Folde
 export interface Hrt {
   version(): string;
   /** Any source: a URL (fetched), bytes, a File, a folder's files or a dropped folder's entry. */
-  load(source: Source, options?: { name?: string }): Promise<Project>;
+  /** options.clips: the clips to load from an export (only what they play is read); a .hrt opens whole. */
+  load(source: Source, options?: { name?: string; clips?: string[] }): Promise<Project>;
   /** A .hrt (told by its magic) or an archive: .tbg or a zipped export folder. */
   loadBytes(data: ArrayBuffer | ArrayBufferView, name?: string): Project;
   loadFolder(files: FolderFile[], name?: string): Project;

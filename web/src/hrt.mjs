@@ -77,6 +77,25 @@ class Hrt {
       for (const p of ptrs) if (p) this.m._free(p);
     }
   }
+  // fn(pointer to an hrt_open_options naming `clips`), or fn(0) for every clip.
+  withOpenOptions(clips, fn) {
+    if (!clips || clips.length === 0) return fn(0);
+    const m = this.m;
+    const names = clips.map((c) => this.cstr(String(c)));
+    const list = m._malloc(4 * names.length);
+    const options = m._malloc(L.OPEN_OPTIONS.size);
+    try {
+      m.HEAPU8.fill(0, options, options + L.OPEN_OPTIONS.size);
+      names.forEach((p, i) => { m.HEAPU32[(list >>> 2) + i] = p; });
+      m.HEAPU32[(options + L.OPEN_OPTIONS.clips) >>> 2] = list;
+      m.HEAPU32[(options + L.OPEN_OPTIONS.clipCount) >>> 2] = names.length;
+      return fn(options);
+    } finally {
+      for (const p of names) m._free(p);
+      m._free(list);
+      m._free(options);
+    }
+  }
   check(status) {
     if (status !== 0) {
       const message = this.str(this.m._hrt_last_error()) || 'hrt call failed';
@@ -96,38 +115,41 @@ class Hrt {
   // `source`: an ArrayBuffer or typed array (.hrt, .tbg or a zipped export folder), a Blob/File,
   // a URL string or URL (fetched), an array of {path, data} (an export folder's files, paths
   // relative to the folder or under one top folder), or a FileSystemDirectoryEntry (a dropped
-  // folder). options.name names the export in messages.
+  // folder). options.name names the export in messages; options.clips, the clips to load from an
+  // export (hrt_open_options.clips: only what they play is read; a .hrt opens whole).
   async load(source, options = {}) {
+    const clips = options.clips ?? null;
+    if (clips !== null && !Array.isArray(clips)) throw new HrtError('load: options.clips must be an array of clip names');
     if (typeof source === 'string' || source instanceof URL) {
       const response = await fetch(source);
       if (!response.ok) throw new HrtError(`${source}: HTTP ${response.status}`);
       const name = options.name ?? decodeURIComponent(String(source).split('/').pop() || 'export');
-      return this.loadBytes(new Uint8Array(await response.arrayBuffer()), name);
+      return this.loadBytes(new Uint8Array(await response.arrayBuffer()), name, clips);
     }
     if (typeof Blob !== 'undefined' && source instanceof Blob) {
-      return this.loadBytes(new Uint8Array(await source.arrayBuffer()), options.name ?? source.name ?? 'export');
+      return this.loadBytes(new Uint8Array(await source.arrayBuffer()), options.name ?? source.name ?? 'export', clips);
     }
     if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)) {
-      return this.loadBytes(source, options.name ?? 'export');
+      return this.loadBytes(source, options.name ?? 'export', clips);
     }
-    if (Array.isArray(source)) return this.loadFolder(source, options.name ?? 'export');
-    if (source && source.isDirectory) return this.loadFolder(await readDirectoryEntry(source), source.name);
+    if (Array.isArray(source)) return this.loadFolder(source, options.name ?? 'export', clips);
+    if (source && source.isDirectory) return this.loadFolder(await readDirectoryEntry(source), source.name, clips);
     throw new HrtError('load: expected an ArrayBuffer, a File, a URL, a list of files or a directory entry');
   }
 
   // One file's bytes: a compiled .hrt (by its magic) or else an archive (.tbg, zipped folder).
-  loadBytes(data, name = 'export') {
+  loadBytes(data, name = 'export', clips = null) {
     const bytes = data instanceof Uint8Array ? data : new Uint8Array(data.buffer ?? data, data.byteOffset ?? 0, data.byteLength);
     const compiled = HRT_MAGIC.every((b, i) => bytes[i] === b);
     const dir = this.makeDir();
     const base = safeName(name).replace(/\.(hrt|tbg|zip)$/i, '') || 'export';
     const path = `${dir}/${base}${compiled ? '.hrt' : '.tbg'}`;
     this.m.FS.writeFile(path, bytes);
-    return this.openPath(path, dir, name, bytes);
+    return this.openPath(path, dir, name, bytes, clips);
   }
 
   // An export folder given as its files.
-  loadFolder(files, name = 'export') {
+  loadFolder(files, name = 'export', clips = null) {
     const dir = this.makeDir();
     let paths = files.map((f) => String(f.path).replace(/^\/+/, ''));
     // Files under one top folder (a dropped folder's entries): open that folder.
@@ -148,7 +170,7 @@ class Hrt {
       const data = f.data instanceof Uint8Array ? f.data : new Uint8Array(f.data);
       this.m.FS.writeFile(`${at}/${parts[parts.length - 1]}`, data);
     });
-    return this.openPath(root, dir, name, null);
+    return this.openPath(root, dir, name, null, clips);
   }
 
   makeDir() {
@@ -157,11 +179,13 @@ class Hrt {
     return dir;
   }
 
-  openPath(path, dir, name, bytes) {
+  openPath(path, dir, name, bytes, clips) {
     try {
       // The full module has the importer; the runtime-only one opens .hrt files alone.
       const m = this.m;
-      const open = m._hrt_import_open ? (p) => m._hrt_import_open(p, 0, this.scratch) : (p) => m._hrt_project_open(p, this.scratch);
+      const open = m._hrt_import_open
+        ? (p) => this.withOpenOptions(clips, (o) => m._hrt_import_open(p, o, this.scratch))
+        : (p) => m._hrt_project_open(p, this.scratch);
       this.withStrings([path], (p) => this.check(open(p)));
     } catch (e) {
       removeTree(this.m.FS, dir);

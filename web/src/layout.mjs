@@ -19,3 +19,4 @@ export const ANCHOR_INFO = { size: 8, node: 0, play: 4 };
 export const DRAW_SETTINGS = { size: 20, meshStep: 0, tint: 4 };
 export const JOINT = { size: 32, x: 0, y: 8, name: 16, parent: 20, inMatte: 24 };
 export const BONE = { size: 72, restStart: 0, restEnd: 16, start: 32, end: 48, joint: 64, parent: 68 };
+export const OPEN_OPTIONS = { size: 12, maxTextureSide: 0, clips: 4, clipCount: 8 };

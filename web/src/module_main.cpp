@@ -82,6 +82,9 @@ static_assert(sizeof(hrt_anchor_info) == 8);
 static_assert(sizeof(hrt_draw_settings) == 20);
 HRT_AT(hrt_draw_settings, tint, 4);
 
+static_assert(sizeof(hrt_open_options) == 12);
+HRT_AT(hrt_open_options, clips, 4);
+HRT_AT(hrt_open_options, clip_count, 8);
 static_assert(sizeof(hrt_joint) == 32);
 HRT_AT(hrt_joint, name, 16);
 HRT_AT(hrt_joint, parent, 20);
