@@ -1,5 +1,7 @@
 // XML load + compile (hrt::loadProject) of every sample export, one benchmark per export, and of
-// the project's own demo export. Absent exports register nothing (a note goes to stderr).
+// the project's own demo export; the same with its first stage clip alone (LoadOptions::clips, as
+// a game that plays one clip loads); the compiled file's open. Absent exports register nothing (a
+// note goes to stderr).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -17,10 +19,10 @@ namespace hrt::bench {
 
 namespace {
 
-void loadBenchmark(benchmark::State& state, const std::string& path) {
+void loadBenchmark(benchmark::State& state, const std::string& path, const LoadOptions& options = {}) {
   size_t clips = 0, nodes = 0;
   for (auto _ : state) {
-    Result<LoadedProject> loaded = loadProject(path);
+    Result<LoadedProject> loaded = loadProject(path, options);
     if (!loaded) {
       state.SkipWithError(loaded.error().toString().c_str());
       return;
@@ -39,11 +41,9 @@ bool isExport(const std::filesystem::path& dir) {
 }
 
 // Converts the export once to a compiled file in the temp folder; empty on failure.
-std::string compiledCopy(const std::string& name, const std::string& path) {
-  Result<LoadedProject> loaded = loadProject(path);
-  if (!loaded) return {};
+std::string compiledCopy(const std::string& name, const Project& project) {
   const std::string out = (std::filesystem::temp_directory_path() / ("hrt-bench-" + name + ".hrt")).string();
-  if (!writeCompiledProject(*loaded->project, out, {})) return {};
+  if (!writeCompiledProject(project, out, {})) return {};
   std::error_code ec;
   std::printf("hrt_bench: %s: %ju bytes compiled\n", name.c_str(),
               static_cast<uintmax_t>(std::filesystem::file_size(out, ec)));
@@ -54,7 +54,19 @@ void registerLoad(const std::string& name, const std::string& path) {
   benchmark::RegisterBenchmark(("load/" + name).c_str(),
                                [path](benchmark::State& state) { loadBenchmark(state, path); })
       ->Unit(benchmark::kMillisecond);
-  const std::string compiled = compiledCopy(name, path);
+  Result<LoadedProject> loaded = loadProject(path);
+  if (!loaded) return;
+  const Project& project = *loaded->project;
+  for (const Clip& clip : project.clips) {
+    if (clip.kind != ClipKind::Stage) continue;
+    LoadOptions one;
+    one.clips = {std::string(project.str(clip.name))};
+    benchmark::RegisterBenchmark(("load_one_clip/" + name).c_str(),
+                                 [path, one](benchmark::State& state) { loadBenchmark(state, path, one); })
+        ->Unit(benchmark::kMillisecond);
+    break;
+  }
+  const std::string compiled = compiledCopy(name, project);
   if (compiled.empty()) return;
   // Opening and verifying the compiled file (hrt convert's output) of the same export.
   benchmark::RegisterBenchmark(("open_hrt/" + name).c_str(),

@@ -13,26 +13,6 @@ namespace {
 
 using namespace hrt::xml;
 
-// A '<' inside a quoted attribute value: not XML, though pugixml reads it, and the cut may then
-// differ from the whole read (left_out_elements.hpp says how). No comparison for those.
-bool quotesALessThan(std::string_view text) {
-  bool inTag = false;
-  char quote = 0;
-  for (char c : text) {
-    if (quote != 0) {
-      if (c == '<') return true;
-      if (c == quote) quote = 0;
-    } else if (c == '<') {
-      inTag = true;
-    } else if (c == '>') {
-      inTag = false;
-    } else if (inTag && (c == '"' || c == '\'')) {
-      quote = c;
-    }
-  }
-  return false;
-}
-
 void expectSame(const AnimationDoc& a, const AnimationDoc& b) {
   bool same = a.name == b.name && a.line == b.line && a.sections.size() == b.sections.size();
   for (size_t s = 0; same && s < a.sections.size(); ++s) {
@@ -59,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const NameSet one = {whole->animations[0].name};
   hrt::Diagnostics oneDiagnostics;
   auto some = readAnimations(text, "animation.xml", limits, oneDiagnostics, &one);
-  if (quotesALessThan(text)) return 0;
+  if (hrt::fuzz::quotesALessThan(text)) return 0;
   if (!some) __builtin_trap();   // cutting whole elements out of a well-formed text keeps it well-formed
   size_t k = 0;
   for (const AnimationDoc& a : whole->animations) {

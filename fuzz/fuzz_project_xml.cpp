@@ -8,7 +8,8 @@
 // the pipeline a folder or a .tbg goes through. An input of odd size is validated (which decodes
 // every sheet PNG and assembles every packed loose-sprite sheet); one of even size is loaded, and
 // a project that loads must verify as a compiled image (checkImageRoundTrip) and every clip is
-// evaluated (exerciseProject): evaluation must not fail on anything that loads.
+// evaluated (exerciseProject): evaluation must not fail on anything that loads. Half of those load
+// again with only their first clip named (LoadOptions::clips), which must load too.
 //
 // LLVMFuzzerCustomMutator makes most mutations structural (xml_mutator.hpp): whole exports are
 // large, and byte flips mostly stop at the XML parser, so the loader and compiler behind it
@@ -57,5 +58,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!loaded) return 0;
   fuzz::checkImageRoundTrip(*loaded->project, options.limits, true);
   fuzz::keep(fuzz::exerciseProject(*loaded->project));
+  // Half of those are loaded again naming their first clip (LoadOptions::clips): reading less of
+  // an export that loads whole cannot fail, and what it loads is evaluated too.
+  const Project& whole = *loaded->project;
+  if (size % 4 != 2 || whole.clips.empty()) return 0;
+  LoadOptions one = options;
+  one.clips = {std::string(whole.str(whole.clips[0].name))};
+  fuzz::MemorySource again(options.limits);
+  fuzz::splitContainer(input, again);
+  Result<LoadedProject> alone = loadProject(again, one);
+  if (!alone) {
+    if (!fuzz::quotesALessThan(input)) __builtin_trap();
+    return 0;
+  }
+  fuzz::keep(fuzz::exerciseProject(*alone->project));
   return 0;
 }

@@ -279,4 +279,22 @@ void checkImageRoundTrip(const Project& project, const LoadLimits& limits, bool 
   }
 }
 
+bool quotesALessThan(std::string_view text) {
+  bool inTag = false;
+  char quote = 0;
+  for (char c : text) {
+    if (quote != 0) {
+      if (c == '<') return true;
+      if (c == quote) quote = 0;
+    } else if (c == '<') {
+      inTag = true;
+    } else if (c == '>') {
+      inTag = false;
+    } else if (inTag && (c == '"' || c == '\'')) {
+      quote = c;
+    }
+  }
+  return false;
+}
+
 }  // namespace hrt::fuzz

@@ -78,6 +78,10 @@ class MemorySource final : public io::ExportSource {
 inline constexpr std::string_view kSeparator = "--8<--";
 void splitContainer(std::string_view input, MemorySource& out);
 
+// True when a '<' stands inside a quoted attribute value: not XML, though pugixml reads it, and
+// a load naming its clips may then read the file differently (xml/left_out_elements.hpp).
+bool quotesALessThan(std::string_view text);
+
 // Evaluates every clip of `project`: each at frames 0, 1, 2.5 and its length, at every
 // resolution its sheets have and with each skin group set to its first skin; builds the draw
 // list, the bone weights and the skinned meshes of deformed drawings, locators and channel

@@ -21,7 +21,8 @@ class HRT_API Crowd {
   Crowd(const ClipPose& prototype, const DrawSettings& settings, size_t count, unsigned maxThreads);
 
   size_t size() const { return poses_.size(); }
-  // Evaluates instance i at frames[i] and builds its draw data, split over `pool`'s threads.
+  // Evaluates instance i at frames[i] and builds its draw data on `pool`'s threads, which take
+  // instances in small chunks as they come free (the results do not depend on which one does).
   // A pool larger than maxThreads works on maxThreads of its threads. Allocates nothing once
   // every instance's draw data has grown.
   void update(ThreadPool& pool, std::span<const double> frames);

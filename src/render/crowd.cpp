@@ -1,6 +1,7 @@
 #include "hrt/crowd.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace hrt {
 
@@ -13,23 +14,24 @@ Crowd::Crowd(const ClipPose& prototype, const DrawSettings& settings, size_t cou
 
 void Crowd::update(ThreadPool& pool, std::span<const double> frames) {
   const size_t n = std::min(frames.size(), poses_.size());
-  auto work = [&](size_t begin, size_t end, unsigned thread) {
-    DrawDataBuilder& builder = *builders_[thread];
-    for (size_t i = begin; i < end; ++i) {
-      poses_[i].evaluate(frames[i]);
-      builder.build(poses_[i], data_[i]);
+  const size_t workers = std::min<size_t>(pool.size(), builders_.size());
+  // Threads take instances in small chunks as they come free, so a thread the system slows down
+  // takes fewer rather than holding the others up at the end. Any builder can build any instance:
+  // a builder's scratch is sized for the clip's largest draw from the start. What an instance gets
+  // does not depend on which thread built it.
+  const size_t chunk = std::clamp<size_t>(n / (workers * 32), 1, 32);
+  std::atomic<size_t> next{0};
+  pool.parallelFor(workers, [&](size_t first, size_t last, unsigned) {
+    for (size_t w = first; w < last; ++w) {
+      DrawDataBuilder& builder = *builders_[w];
+      for (size_t begin; (begin = next.fetch_add(chunk, std::memory_order_relaxed)) < n;) {
+        for (size_t i = begin; i < std::min(n, begin + chunk); ++i) {
+          poses_[i].evaluate(frames[i]);
+          builder.build(poses_[i], data_[i]);
+        }
+      }
     }
-  };
-  if (pool.size() > builders_.size()) {
-    // A pool larger than promised: as many slices as there are builders, spread over the pool's
-    // threads (each slice, and so each builder, on one thread), rather than one thread for all.
-    const size_t slices = builders_.size();
-    pool.parallelFor(slices, [&](size_t first, size_t last, unsigned) {
-      for (size_t k = first; k < last; ++k) work(k * n / slices, (k + 1) * n / slices, static_cast<unsigned>(k));
-    });
-    return;
-  }
-  pool.parallelFor(n, work);
+  });
 }
 
 }  // namespace hrt

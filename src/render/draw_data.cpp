@@ -44,7 +44,28 @@ using render::vertexColor;
 
 struct DrawDataBuilder::Impl {
   Impl(const ClipPose& configured, const DrawSettings& s)
-      : settings(s), skin(render::sharedDrawPlans(configured, std::clamp(s.step, kMinMeshStep, kMaxMeshStep))) {}
+      : settings(s), skin(render::sharedDrawPlans(configured, std::clamp(s.step, kMinMeshStep, kMaxMeshStep))),
+        clipBones(configured.bones().size()) {
+    reserveScratch();
+  }
+
+  // Scratch for the clip's largest deformed draw from the start, so any builder can build any
+  // instance at any frame without allocating: a crowd's threads take instances as they come free.
+  void reserveScratch() {
+    const size_t grid = skin->gridBound, slots = 3 * clipBones + 1;
+    scratchWeights.resize(std::max(scratchWeights.size(), grid));
+    scratchVertices.resize(std::max(scratchVertices.size(), grid));
+    scratchBones.resize(std::max(scratchBones.size(), clipBones));
+    scratchSlots.resize(std::max(scratchSlots.size(), clipBones));
+    scratchSlotMatrices.resize(std::max(scratchSlotMatrices.size(), skin->maxSlots));
+    scratchSlotOf.reserve(slots);
+    render::SkinPlan& p = scratchPlan;
+    for (auto* v : {&p.gx, &p.gy, &p.w0, &p.w1}) v->reserve(grid);
+    for (auto* v : {&p.u, &p.v}) v->reserve(grid);
+    for (auto& idx : p.rowIndices) idx.reserve(6 * grid);
+    p.slots.reserve(slots);
+    p.runs.reserve(grid);
+  }
 
   void appendPlanned(const SkinPlan& plan, const DrawItem& d, const MatteMap& matte, std::span<const Vec2> rest,
                      DrawData& out);
@@ -67,16 +88,23 @@ struct DrawDataBuilder::Impl {
   std::vector<BoneMatrices> scratchBones;          // per bone of the pose, computed once per frame
   std::vector<uint32_t> scratchSlots;              // per bone of the pose: its place in a draw's bone list
   std::vector<Affine> scratchSlotMatrices;         // per frame and draw: region matrix · draw matrix
+  size_t clipBones = 0;                            // ClipPose::bones() of the clip, fixed per clip
   // While building: how many vertices and indices of `out` hold this frame's data. build() writes
   // over the previous frame's elements instead of clearing them (growing after a clear would
   // zero-fill every element first) and trims the rest at the end.
   size_t vertexEnd = 0, indexEnd = 0;
 };
 
-DrawDataBuilder::DrawDataBuilder(const DrawDataBuilder& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+// A copied vector holds its elements only, not the reserved room: reserve it again.
+DrawDataBuilder::DrawDataBuilder(const DrawDataBuilder& other) : impl_(std::make_unique<Impl>(*other.impl_)) {
+  impl_->reserveScratch();
+}
 
 DrawDataBuilder& DrawDataBuilder::operator=(const DrawDataBuilder& other) {
-  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  if (this != &other) {
+    impl_ = std::make_unique<Impl>(*other.impl_);
+    impl_->reserveScratch();
+  }
   return *this;
 }
 

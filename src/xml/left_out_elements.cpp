@@ -155,7 +155,7 @@ std::optional<std::string> withoutLeftOutElements(std::string_view text, std::st
       if (!s.startTag(start)) return std::nullopt;
       size_t cutEnd = std::string_view::npos;
       const bool cut = depth == 1 && start.element == tag && start.hasName &&
-                       start.nameValue.find('&') == std::string_view::npos && !keep.contains(start.nameValue);
+                       start.nameValue.find_first_of("&\t\n\r") == std::string_view::npos && !keep.contains(start.nameValue);
       if (cut && start.selfClosing) {
         cutOut(lt, s.pos_);
       } else if (cut && (cutEnd = quickEnd(text, s.pos_, tag)) != std::string_view::npos) {

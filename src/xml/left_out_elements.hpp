@@ -14,8 +14,9 @@ namespace hrt::xml::detail {
 // replaced by its line breaks alone, so every line number (all that messages give) stays the
 // file's. nullopt when the text holds what this lexical scan does not follow: a DOCTYPE with an
 // internal subset, unterminated or unbalanced markup, bytes that are not ASCII-compatible markup
-// (UTF-16). The reader then parses the whole text. A name with an entity reference (&amp;) is
-// kept, for the reader to decide once pugixml has decoded it. What is cut is not read: a left-out
+// (UTF-16). The reader then parses the whole text. A name pugixml reads differently from its
+// bytes (an entity reference such as &amp;, a tab or line break, which become spaces) is kept,
+// for the reader to decide once pugixml has decoded it. What is cut is not read: a left-out
 // element is taken to end at its first end tag when no comment, CDATA, processing instruction or
 // element of its name comes before it, so a '<' inside one of its attribute values (which XML
 // forbids and Harmony escapes) can end it early.

@@ -55,25 +55,27 @@ TEST(EvalAllocation, DrawsWeighedAtTheirFrameAllocateNothingAfterWarmUp) {
   const Project& p = *loaded->project;
   for (Index c = 0; c < p.clips.size(); ++c) {
     ClipPose pose(p, c);
+    // Both builders plan the hd look; the pose then shows sd, whose antenna is planned on the spot.
     DrawDataBuilder builder(pose, DrawSettings{4, Color{}, true});
+    DrawDataBuilder fresh(builder);
     ASSERT_TRUE(pose.setResolution("sd"));
     DrawData out;
-    bool deformed = false;
-    auto everyFrame = [&] {
+    auto everyFrame = [&](DrawDataBuilder& b) {
       for (double f = 0; f <= p.clips[c].length + 2; f += 0.5) {
         pose.evaluate(f);
-        builder.build(pose, out);
-        deformed = deformed || !out.skinned.empty();
+        b.build(pose, out);
       }
     };
     const size_t planned = builder.scratchBytes();
-    everyFrame();
-    if (deformed) {
-      EXPECT_GT(builder.scratchBytes(), planned) << "the sd antenna was planned on the spot";
-    }
-    const long before = cli::allocationCount();
-    everyFrame();
+    everyFrame(builder);   // `out` grows to the clip's largest frame
+    EXPECT_EQ(builder.scratchBytes(), planned) << "scratch is sized for the largest draw when the builder is made";
+    long before = cli::allocationCount();
+    everyFrame(builder);
     EXPECT_EQ(cli::allocationCount() - before, 0) << "clip " << p.str(p.clips[c].name);
+    // A copy that has built nothing yet (a crowd's other thread) meets every frame without growing.
+    before = cli::allocationCount();
+    everyFrame(fresh);
+    EXPECT_EQ(cli::allocationCount() - before, 0) << "a new builder, clip " << p.str(p.clips[c].name);
   }
 }
 

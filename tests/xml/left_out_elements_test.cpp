@@ -54,9 +54,18 @@ TEST(XmlLeftOutElements, FollowsWhatCouldHideOrNestAnEndTag) {
   // Deeper elements of the tag's name are not the root's children: only those are cut.
   EXPECT_EQ(cut("<animations><animation name=\"b\"><animation name=\"a\"/></animation></animations>"),
             "<animations><animation name=\"b\"><animation name=\"a\"/></animation></animations>");
-  // Other children of the root, and names with an entity reference, are left to the reader.
-  EXPECT_EQ(cut("<animations><other name=\"a\"/><animation name=\"&#97;\"/></animations>"),
-            "<animations><other name=\"a\"/><animation name=\"&#97;\"/></animations>");
+  // Other children of the root, and names pugixml decodes (an entity reference; a tab or line
+  // break, which it reads as a space), are left to the reader. Found by fuzz_animation_xml.
+  for (const std::string& name : {std::string("&#97;"), std::string("b\tc"), std::string("b\nc"), std::string("b\rc")}) {
+    const std::string text = "<animations><other name=\"a\"/><animation name=\"" + name + "\"/></animations>";
+    EXPECT_EQ(cut(text), text) << name;
+  }
+  Diagnostics d;
+  const NameSet spaced = {"b c"};
+  Result<AnimationFile> tab = readAnimations("<animations><animation name=\"b\tc\"/></animations>", "a", {}, d, &spaced);
+  ASSERT_TRUE(tab);
+  ASSERT_EQ(tab->animations.size(), 1u);
+  EXPECT_EQ(tab->animations[0].name, "b c");
   // Without a name attribute the element stays too (the reader warns about it).
   EXPECT_EQ(cut("<animations><animation/></animations>"), "<animations><animation/></animations>");
   EXPECT_EQ(cut("<!DOCTYPE animations>\n<animations>\n<animation name=\"a\"></animation></animations>"),
