@@ -12,6 +12,10 @@ namespace hrt {
 
 struct ConvertOptions {
   bool embedTextures = false;   // store sheet PNGs (packed loose sprites assembled) in the file
+  // Keep the timed values' names (Curve::name), and so every copy of a curve. By default a file
+  // has neither: nothing reads the names once attrlinks are bound, and channels with equal keys
+  // share one curve (the demo's 415 curves are 102). Poses are the same bit for bit either way.
+  bool keepCurveNames = false;
   LoadLimits limits;
 };
 

@@ -6,6 +6,7 @@
 #include "binary/project_file.hpp"
 #include "hrt/atomic_write.hpp"
 #include "binary/project_image.hpp"
+#include "compile/curve_sharing.hpp"
 #include "compile/embed_sheets.hpp"
 #include "compile/loose_sprites.hpp"
 #include "hrt/convert.hpp"
@@ -115,6 +116,7 @@ Status writeProject(const Project& project, const std::string& outPath, const Co
     if (!source) return source.error();
     if (Status s = embedSheetImages(data, project, source->get(), options.limits); !s) return s;
   }
+  if (!options.keepCurveNames) compile::shareCurvesWithoutNames(data);
   const Project packed = binary::packProject(data);
   Result<Project> verified = binary::openImage(binary::imageOf(packed), outPath, options.limits);
   if (!verified) return verified.error();

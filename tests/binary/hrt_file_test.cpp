@@ -85,6 +85,30 @@ TEST(BinaryFile, CompiledFileIsAFractionOfTheXml) {
   EXPECT_LE(hrtSize * 4, xmlSize);
 }
 
+// Issue 16's size target: every export of 100 KB of XML or more compiles to at most a quarter of
+// it, the project's demo included (its 415 timed values are 102 distinct curves).
+TEST(BinaryFile, EveryExportOf100KBCompilesToAQuarterOfItsXml) {
+  std::vector<fs::path> exports{kDemo};
+  const fs::path samples = testing::samplesDir();
+  if (fs::exists(samples)) {
+    for (const auto& e : fs::directory_iterator(samples)) {
+      if (e.is_directory()) exports.push_back(e.path());
+    }
+  }
+  TempDir dir;
+  for (const fs::path& path : exports) {
+    size_t xmlSize = 0;
+    for (const auto& e : fs::directory_iterator(path)) {
+      if (e.path().extension() == ".xml") xmlSize += fs::file_size(e.path());
+    }
+    if (xmlSize < 100 * 1000) continue;
+    const size_t hrtSize = convert(path.string(), dir / "x.hrt").size();
+    std::printf("[binary] %s: %zu bytes of XML, %zu compiled (%.1f%%)\n", path.filename().c_str(), xmlSize, hrtSize,
+                100.0 * static_cast<double>(hrtSize) / static_cast<double>(xmlSize));
+    EXPECT_LE(hrtSize * 4, xmlSize) << path;
+  }
+}
+
 binary::Image imageFrom(const std::string& bytes) {
   auto buffer = binary::allocateImage(bytes.size());
   std::memcpy(buffer.get(), bytes.data(), bytes.size());

@@ -75,11 +75,28 @@ TEST(LoadFromMemory, CompiledBytesAndReadersOpenToo) {
   ASSERT_TRUE(demo);
   ConvertOptions embed;
   embed.embedTextures = true;
+  embed.keepCurveNames = true;   // the string table as loaded, byte for byte
   ASSERT_TRUE(writeCompiledProject(*demo->project, dir / "demo.hrt", embed));
   const std::string hrt = testing::readFile(dir / "demo.hrt");
   Result<LoadedProject> fromBytes = loadProject(bytesOf(hrt), "demo.tbg");   // the name misleads: content decides
   ASSERT_TRUE(fromBytes) << fromBytes.error().toString();
   EXPECT_EQ(fromBytes->project->strings, demo->project->strings);
+  // By default the timed values' names stay out of the file; every other name is there.
+  embed.keepCurveNames = false;
+  ASSERT_TRUE(writeCompiledProject(*demo->project, dir / "shared.hrt", embed));
+  const std::string shared = testing::readFile(dir / "shared.hrt");
+  Result<LoadedProject> small = loadProject(bytesOf(shared), "shared.hrt");
+  ASSERT_TRUE(small) << small.error().toString();
+  const Project& a = *demo->project;
+  const Project& b = *small->project;
+  EXPECT_EQ(b.strings.find("ATV-"), std::string_view::npos);
+  EXPECT_LT(b.curves.size(), a.curves.size());
+  ASSERT_EQ(b.nodes.size(), a.nodes.size());
+  for (Index n = 0; n < a.nodes.size(); ++n) EXPECT_EQ(b.str(b.nodes[n].name), a.str(a.nodes[n].name));
+  ASSERT_EQ(b.sprites.size(), a.sprites.size());
+  for (Index k = 0; k < a.sprites.size(); ++k) EXPECT_EQ(b.str(b.sprites[k].name), a.str(a.sprites[k].name));
+  ASSERT_EQ(b.metas.size(), a.metas.size());
+  for (Index m = 0; m < a.metas.size(); ++m) EXPECT_EQ(b.str(b.metas[m].value), a.str(a.metas[m].value));
   const std::string zip = demoArchive(dir);
   ScriptedReader reader(zip, zip.size());
   Result<LoadedProject> fromReader = loadProject(reader, "demo.tbg");

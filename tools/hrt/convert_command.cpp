@@ -15,6 +15,7 @@ namespace {
 struct ConvertArgs {
   std::string input, output;
   bool embedTextures = false;
+  bool keepCurveNames = false;
   uint32_t maxTextureSide = 0;   // 0: sheets as they are
   std::vector<std::string> clips;   // empty: every clip
 };
@@ -28,6 +29,7 @@ int runConvert(const ConvertArgs& args) {
   if (!loaded) return kExitFailure;
   ConvertOptions options;
   options.embedTextures = args.embedTextures;
+  options.keepCurveNames = args.keepCurveNames;
   progress.phase("writing " + args.output);
   Status s = writeCompiledProject(*loaded->project, args.output, options);
   progress.clear();
@@ -47,6 +49,8 @@ const RegisterCommand kConvert{{40, "convert", "Compile an export into one verif
   addExportArgument(cmd, args->input);
   cmd.add_option("-o,--output", args->output, "output .hrt file")->required();
   cmd.add_flag("--embed-textures", args->embedTextures, "store the sheet PNGs in the file");
+  cmd.add_flag("--keep-curve-names", args->keepCurveNames,
+               "keep the timed values' names, and so every copy of a curve (default: equal curves shared)");
   addMaxTextureSideOption(cmd, args->maxTextureSide, "repack sheets larger than N pixels a side into pages of at most N");
   cmd.add_option("--clip", args->clips,
                  "keep only this stage or props clip and what it plays (repeatable; default: every clip)")
