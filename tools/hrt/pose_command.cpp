@@ -17,7 +17,9 @@ struct PoseArgs {
 };
 
 int runPose(const PoseArgs& args) {
-  auto loaded = loadOrReport(args.input);
+  LoadOptions load;
+  load.clips = {args.clip};   // an export's other clips are not read (an unknown name lists them)
+  auto loaded = loadOrReport(args.input, load);
   if (!loaded) return kExitFailure;
   const Project& project = *loaded->project;
   const Index clip = project.findClip(args.clip);

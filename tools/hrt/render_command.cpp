@@ -197,6 +197,7 @@ int runRender(const RenderArgs& args) {
 
   LoadOptions options;
   options.maxTextureSide = args.maxTextureSide;
+  options.clips = {args.clip};   // an export's other clips are not read (an unknown name lists them)
   Progress progress;
   auto loaded = loadOrReport(args.input, options, &progress);
   if (!loaded) return kExitFailure;
