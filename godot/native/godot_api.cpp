@@ -26,6 +26,24 @@ std::string toUtf8(const godot_variant* v) {
   return out;
 }
 
+std::vector<std::string> toStrings(const godot_variant* v) {
+  std::vector<std::string> out;
+  if (!v) return out;
+  const godot_variant_type type = api->godot_variant_get_type(v);
+  if (type != GODOT_VARIANT_TYPE_ARRAY && type != GODOT_VARIANT_TYPE_POOL_STRING_ARRAY) return out;
+  godot_pool_string_array a = api->godot_variant_as_pool_string_array(v);
+  const godot_int n = api->godot_pool_string_array_size(&a);
+  for (godot_int i = 0; i < n; ++i) {
+    godot_string s = api->godot_pool_string_array_get(&a, i);
+    godot_char_string cs = api->godot_string_utf8(&s);
+    out.emplace_back(api->godot_char_string_get_data(&cs), static_cast<size_t>(api->godot_char_string_length(&cs)));
+    api->godot_char_string_destroy(&cs);
+    api->godot_string_destroy(&s);
+  }
+  api->godot_pool_string_array_destroy(&a);
+  return out;
+}
+
 double toNumber(const godot_variant* v, double fallback) {
   if (!v) return fallback;
   switch (api->godot_variant_get_type(v)) {

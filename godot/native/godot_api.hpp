@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace hrtgd {
@@ -93,6 +94,9 @@ class List {
 
 // Reading arguments. Each returns `fallback` for a Variant of another type (NIL included).
 std::string toUtf8(const godot_variant* v);
+// The strings of an Array or PoolStringArray (entries that are not strings as Godot prints them);
+// empty for any other type.
+std::vector<std::string> toStrings(const godot_variant* v);
 double toNumber(const godot_variant* v, double fallback);
 // dictionary[key] when the argument is a Dictionary holding it, else fallback.
 double dictNumber(const godot_variant* dict, const char* key, double fallback);

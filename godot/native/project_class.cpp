@@ -35,17 +35,19 @@ bool hasProject(ProjectData* p) {
   return false;
 }
 
-// open(bytes: PoolByteArray, name: String, max_texture_side: int) -> String ("" on success)
+// open(bytes: PoolByteArray, name: String, max_texture_side: int, clips: PoolStringArray) -> String
+// ("" on success). `clips`: the clips to load from a .tbg (empty: all).
 godot_variant open(godot_object*, void*, void* user, int argc, godot_variant** argv) {
   ProjectData* p = self(user);
-  if (argc < 2) return fail(p, "HrtProject.open(bytes, name, max_texture_side = 0): too few arguments");
+  if (argc < 2) return fail(p, "HrtProject.open(bytes, name, max_texture_side = 0, clips = []): too few arguments");
   const std::string bytes = toBytes(argv[0]);
   const std::string name = toUtf8(argv[1]);
   const double side = argc > 2 ? toNumber(argv[2], 0) : 0;
   if (!(side >= 0 && side <= 1 << 16)) return fail(p, "HrtProject.open: max_texture_side must be 0 … 65536");
   hrt_project* project = nullptr;
   std::string error;
-  if (!openProjectBytes(bytes, name, static_cast<uint32_t>(side), &project, &error)) return fail(p, error);
+  const std::vector<std::string> clips = argc > 3 ? toStrings(argv[3]) : std::vector<std::string>();
+  if (!openProjectBytes(bytes, name, static_cast<uint32_t>(side), clips, &project, &error)) return fail(p, error);
   if (p->project) hrt_project_release(p->project);
   p->project = project;
   p->name = name;

@@ -5,9 +5,13 @@
 namespace hrtgd {
 
 bool openProjectBytes(const std::string& bytes, const std::string& name, uint32_t maxTextureSide,
-                      hrt_project** out, std::string* error) {
+                      const std::vector<std::string>& clips, hrt_project** out, std::string* error) {
   hrt_open_options options{};
   options.max_texture_side = maxTextureSide;
+  std::vector<const char*> names;
+  for (const std::string& c : clips) names.push_back(c.c_str());
+  options.clips = names.data();
+  options.clip_count = names.size();
   const bool compiled = name.size() >= 4 && name.compare(name.size() - 4, 4, ".hrt") == 0;
   const hrt_status st = compiled ? hrt_project_open_memory(bytes.data(), bytes.size(), name.c_str(), &options, out)
                                  : hrt_import_open_memory(bytes.data(), bytes.size(), name.c_str(), &options, out);

@@ -17,6 +17,9 @@ export(PoolByteArray) var data = PoolByteArray()
 export(String) var source_name = ""
 # Sheets wider or taller than this are repacked into pages (0: any size).
 export(int) var max_texture_side = 0
+# The clips to load from a .tbg, by name (empty: all): only what they play is read. A .hrt opens
+# whole (hrt convert --clip makes one with fewer clips).
+export(PoolStringArray) var clips_to_load = PoolStringArray()
 
 var _project = null
 var _error = ""
@@ -52,7 +55,7 @@ static func load_path(path):
 func project():
 	if _project == null and _error == "":
 		var p = HrtProject.new()
-		var err = p.open(data, source_name, max_texture_side)
+		var err = p.open(data, source_name, max_texture_side, clips_to_load)
 		if err != "":
 			_error = err
 			push_error("HarmonyExport: " + err)

@@ -38,8 +38,10 @@ func get_preset_name(_preset):
 
 func get_import_options(_preset):
 	# Sheets larger than this are repacked into pages at load (0: any size).
+	# The clips to load from a .tbg, comma-separated (empty: all).
 	return [{"name": "max_texture_side", "default_value": 0, "property_hint": PROPERTY_HINT_RANGE,
-			"hint_string": "0,65536"}]
+			"hint_string": "0,65536"},
+			{"name": "clips", "default_value": ""}]
 
 
 func get_option_visibility(_option, _options):
@@ -57,6 +59,11 @@ func import(source_file, save_path, options, _platform_variants, _gen_files):
 	f.close()
 	res.source_name = source_file.get_file()
 	res.max_texture_side = int(options.get("max_texture_side", 0))
+	var names = PoolStringArray()
+	for name in str(options.get("clips", "")).split(",", false):
+		if name.strip_edges() != "":
+			names.append(name.strip_edges())
+	res.clips_to_load = names
 	if res.project() == null:
 		push_error("hrt import: %s" % res.error())
 		return ERR_PARSE_ERROR

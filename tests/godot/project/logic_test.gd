@@ -344,6 +344,18 @@ func _check_native_hostile():
 	f.open("res://exports/demo.tbg", File.READ)
 	var bytes = f.get_buffer(f.get_len())
 	f.close()
+	t.check(p.open(bytes, "demo.tbg", 0, ["Hop_Walk"]) == "" and p.clips().size() == 1 and
+			p.clips()[0].name == "Hop_Walk", "HrtProject.open of one clip of the demo", p.last_error())
+	for bad in [["Hop_%s"], [""], [7]]:
+		var err = p.open(bytes, "demo.tbg", 0, bad)
+		t.check(err.find("no clip named") >= 0 and err.find("'Hop_Idle'") >= 0, "open naming %s: an error listing the clips" % str(bad), err)
+	t.check(p.open(bytes, "demo.tbg", 0, "not a list") == "" and p.clips().size() == 4, "clips of the wrong type: every clip")
+	var one = load("res://addons/hrt/harmony_export.gd").new()
+	one.data = bytes
+	one.source_name = "demo.tbg"
+	one.clips_to_load = PoolStringArray(["Hop_Wave", "Hop_Props"])
+	t.check(one.clip_names() == ["Hop_Wave"] and one.clip_names("props") == ["Hop_Props"],
+			"a HarmonyExport naming its clips loads those", str(one.clips()))
 	t.check(p.open(bytes, "demo.tbg", 0) == "", "HrtProject.open of the demo", p.last_error())
 	for i in [-1, 2, 1e20, NAN, INF, "0", null]:
 		t.check(p.sheet_pixels(i).size() == 0, "sheet_pixels(%s) is empty" % str(i))
