@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compile/string_table.hpp"
@@ -32,34 +33,38 @@ std::string contentOf(const ProjectData& d, const Curve& c) {
 }  // namespace
 
 void shareCurvesWithoutNames(ProjectData& d) {
-  const ProjectData old = d;
-  std::vector<Index> newIndex(old.curves.size(), kNoIndex);
-  d.curves.clear();   // the points stay: the compiler already stores equal point runs once
-  for (Animation& a : d.animations) {
-    std::map<std::string, Index> byContent;   // within one animation, whose curves stay one run
-    const auto first = static_cast<Index>(d.curves.size());
+  // Where each curve goes (the first equal curve of its animation), before anything changes. The
+  // points stay: the compiler already stores equal point runs once.
+  std::vector<Index> newIndex(d.curves.size(), kNoIndex);
+  std::vector<Curve> curves;
+  std::vector<Range> runs;   // per animation, whose curves stay one run
+  for (const Animation& a : d.animations) {
+    std::map<std::string, Index> byContent;
+    const auto first = static_cast<Index>(curves.size());
     for (Index i = a.curves.first; i < a.curves.first + a.curves.count; ++i) {
-      const auto [it, added] = byContent.emplace(contentOf(old, old.curves[i]), static_cast<Index>(d.curves.size()));
+      const auto [it, added] = byContent.emplace(contentOf(d, d.curves[i]), static_cast<Index>(curves.size()));
       newIndex[i] = it->second;
       if (!added) continue;
-      Curve c = old.curves[i];
-      c.name = {};
-      d.curves.push_back(c);
+      curves.push_back(d.curves[i]);
+      curves.back().name = {};
     }
-    a.curves = {first, static_cast<uint32_t>(d.curves.size() - first)};
+    runs.push_back({first, static_cast<uint32_t>(curves.size() - first)});
   }
+  for (const ChannelRef& ref : d.channelRefs) {   // a curve of no animation: leave the project as it is
+    if (ref.curve != kNoIndex && (ref.curve >= newIndex.size() || newIndex[ref.curve] == kNoIndex)) return;
+  }
+  d.curves = std::move(curves);
+  for (size_t a = 0; a < d.animations.size(); ++a) d.animations[a].curves = runs[a];
   for (ChannelRef& ref : d.channelRefs) {
-    if (ref.curve == kNoIndex) continue;
-    if (ref.curve >= newIndex.size() || newIndex[ref.curve] == kNoIndex) {   // a curve of no animation
-      d = old;
-      return;
-    }
-    ref.curve = newIndex[ref.curve];
+    if (ref.curve != kNoIndex) ref.curve = newIndex[ref.curve];
   }
   // The string table again, without the names no one refers to now.
+  const std::string old = std::move(d.strings);
   d.strings.clear();
   StringTable table(d.strings);
-  model::forEachStringRef(d, [&](StringRef& s) { s = s.size == 0 ? StringRef{} : table.add(old.str(s)); });
+  model::forEachStringRef(d, [&](StringRef& s) {
+    s = s.size == 0 ? StringRef{} : table.add(std::string_view(old).substr(s.offset, s.size));
+  });
 }
 
 }  // namespace hrt::compile

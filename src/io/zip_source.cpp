@@ -207,9 +207,10 @@ class ZipSource final : public ExportSource {
     for (const auto& entry : all) {
       if (entry.first.compare(0, prefix.size(), prefix) != 0) continue;
       const std::string rel = entry.first.substr(prefix.size());
-      // "Manhole/C:x" is fine as an archive name, but inside the export it reads as a drive letter,
-      // which no query would accept: refuse it as a top-level "C:x" is refused.
-      if (rel.size() >= 2 && rel[1] == ':') {
+      // The queries must reach every file listed. The name is normalised already, so only a drive
+      // letter can tell them apart: "Manhole/C:x" is fine as an archive name, but inside the export
+      // it is "C:x", refused as a top-level "C:x" is.
+      if (model::normalizeRelativePath(rel) != rel) {
         return makeError(ErrorCode::Unsupported, description_, 0,
                          "archive entry '" + entry.first + "' is '" + rel +
                              "' inside the export, which starts with a drive letter; refused" + whereIs(entry.second));

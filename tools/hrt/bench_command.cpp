@@ -118,6 +118,16 @@ struct FirstLoad {
   double wallNs = 0, cpuNs = 0;
   long faults = 0;
 };
+// Several of them, for their medians.
+struct FirstLoads {
+  std::vector<double> wall, cpu, faults;
+  void add(const FirstLoad& f) {
+    wall.push_back(f.wallNs);
+    cpu.push_back(f.cpuNs);
+    faults.push_back(static_cast<double>(f.faults));
+  }
+  bool empty() const { return wall.empty(); }
+};
 std::optional<FirstLoad> firstLoadInFreshProcess(const std::string& input, const LoadOptions& options,
                                                  const std::string& clipArg = {}, std::string* clipName = nullptr) {
   int fds[2];
@@ -247,28 +257,23 @@ int runBench(const BenchArgs& args) {
   if (!args.compare.empty()) return compareRuns(args.compare);
   // Load time: the whole export (every clip), first in fresh processes (before this one loads
   // anything), then repeated in this one.
-  std::vector<double> firstWall, firstCpu, firstFaults;
+  FirstLoads first;
   std::string clipName;
   for (int r = 0; r < std::max(1, args.repetitions); ++r) {
-    const std::optional<FirstLoad> first =
-        firstLoadInFreshProcess(args.input, {}, args.clip, r == 0 ? &clipName : nullptr);
-    if (!first) break;   // the export does not load: loadOrReport below says why
-    firstWall.push_back(first->wallNs);
-    firstCpu.push_back(first->cpuNs);
-    firstFaults.push_back(static_cast<double>(first->faults));
+    const std::optional<FirstLoad> one = firstLoadInFreshProcess(args.input, {}, args.clip, r == 0 ? &clipName : nullptr);
+    if (!one) break;   // the export does not load: loadOrReport below says why
+    first.add(*one);
   }
   // The measured clip alone (LoadOptions::clips), as a game that plays one clip loads an export.
   // A compiled .hrt always opens whole.
-  std::vector<double> aloneWall, aloneCpu, aloneFaults;
+  FirstLoads alone;
   if (!clipName.empty() && !compiledFileVersion(args.input)) {
-    LoadOptions alone;
-    alone.clips = {clipName};
+    LoadOptions options;
+    options.clips = {clipName};
     for (int r = 0; r < std::max(1, args.repetitions); ++r) {
-      const std::optional<FirstLoad> first = firstLoadInFreshProcess(args.input, alone);
-      if (!first) break;
-      aloneWall.push_back(first->wallNs);
-      aloneCpu.push_back(first->cpuNs);
-      aloneFaults.push_back(static_cast<double>(first->faults));
+      const std::optional<FirstLoad> one = firstLoadInFreshProcess(args.input, options);
+      if (!one) break;
+      alone.add(*one);
     }
   }
   std::vector<double> loadNs, loadCpuNs, loadFaults;
@@ -330,13 +335,13 @@ int runBench(const BenchArgs& args) {
   j["clip"] = std::string(p.str(p.clips[clip].name));
   j["step"] = args.step;
   j["repetitions"] = args.repetitions;
-  j["first_load_ms"] = median(firstWall) / 1e6;
-  j["first_load_cpu_ms"] = median(firstCpu) / 1e6;
-  j["first_load_page_faults"] = median(firstFaults);
-  if (!aloneWall.empty()) {
-    j["first_load_one_clip_ms"] = median(aloneWall) / 1e6;
-    j["first_load_one_clip_cpu_ms"] = median(aloneCpu) / 1e6;
-    j["first_load_one_clip_page_faults"] = median(aloneFaults);
+  j["first_load_ms"] = median(first.wall) / 1e6;
+  j["first_load_cpu_ms"] = median(first.cpu) / 1e6;
+  j["first_load_page_faults"] = median(first.faults);
+  if (!alone.empty()) {
+    j["first_load_one_clip_ms"] = median(alone.wall) / 1e6;
+    j["first_load_one_clip_cpu_ms"] = median(alone.cpu) / 1e6;
+    j["first_load_one_clip_page_faults"] = median(alone.faults);
   }
   j["load_ms"] = median(loadNs) / 1e6;
   j["load_cpu_ms"] = median(loadCpuNs) / 1e6;
@@ -367,11 +372,11 @@ int runBench(const BenchArgs& args) {
   std::printf("hrt bench %s, clip '%s', step %d (medians; %d repetitions)\n", args.input.c_str(),
               j["clip"].get<std::string>().c_str(), args.step, args.repetitions);
   std::printf("  %-34s %12s %12s %12s\n", "", "wall", "CPU", "page faults");
-  std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "first load in a fresh process", median(firstWall) / 1e6,
-              median(firstCpu) / 1e6, median(firstFaults));
-  if (!aloneWall.empty()) {
-    std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "  that clip alone (LoadOptions::clips)", median(aloneWall) / 1e6,
-                median(aloneCpu) / 1e6, median(aloneFaults));
+  std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "first load in a fresh process", median(first.wall) / 1e6,
+              median(first.cpu) / 1e6, median(first.faults));
+  if (!alone.empty()) {   // LoadOptions::clips
+    std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "  that clip alone", median(alone.wall) / 1e6,
+                median(alone.cpu) / 1e6, median(alone.faults));
   }
   std::printf("  %-34s %9.3f ms %9.3f ms %12.0f\n", "load repeated in one process", median(loadNs) / 1e6,
               median(loadCpuNs) / 1e6, median(loadFaults));
