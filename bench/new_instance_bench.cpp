@@ -23,7 +23,7 @@ constexpr double kStep = 1.0 / 24;
 // One frame of a game: time, evaluation and draw data.
 void frame(ClipInstance& instance) {
   instance.update(kStep);
-  benchmark::DoNotOptimize(instance.drawData().vertices.data());
+  benchmark::DoNotOptimize(instance.drawData().positions.data());
 }
 
 // Creating the instance, playing the clip and its first frame, timed; destroying it is not.

@@ -42,8 +42,8 @@ void drawDataBenchmark(benchmark::State& state, const Scene& scene) {
   size_t i = 0, vertices = 0;
   for (auto _ : state) {
     builder.build(poses[i++ % poses.size()], data);
-    vertices += data.vertices.size();
-    benchmark::DoNotOptimize(data.vertices.data());
+    vertices += data.vertexCount();
+    benchmark::DoNotOptimize(data.positions.data());
   }
   state.counters["vertices"] = static_cast<double>(vertices) / static_cast<double>(state.iterations());
   state.counters["batches"] = static_cast<double>(data.batches.size());

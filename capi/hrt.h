@@ -321,14 +321,25 @@ HRT_API hrt_status hrt_instance_set_draw_settings(hrt_instance* instance, const 
 
 /* ---- draw data ----------------------------------------------------------------------------- */
 
-/* One vertex, exactly hrt::RenderVertex: 28 bytes, offsets 0 (x, y), 8 (u, v), 16 (mu, mv),
- * 24 (r, g, b, a). */
+/* A vertex is split over four streams of the same length: where it is (rewritten every frame),
+ * its colour (rewritten when an opacity or the tint changes), its texture coordinates (rewritten
+ * only when the draw list changes) and where it falls in a matte. */
 typedef struct {
-  float x, y;           /* world position, y up, skinned */
-  float u, v;           /* texture coordinates in the batch's sheet, 0…1 from the image's top-left */
-  float mu, mv;         /* matte texture coordinates (masked batches; 0 otherwise) */
-  uint8_t r, g, b, a;   /* premultiplied colour */
-} hrt_vertex;
+  float x, y;           /* world position, y up, skinned: exactly hrt::VertexPosition, 8 bytes */
+} hrt_vertex_position;
+
+typedef struct {
+  uint8_t r, g, b, a;   /* premultiplied colour (tint × opacity): exactly hrt::VertexColor, 4 bytes */
+} hrt_vertex_color;
+
+typedef struct {
+  float u, v;           /* texture coordinates in the batch's sheet, 0…1 from the image's top-left:
+                         * exactly hrt::VertexUv, 8 bytes */
+} hrt_vertex_uv;
+
+typedef struct {
+  float mu, mv;         /* matte texture coordinates (masked batches; 0 otherwise): hrt::MatteCoord */
+} hrt_matte_coord;
 
 typedef enum { HRT_MASK_NONE = 0, HRT_MASK_CUTTER = 1, HRT_MASK_INVERSE_CUTTER = 2 } hrt_mask_mode;
 
@@ -343,13 +354,26 @@ typedef struct {
   float matte_rect[4];     /* the matte sprite's UV rect u0, v0, u1, v1: clamp matte UVs to it */
 } hrt_batch;
 
+/* One frame's draw data in three parts. Upload the dynamic part every frame, the colours when
+ * color_version differs from the one you last uploaded, and the static part when static_version
+ * does. Versions are never shared by two instances. */
 typedef struct {
-  const hrt_vertex* vertices;
-  uint32_t vertex_count;
+  /* dynamic: rewritten every frame */
+  const hrt_vertex_position* positions;
+  const hrt_matte_coord* matte_coords; /* only [masked_first, masked_end) change from frame to frame;
+                                        * the others stay 0 */
+  uint32_t vertex_count;               /* of positions, matte_coords, colors and uvs each */
+  uint32_t masked_first, masked_end;   /* the vertices of masked draws (empty: none) */
+  /* rewritten when a drawing's opacity or the tint changes, or the static part does */
+  const hrt_vertex_color* colors;
+  uint64_t color_version;
+  /* static: rewritten only when what is drawn changes (draws, sprites, masks, winding) */
+  const hrt_vertex_uv* uvs;
   const uint32_t* indices;   /* triangles, counter-clockwise in world space */
   uint32_t index_count;
   const hrt_batch* batches;  /* in draw order, back to front */
   uint32_t batch_count;
+  uint64_t static_version;
 } hrt_draw_data;
 
 /* Draw data of the current frame (props spliced in under their anchors): pointers into the

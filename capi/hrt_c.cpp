@@ -29,11 +29,13 @@
 #include "render/sheet_image.hpp"
 
 // The draw data is handed out in place: the C structs must be the C++ ones, byte for byte.
-static_assert(sizeof(hrt_vertex) == sizeof(hrt::RenderVertex) && offsetof(hrt_vertex, x) == offsetof(hrt::RenderVertex, x) &&
-              offsetof(hrt_vertex, u) == offsetof(hrt::RenderVertex, u) &&
-              offsetof(hrt_vertex, mu) == offsetof(hrt::RenderVertex, mu) &&
-              offsetof(hrt_vertex, r) == offsetof(hrt::RenderVertex, r) &&
-              offsetof(hrt_vertex, a) == offsetof(hrt::RenderVertex, a) && sizeof(hrt_vertex) == 28);
+static_assert(sizeof(hrt_vertex_position) == sizeof(hrt::VertexPosition) && sizeof(hrt_vertex_position) == 8 &&
+              offsetof(hrt_vertex_position, y) == offsetof(hrt::VertexPosition, y));
+static_assert(sizeof(hrt_vertex_color) == sizeof(hrt::VertexColor) && sizeof(hrt_vertex_color) == 4 &&
+              offsetof(hrt_vertex_color, a) == offsetof(hrt::VertexColor, a));
+static_assert(sizeof(hrt_vertex_uv) == sizeof(hrt::VertexUv) && sizeof(hrt_vertex_uv) == 8 &&
+              offsetof(hrt_vertex_uv, v) == offsetof(hrt::VertexUv, v));
+static_assert(sizeof(hrt_matte_coord) == sizeof(hrt::MatteCoord) && offsetof(hrt_matte_coord, mv) == offsetof(hrt::MatteCoord, mv));
 static_assert(sizeof(hrt_batch) == sizeof(hrt::RenderBatch) && offsetof(hrt_batch, sheet) == offsetof(hrt::RenderBatch, sheet) &&
               offsetof(hrt_batch, first_index) == offsetof(hrt::RenderBatch, firstIndex) &&
               offsetof(hrt_batch, index_count) == offsetof(hrt::RenderBatch, indexCount) &&
@@ -742,12 +744,19 @@ hrt_status hrt_instance_draw_data(hrt_instance* in, hrt_draw_data* out) {
     if (hrt_status s = requireClip(in)) return s;
     const hrt::DrawData& d = in->clip.drawData();
     // Layout-identical structs (static_asserts above): the buffers are handed out in place.
-    out->vertices = reinterpret_cast<const hrt_vertex*>(d.vertices.data());
-    out->vertex_count = static_cast<uint32_t>(d.vertices.size());
+    out->positions = reinterpret_cast<const hrt_vertex_position*>(d.positions.data());
+    out->matte_coords = reinterpret_cast<const hrt_matte_coord*>(d.matteCoords.data());
+    out->vertex_count = static_cast<uint32_t>(d.positions.size());
+    out->masked_first = d.maskedVertices.first;
+    out->masked_end = d.maskedVertices.end;
+    out->colors = reinterpret_cast<const hrt_vertex_color*>(d.colors.data());
+    out->color_version = d.colorVersion;
+    out->uvs = reinterpret_cast<const hrt_vertex_uv*>(d.uvs.data());
     out->indices = d.indices.data();
     out->index_count = static_cast<uint32_t>(d.indices.size());
     out->batches = reinterpret_cast<const hrt_batch*>(d.batches.data());
     out->batch_count = static_cast<uint32_t>(d.batches.size());
+    out->static_version = d.staticVersion;
     return HRT_OK;
   });
 }

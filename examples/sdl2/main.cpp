@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
   const hrt::Affine toScreen = hrt::viewTransform(cx - side / 2, cy - side / 2, cx + side / 2, cy + side / 2, 640, 640);
 
   std::vector<SDL_Vertex> vertices;   // reused every frame
+  uint64_t colorVersion = 0, uvVersion = 0;   // the DrawData versions their colours and UVs are from
   const double fps = c.framerate > 0 ? c.framerate : 24;
   const Uint64 start = SDL_GetTicks64();
   for (bool running = true; running;) {
@@ -82,13 +83,23 @@ int main(int argc, char** argv) {
     pose.evaluate(1 + std::fmod(seconds * fps, std::max(1.0f, c.length)));   // loop the clip
     builder.build(pose, data);
 
-    vertices.resize(data.vertices.size());
-    for (size_t i = 0; i < data.vertices.size(); ++i) {
-      const hrt::RenderVertex& v = data.vertices[i];
-      vertices[i].position.x = static_cast<float>(toScreen.a * v.x + toScreen.c * v.y + toScreen.tx);
-      vertices[i].position.y = static_cast<float>(toScreen.b * v.x + toScreen.d * v.y + toScreen.ty);
-      vertices[i].color = SDL_Color{v.r, v.g, v.b, v.a};   // premultiplied: tint × opacity
-      vertices[i].tex_coord = SDL_FPoint{v.u, v.v};
+    // Positions change every frame; colours and texture coordinates only with their versions.
+    vertices.resize(data.vertexCount());
+    if (data.colorVersion != colorVersion) {
+      for (size_t i = 0; i < vertices.size(); ++i) {
+        const hrt::VertexColor& rgba = data.colors[i];
+        vertices[i].color = SDL_Color{rgba.r, rgba.g, rgba.b, rgba.a};   // premultiplied: tint × opacity
+      }
+      colorVersion = data.colorVersion;
+    }
+    if (data.staticVersion != uvVersion) {
+      for (size_t i = 0; i < vertices.size(); ++i) vertices[i].tex_coord = SDL_FPoint{data.uvs[i].u, data.uvs[i].v};
+      uvVersion = data.staticVersion;
+    }
+    for (size_t i = 0; i < vertices.size(); ++i) {
+      const hrt::VertexPosition& p = data.positions[i];
+      vertices[i].position.x = static_cast<float>(toScreen.a * p.x + toScreen.c * p.y + toScreen.tx);
+      vertices[i].position.y = static_cast<float>(toScreen.b * p.x + toScreen.d * p.y + toScreen.ty);
     }
     SDL_SetRenderDrawColor(renderer, 40, 44, 52, 255);
     SDL_RenderClear(renderer);

@@ -16,10 +16,13 @@ namespace {
 constexpr const char* kClass = "HrtPlayer";
 
 // One batch's arrays for the VisualServer, kept from frame to frame (the engine copies them).
+// The versions are hrt_draw_data's static_version and color_version its indices and UVs, and its
+// colours, were last written for (0: never).
 struct BatchArrays {
   godot_pool_int_array indices;
   godot_pool_vector2_array points, uvs;
   godot_pool_color_array colors;
+  uint64_t staticVersion = 0, colorVersion = 0;
 };
 
 // What a matte material was last given, so its constant parameters are set only on change.
@@ -56,11 +59,12 @@ void destroy(godot_object*, void*, void* user) {
   delete p;
 }
 
-// Writes segment `s` of `data` into the four arrays (resized to it): engine coordinates (x, −y),
-// indices rebased to the segment's first vertex, colours as floats. Vector2 is two floats and
-// Color four (Godot 3's real_t is float; static_asserts in godot_api.hpp): written directly, not
-// through an API call per value.
-void writeSegment(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
+// Vector2 is two floats and Color four (Godot 3's real_t is float; static_asserts in
+// godot_api.hpp): the arrays are written directly, not through an API call per value.
+
+// The static part of segment `s` of `data`: sizes all four arrays to it, writes the indices
+// (rebased to the segment's first vertex) and the UVs.
+void writeStatic(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
   api->godot_pool_int_array_resize(&a.indices, static_cast<godot_int>(s.indexCount));
   api->godot_pool_vector2_array_resize(&a.points, static_cast<godot_int>(s.vertexCount));
   api->godot_pool_vector2_array_resize(&a.uvs, static_cast<godot_int>(s.vertexCount));
@@ -70,27 +74,59 @@ void writeSegment(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
   const uint32_t* idx = data.indices + s.firstIndex;
   for (uint32_t i = 0; i < s.indexCount; ++i) ip[i] = static_cast<godot_int>(idx[i] - s.firstVertex);
   api->godot_pool_int_array_write_access_destroy(wi);
-  godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&a.points);
   godot_pool_vector2_array_write_access* wu = api->godot_pool_vector2_array_write(&a.uvs);
-  godot_pool_color_array_write_access* wc = api->godot_pool_color_array_write(&a.colors);
-  auto* pp = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wp));
   auto* up = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wu));
-  auto* cp = reinterpret_cast<float*>(api->godot_pool_color_array_write_access_ptr(wc));
-  const hrt_vertex* vs = data.vertices + s.firstVertex;
+  const hrt_vertex_uv* us = data.uvs + s.firstVertex;
   for (uint32_t i = 0; i < s.vertexCount; ++i) {
-    const hrt_vertex& v = vs[i];
-    pp[2 * i] = v.x;
-    pp[2 * i + 1] = -v.y;
-    up[2 * i] = v.u;
-    up[2 * i + 1] = v.v;
-    cp[4 * i] = v.r / 255.0f;
-    cp[4 * i + 1] = v.g / 255.0f;
-    cp[4 * i + 2] = v.b / 255.0f;
-    cp[4 * i + 3] = v.a / 255.0f;
+    up[2 * i] = us[i].u;
+    up[2 * i + 1] = us[i].v;
+  }
+  api->godot_pool_vector2_array_write_access_destroy(wu);
+}
+
+// The colours of segment `s`, as floats (premultiplied, as hrt gives them), into `colors`, already
+// sized by writeStatic.
+void writeColors(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
+  godot_pool_color_array_write_access* wc = api->godot_pool_color_array_write(&a.colors);
+  auto* cp = reinterpret_cast<float*>(api->godot_pool_color_array_write_access_ptr(wc));
+  const hrt_vertex_color* cs = data.colors + s.firstVertex;
+  for (uint32_t i = 0; i < s.vertexCount; ++i) {
+    cp[4 * i] = cs[i].r / 255.0f;
+    cp[4 * i + 1] = cs[i].g / 255.0f;
+    cp[4 * i + 2] = cs[i].b / 255.0f;
+    cp[4 * i + 3] = cs[i].a / 255.0f;
+  }
+  api->godot_pool_color_array_write_access_destroy(wc);
+}
+
+// The dynamic part of segment `s` (every frame): positions in engine coordinates (x, −y) into
+// `points`, already sized by writeStatic.
+void writePoints(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
+  godot_pool_vector2_array_write_access* wp = api->godot_pool_vector2_array_write(&a.points);
+  auto* pp = reinterpret_cast<float*>(api->godot_pool_vector2_array_write_access_ptr(wp));
+  const hrt_vertex_position* ps = data.positions + s.firstVertex;
+  for (uint32_t i = 0; i < s.vertexCount; ++i) {
+    pp[2 * i] = ps[i].x;
+    pp[2 * i + 1] = -ps[i].y;
   }
   api->godot_pool_vector2_array_write_access_destroy(wp);
-  api->godot_pool_vector2_array_write_access_destroy(wu);
-  api->godot_pool_color_array_write_access_destroy(wc);
+}
+
+// Brings `a` up to date with segment `s` of `data`: the static part when static_version differs
+// from the one `a` was written for (the segments were rebuilt, or this slot was skipped since: its
+// texture was missing), the colours when color_version does (or the static part was rewritten),
+// the points always. A version of 0 (draw data never built) always rewrites.
+void writeSegment(const hrt_draw_data& data, const Segment& s, BatchArrays& a) {
+  const bool newStatic = data.static_version == 0 || a.staticVersion != data.static_version;
+  if (newStatic) {
+    writeStatic(data, s, a);
+    a.staticVersion = data.static_version;
+  }
+  if (newStatic || data.color_version == 0 || a.colorVersion != data.color_version) {
+    writeColors(data, s, a);
+    a.colorVersion = data.color_version;
+  }
+  writePoints(data, s, a);
 }
 
 void newArrays(BatchArrays& a) {
@@ -443,9 +479,9 @@ godot_variant render(godot_object*, void*, void* user, int argc, godot_variant**
       }
       ridAt(textures, s.sheet, &texture);
       if (api->godot_rid_get_id(&texture) == 0) continue;
-      writeSegment(data, s, p->arrays[i]);
-      vs.addTriangles(itemRid, p->arrays[i].indices, p->arrays[i].points, p->arrays[i].colors, p->arrays[i].uvs,
-                      texture);
+      BatchArrays& a = p->arrays[i];
+      writeSegment(data, s, a);
+      vs.addTriangles(itemRid, a.indices, a.points, a.colors, a.uvs, texture);
     }
   }
   api->godot_array_destroy(&items);
@@ -453,6 +489,20 @@ godot_variant render(godot_object*, void*, void* user, int argc, godot_variant**
   api->godot_array_destroy(&mattes);
   return Var(std::move(result)).release();
 }
+
+// draw_version() -> int: hrt_draw_data.static_version of the current frame (-1 before play). It
+// changes whenever the batches' UVs, indices or batch list change (and the colours with them).
+// color_version() -> int: hrt_draw_data.color_version (-1 before play); it changes whenever the
+// colours do. While both stay, render() rewrites only the points and matte maps.
+godot_variant versionOf(void* user, bool color) {
+  PlayerData* p = self(user);
+  hrt_draw_data data{};
+  if (!p->instance || hrt_instance_draw_data(p->instance, &data) != HRT_OK) return Var(-1).release();
+  const uint64_t v = color ? data.color_version : data.static_version;
+  return Var(static_cast<int64_t>(v & 0x7fffffffffffffffu)).release();
+}
+godot_variant drawVersion(godot_object*, void*, void* user, int, godot_variant**) { return versionOf(user, false); }
+godot_variant colorVersion(godot_object*, void*, void* user, int, godot_variant**) { return versionOf(user, true); }
 
 godot_variant frame(godot_object*, void*, void* user, int, godot_variant**) {
   double f = 0;
@@ -637,7 +687,8 @@ void registerPlayerClass(void* handle) {
       {"set_default_frame_rate", setDefaultFrameRate},
       {"add_marker", addMarker},  {"clear_markers", clearMarkers},
       {"update", update},         {"draw", draw},
-      {"render", render},
+      {"render", render},         {"draw_version", drawVersion},
+      {"color_version", colorVersion},
       {"frame", frame},           {"clip", clip},
       {"playing", playing},       {"crossfading", crossfading},
       {"locator", locator},       {"anchors", anchors},

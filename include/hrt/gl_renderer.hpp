@@ -8,6 +8,7 @@
 // renderer was created. No call allocates once buffers have grown to the largest frame drawn.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -37,8 +38,13 @@ class HRT_API GlRenderer {
   // over what is there. With `gpuSkinning` and a DrawData built with DrawSettings::gpuSkinning,
   // deformed vertices are skinned in the vertex shader from their rest positions and bone
   // matrices; otherwise the CPU-skinned positions are drawn.
+  // Positions (and masked vertices' matte coordinates) are uploaded on every call; colours only
+  // when data.colorVersion is not the one uploaded last, and UVs, matte coordinates and indices
+  // when data.staticVersion is not.
   void draw(const DrawData& data, const Affine& worldToPixel, int32_t width, int32_t height,
             bool gpuSkinning = false);
+  // Bytes the last draw() uploaded to buffers (textures not counted).
+  size_t uploadedBytes() const;
 
   struct Impl;
 

@@ -20,11 +20,23 @@ struct Color {   // straight (not premultiplied) RGBA, 0…1
   float r = 1, g = 1, b = 1, a = 1;
 };
 
-struct RenderVertex {
+// A vertex is split over four streams of the same length (DrawData): where it is, rewritten every
+// frame; its colour, rewritten when an opacity or the tint changes; its texture coordinates, only
+// when the draw list changes; and where it falls in a matte, for masked draws.
+struct VertexPosition {
   float x, y;        // world position (y up), skinned
+};
+
+struct VertexUv {
   float u, v;        // texture coordinates in the batch's sheet, 0…1 from the image's top-left
-  float mu, mv;      // matte texture coordinates (masked batches; 0 otherwise)
+};
+
+struct VertexColor {
   uint8_t r, g, b, a;   // premultiplied colour: tint × the node's opacity
+};
+
+struct MatteCoord {
+  float mu, mv;      // matte texture coordinates (masked batches; 0 otherwise)
 };
 
 // Consecutive triangles drawn with one texture and one mask setting.
@@ -41,7 +53,7 @@ struct RenderBatch {
 // the CPU already). Bone matrices are 2×3 affine, column vectors.
 struct SkinnedDraw {
   Index draw;                // index into ClipPose::draws()
-  uint32_t firstVertex, vertexCount;   // in DrawData::vertices
+  uint32_t firstVertex, vertexCount;   // in DrawData::positions
   uint32_t firstMatrix, matrixCount;   // in DrawData::boneMatrices: slot 0 identity, then pre/mid/post per bone
   uint32_t firstInfluence;   // in DrawData::influences, one per vertex
 };
@@ -64,15 +76,64 @@ struct DrawnItem {
   Index prop = kNoIndex;     // set by ClipInstance for its props' draws
 };
 
+// What one drawn draw's static data was made from: the draw-data builder compares it with the
+// previous frame's to tell whether the static streams must be rewritten. The ends are the sizes
+// of indices, batches and items after the draw.
+struct DrawKey {
+  Index node, poseIndex, prop, texture, sprite, matteTexture, matteSprite;
+  uint32_t rgba;
+  uint32_t cols, rows;
+  uint8_t flip, mask;
+  uint32_t indexEnd, batchEnd, itemEnd;
+};
+
+struct VertexRange {
+  uint32_t first = 0, end = 0;
+  bool empty() const { return first >= end; }
+};
+
+// One frame's draw data in three parts. An engine uploads the dynamic part every frame, the
+// colours when `colorVersion` differs from the one it last uploaded, and the static part when
+// `staticVersion` does.
 struct HRT_API DrawData {
-  std::vector<RenderVertex> vertices;
-  std::vector<uint32_t> indices;     // triangles, counter-clockwise in world space
-  std::vector<RenderBatch> batches;
+  // Dynamic: rewritten every frame.
+  std::vector<VertexPosition> positions;
+  std::vector<MatteCoord> matteCoords;   // one per vertex; those outside maskedVertices stay 0
+  VertexRange maskedVertices;            // the vertices of masked draws: their matte coordinates change per frame
   std::vector<SkinnedDraw> skinned;
   std::vector<Affine> boneMatrices;
   std::vector<VertexInfluence> influences;
-  std::vector<DrawnItem> items;      // one per draw that produced triangles, in draw order
-  void clear();                      // keeps capacity
+  // Rewritten when a draw's opacity or the tint changes, or the static part does.
+  std::vector<VertexColor> colors;       // one per vertex
+  uint64_t colorVersion = 0;
+  // Static: rewritten only when what is drawn changes (draws, sprites, masks or winding).
+  std::vector<VertexUv> uvs;             // one per vertex
+  std::vector<uint32_t> indices;         // triangles, counter-clockwise in world space
+  std::vector<RenderBatch> batches;
+  std::vector<DrawnItem> items;          // one per draw that produced triangles, in draw order
+  // Each version changes whenever its streams do, to a value no other DrawData of the process has
+  // held (a copy holds the same streams and the same values). 0 means never built: draw data
+  // filled by hand keeps it, and renderers then upload everything.
+  uint64_t staticVersion = 0;
+
+  size_t vertexCount() const { return positions.size(); }
+  // Empties every stream (capacity kept) and changes staticVersion; appending then starts afresh.
+  void clear();
+  // A frame built in several appends (ClipInstance splices its props' draws in this way):
+  // beginFrame, DrawDataBuilder::append any number of times, endFrame. Between the two, draws
+  // equal to the previous frame's leave the static streams (and colours) as they are.
+  void beginFrame();
+  void endFrame();
+
+  // The builder's bookkeeping: where this frame's data ends so far, and the previous frame's keys.
+  struct Cursor {
+    size_t vertices = 0, indices = 0, batches = 0, items = 0, keys = 0;
+    bool matching = false;   // every draw so far equals the previous frame's: static streams untouched
+    bool inFrame = false;
+    bool colorsChanged = false;   // this frame has taken a new colorVersion
+  } cursor;
+  std::vector<DrawKey> keys;
+  const void* keyedProject = nullptr;
 };
 
 inline constexpr int32_t kMinMeshStep = 1, kMaxMeshStep = 1000;
@@ -95,12 +156,13 @@ class HRT_API DrawDataBuilder {
   DrawDataBuilder(DrawDataBuilder&&) noexcept;
   DrawDataBuilder& operator=(DrawDataBuilder&&) noexcept;
   ~DrawDataBuilder();
-  // Fills `out` (cleared first) from an evaluated pose. Allocates nothing once `out` has grown to
-  // the clip's largest frame.
+  // Fills `out` from an evaluated pose (beginFrame, append of every draw, endFrame): the
+  // positions and matte coordinates always, the static streams only where the draws differ from
+  // the frame `out` held. Allocates nothing once `out` has grown to the clip's largest frame.
   void build(const ClipPose& pose, DrawData& out);
-  // Appends draws [firstDraw, firstDraw + drawCount) of `pose` to `out` without clearing it (an
-  // instance splices its props' draws in between this way).
-  void append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
+  // Appends draws [firstDraw, firstDraw + drawCount) of `pose` to `out`: between beginFrame and
+  // endFrame, or after clear() (then everything is written). Their DrawnItems get `prop`.
+  void append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out, Index prop = kNoIndex);
   const DrawSettings& settings() const;
   // Bytes of scratch space this builder holds (not the shared ClipData).
   size_t scratchBytes() const;

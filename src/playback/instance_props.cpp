@@ -130,23 +130,25 @@ void ClipInstance::placeProp(Prop& p) {
 
 const DrawData& ClipInstance::drawData() {
   if (drawDataReady_) return drawData_;
-  drawData_.clear();
   drawDataReady_ = true;
-  if (!current_.slot) return drawData_;
+  if (!current_.slot) {
+    drawData_.clear();
+    return drawData_;
+  }
   Slot& main = *current_.slot;
   prepareDrawing(main);
+  drawData_.beginFrame();
   size_t next = 0;
   for (Prop* p : propOrder_) {
     main.builder->append(main.pose, next, p->splice - next, drawData_);
     next = p->splice;
     prepareDrawing(p->slot);
-    const size_t firstItem = drawData_.items.size();
-    p->slot.builder->append(p->slot.pose, p->firstDraw, p->drawCount, drawData_);
     const auto id = static_cast<PropId>(std::find_if(props_.begin(), props_.end(), [&](const auto& q) { return q.get() == p; }) -
                                         props_.begin());
-    for (size_t k = firstItem; k < drawData_.items.size(); ++k) drawData_.items[k].prop = id;
+    p->slot.builder->append(p->slot.pose, p->firstDraw, p->drawCount, drawData_, id);
   }
   main.builder->append(main.pose, next, main.pose.draws().size() - next, drawData_);
+  drawData_.endFrame();
   return drawData_;
 }
 

@@ -18,7 +18,7 @@ void Bounds::add(const Bounds& b) {
 
 Bounds boundsOf(const DrawData& data) {
   Bounds b;
-  for (const RenderVertex& v : data.vertices) b.add(Bounds{v.x, v.y, v.x, v.y});
+  for (const VertexPosition& v : data.positions) b.add(Bounds{v.x, v.y, v.x, v.y});
   return b;
 }
 

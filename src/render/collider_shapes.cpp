@@ -12,7 +12,7 @@ namespace {
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
 Vec2 vertexAt(const DrawData& data, uint32_t index) {
-  const RenderVertex& v = data.vertices[data.indices[index]];
+  const VertexPosition& v = data.positions[data.indices[index]];
   return {v.x, v.y};
 }
 
@@ -29,7 +29,7 @@ bool inTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
 // Andrew's monotone chain over every vertex that a triangle uses.
 void convexHull(const DrawData& data, std::vector<Vec2>& out) {
   out.clear();
-  for (uint32_t i : data.indices) out.push_back({data.vertices[i].x, data.vertices[i].y});
+  for (uint32_t i : data.indices) out.push_back({data.positions[i].x, data.positions[i].y});
   std::sort(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   out.erase(std::unique(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }),
             out.end());

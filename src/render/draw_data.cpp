@@ -28,15 +28,13 @@ void poseBoneMatrices(const ClipPose& pose, std::span<BoneMatrices> out) {
 
 }  // namespace
 
-using render::addIndices;
 using render::appendQuad;
-using render::Cursor;
+using render::DrawOrigin;
+using render::DrawWriter;
 using render::fitsIndices;
 using render::kRestSlot;
 using render::MatteMap;
 using render::offsetRows;
-using render::recordItem;
-using render::Rgba8;
 using render::SkinPlan;
 using render::skinRuns;
 using render::validSprite;
@@ -67,17 +65,21 @@ struct DrawDataBuilder::Impl {
     p.runs.reserve(grid);
   }
 
-  void appendPlanned(const SkinPlan& plan, const DrawItem& d, const MatteMap& matte, std::span<const Vec2> rest,
-                     DrawData& out);
+  void appendPlanned(const Project& project, const SkinPlan& plan, const DrawItem& d, const MatteMap& matte,
+                     std::span<const Vec2> rest, const DrawOrigin& origin, DrawData& out);
   // Draw data that has never held a frame of this clip gets room for its largest at once.
   void reserve(DrawData& out) const {
-    if (vertexEnd != 0 || out.vertices.capacity() >= skin->vertexBound) return;
-    out.vertices.reserve(skin->vertexBound);
+    if (out.cursor.vertices != 0 || out.positions.capacity() >= skin->vertexBound) return;
+    out.positions.reserve(skin->vertexBound);
+    out.matteCoords.reserve(skin->vertexBound);
+    out.colors.reserve(skin->vertexBound);
+    out.uvs.reserve(skin->vertexBound);
     out.indices.reserve(skin->indexBound);
     out.batches.reserve(skin->drawBound);
     out.items.reserve(skin->drawBound);
+    out.keys.reserve(skin->drawBound);
   }
-  void appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out);
+  void appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, Index prop, DrawData& out);
 
   DrawSettings settings;
   std::shared_ptr<const render::DrawPlans> skin;   // the clip's, for these looks and step
@@ -89,10 +91,6 @@ struct DrawDataBuilder::Impl {
   std::vector<uint32_t> scratchSlots;              // per bone of the pose: its place in a draw's bone list
   std::vector<Affine> scratchSlotMatrices;         // per frame and draw: region matrix · draw matrix
   size_t clipBones = 0;                            // ClipPose::bones() of the clip, fixed per clip
-  // While building: how many vertices and indices of `out` hold this frame's data. build() writes
-  // over the previous frame's elements instead of clearing them (growing after a clear would
-  // zero-fill every element first) and trims the rest at the end.
-  size_t vertexEnd = 0, indexEnd = 0;
 };
 
 // A copied vector holds its elements only, not the reserved room: reserve it again.
@@ -127,12 +125,13 @@ size_t DrawDataBuilder::scratchBytes() const {
 // A deformed drawing from its plan: the plan's UVs and indices, with only the positions (and a
 // masked drawing's matte UVs, from its `rest` positions) computed. Position = Σ wₖ · (Mₖ · D) · (gx, gy):
 // skinVertices' Σ wₖ · Mₖ · (D · (gx, gy)) regrouped, within rounding of it.
-void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& d, const MatteMap& matte,
-                                          std::span<const Vec2> rest, DrawData& out) {
-  Cursor cur{out, vertexEnd, indexEnd};
+void DrawDataBuilder::Impl::appendPlanned(const Project& project, const SkinPlan& plan, const DrawItem& d,
+                                          const MatteMap& matte, std::span<const Vec2> rest, const DrawOrigin& origin,
+                                          DrawData& out) {
   const uint32_t cols = plan.cols, rows = plan.rows;
   const size_t count = size_t{cols} * rows;
-  if (!fitsIndices(cur, count)) return;   // nothing drawn, as appendSpriteMesh
+  const std::vector<uint32_t>& row0 = plan.rowIndices[0];
+  if (!fitsIndices(out, count, row0.size() * (rows - 1))) return;   // nothing drawn, as appendSpriteMesh
   const Affine& D = d.matrix;
   // Orientation of the unskinned grid, as appendSpriteMesh computes it.
   Vec2 tl, tr, bl;
@@ -140,9 +139,13 @@ void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& 
   model::apply(D, plan.gx[cols - 1], plan.gy[0], tr.x, tr.y);
   model::apply(D, plan.gx[0], plan.gy[rows - 1], bl.x, bl.y);
   const bool flip = (tr.x - tl.x) * (bl.y - tl.y) - (tr.y - tl.y) * (bl.x - tl.x) > 0;
-  const Rgba8 color = vertexColor(settings.tint, d.opacity);
-  uint32_t rgba;
-  std::memcpy(&rgba, &color, sizeof rgba);
+  const VertexColor color = vertexColor(settings.tint, d.opacity);
+  const std::vector<uint32_t>& row = plan.rowIndices[flip ? 1 : 0];
+  const size_t perRow = row.size();
+  const DrawKey key{origin.node, origin.poseIndex, origin.prop, plan.texture, d.sprite, matte.sheet,
+                    matte.mode == MaskMode::None ? kNoIndex : d.matteSprite, render::packedColor(color), cols, rows,
+                    flip, static_cast<uint8_t>(matte.mode), 0, 0, 0};
+  DrawWriter w(out, project, key, matte.rect, static_cast<uint32_t>(perRow * (rows - 1)), origin);
 
   const size_t nSlots = plan.slots.size();
   Affine* n = scratchSlotMatrices.data();
@@ -154,58 +157,40 @@ void DrawDataBuilder::Impl::appendPlanned(const SkinPlan& plan, const DrawItem& 
       n[k] = model::multiply(eval::regionMatrix(scratchBones[g / 3], static_cast<BoneRegion>(g % 3)), D);
     }
   }
-
-  const auto base = static_cast<uint32_t>(cur.nv);
-  RenderVertex* vx = cur.vertices(count);
-  skinRuns(plan.runs.data(), plan.runs.size(), n, plan.gx.data(), plan.gy.data(), plan.u.data(), plan.v.data(),
-           plan.w0.data(), plan.w1.data(), cols, rgba, vx);
+  skinRuns(plan.runs.data(), plan.runs.size(), n, plan.gx.data(), plan.gy.data(), plan.w0.data(), plan.w1.data(),
+           cols, w.positions());
   if (matte.mode != MaskMode::None) {
-    for (size_t i = 0; i < count; ++i) matte.uv(rest[i], vx[i].mu, vx[i].mv);
+    MatteCoord* m = w.matteCoords();
+    for (size_t i = 0; i < count; ++i) matte.uv(rest[i], m[i].mu, m[i].mv);
   }
-
-  // Triangles: the first row's, moved down one row of vertices at a time.
-  const auto first = static_cast<uint32_t>(cur.ni);
-  const std::vector<uint32_t>& row = plan.rowIndices[flip ? 1 : 0];
-  const size_t perRow = row.size();
-  uint32_t* idx = cur.indices(perRow * (rows - 1));
-  offsetRows(row.data(), perRow, rows - 1, base, cols, idx);
-  addIndices(out, plan.texture, matte.mode, matte.sheet, matte.rect, first, static_cast<uint32_t>(perRow * (rows - 1)));
+  if (w.rewrite()) {
+    VertexUv* vx = w.uvs();
+    for (uint32_t r = 0; r < rows; ++r) {
+      for (uint32_t c = 0; c < cols; ++c, ++vx) *vx = {plan.u[c], plan.v[r]};
+    }
+    // Triangles: the first row's, moved down one row of vertices at a time.
+    offsetRows(row.data(), perRow, rows - 1, w.base(), cols, w.indices());
+  }
+  w.finish();
 }
 
 DrawDataBuilder::DrawDataBuilder(const ClipPose& configured, const DrawSettings& settings)
     : impl_(std::make_unique<Impl>(configured, settings)) {}
 
 void DrawDataBuilder::build(const ClipPose& pose, DrawData& out) {
-  // Vertices and indices are not cleared: the previous frame's are written over (Cursor).
-  out.batches.clear();
-  out.skinned.clear();
-  out.boneMatrices.clear();
-  out.influences.clear();
-  out.items.clear();
-  impl_->vertexEnd = 0;
-  impl_->indexEnd = 0;
+  out.beginFrame();
   impl_->reserve(out);
-  impl_->appendDraws(pose, 0, pose.draws().size(), out);
+  impl_->appendDraws(pose, 0, pose.draws().size(), kNoIndex, out);
+  out.endFrame();
 }
 
-void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
-  impl_->vertexEnd = out.vertices.size();
-  impl_->indexEnd = out.indices.size();
+void DrawDataBuilder::append(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out, Index prop) {
   impl_->reserve(out);
-  impl_->appendDraws(pose, firstDraw, drawCount, out);
+  impl_->appendDraws(pose, firstDraw, drawCount, prop, out);
 }
 
-void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, DrawData& out) {
-  struct Trim {   // whatever happens, out ends with exactly the elements written
-    DrawData& out;
-    const size_t& nv;
-    const size_t& ni;
-    ~Trim() {
-      out.vertices.resize(nv);
-      out.indices.resize(ni);
-    }
-  } trim{out, vertexEnd, indexEnd};
-  Cursor cur{out, vertexEnd, indexEnd};
+void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, size_t drawCount, Index prop,
+                                        DrawData& out) {
   const Project& pr = pose.project();
   const auto draws = pose.draws();
   const size_t boneCount = pose.bones().size();
@@ -215,10 +200,9 @@ void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, 
     const DrawItem& d = draws[di];
     if (!validSprite(pr, d.sheet, d.sprite)) continue;
     const MaskSpec mask{d.mask, d.matteSprite, d.matteMatrix};
-    const auto firstIndex = static_cast<uint32_t>(cur.ni);
+    const DrawOrigin origin{d.node, d.poseIndex, prop, true};
     if (d.bones.count == 0) {
-      appendQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings.tint, mask, cur);
-      recordItem(d, firstIndex, cur);
+      appendQuad(pr, d.sheet, d.sprite, d.matrix, d.opacity, settings.tint, mask, origin, out);
       continue;
     }
 
@@ -256,10 +240,9 @@ void DrawDataBuilder::Impl::appendDraws(const ClipPose& pose, size_t firstDraw, 
     if (scratchSlotMatrices.size() < plan->slots.size()) {
       scratchSlotMatrices.resize(std::max(plan->slots.size(), skin->maxSlots));
     }
-    const size_t firstVertex = cur.nv;
-    appendPlanned(*plan, d, matte, rest, out);
-    recordItem(d, firstIndex, cur);
-    if (!settings.gpuSkinning || cur.nv == firstVertex) continue;
+    const size_t firstVertex = out.cursor.vertices;
+    appendPlanned(pr, *plan, d, matte, rest, origin, out);
+    if (!settings.gpuSkinning || out.cursor.vertices == firstVertex) continue;
 
     // What a GPU needs to skin the same vertices: slot 0 identity, bone k of the draw's list at
     // 1 + 3k + region (pre, mid, post), two influences and the rest position per vertex.

@@ -1,6 +1,7 @@
 // Quads and meshes appended to draw data (reference §8, §11, §12): a sprite's grid of vertices with
 // its UVs, premultiplied colour and matte UVs, its triangles, merged into the last batch when texture
-// and mask agree. What the draw-data builder and the public appendSpriteQuad / appendSpriteMesh use.
+// and mask agree, and the static streams left as they are where a draw equals the previous frame's.
+// What the draw-data builder and the public appendSpriteQuad / appendSpriteMesh use.
 #pragma once
 
 #include <cstddef>
@@ -11,33 +12,48 @@
 
 namespace hrt::render {
 
-struct Rgba8 {
-  uint8_t r, g, b, a;
-};
-
 // Straight tint × opacity, premultiplied, rounded to the nearest byte (reference §12).
-Rgba8 vertexColor(const Color& tint, float opacity);
+VertexColor vertexColor(const Color& tint, float opacity);
 
-// Where the next vertices and indices go: [0, nv) and [0, ni) of `out` hold the data written so
-// far. Elements past them (left from the previous frame by DrawDataBuilder::build) are written
-// over before the vectors grow, so growing never zero-fills what is about to be written.
-struct Cursor {
-  DrawData& out;
-  size_t& nv;
-  size_t& ni;
-  RenderVertex* vertices(size_t n) {
-    if (nv + n > out.vertices.size()) out.vertices.resize(nv + n);
-    RenderVertex* p = out.vertices.data() + nv;
-    nv += n;
-    return p;
-  }
-  uint32_t* indices(size_t n) {
-    if (ni + n > out.indices.size()) out.indices.resize(ni + n);
-    uint32_t* p = out.indices.data() + ni;
-    ni += n;
-    return p;
-  }
+// What a draw is, for its key: the draw it came from (kNoIndex for appendSpriteQuad / Mesh).
+struct DrawOrigin {
+  Index node = kNoIndex, poseIndex = kNoIndex, prop = kNoIndex;
+  bool recordItem = false;   // add a DrawnItem for it
 };
+
+// Writes one draw at the end of `out`'s frame so far. Positions (and a masked draw's matte
+// coordinates) are always written; its colour when it differs from the previous frame's draw at
+// this place; UVs, indices, its batch, item and key only when that draw differs otherwise
+// (rewrite()). Elements past the frame so far are the previous
+// frame's, written over before a vector grows, so growing never zero-fills what is about to be
+// written.
+class DrawWriter {
+ public:
+  DrawWriter(DrawData& out, const Project& project, const DrawKey& key, const float matteRect[4],
+             uint32_t indexCount, const DrawOrigin& origin);
+  bool rewrite() const { return rewrite_; }
+  uint32_t base() const { return base_; }   // the draw's first vertex
+  VertexPosition* positions() { return out_.positions.data() + base_; }
+  MatteCoord* matteCoords() { return out_.matteCoords.data() + base_; }
+  VertexUv* uvs();         // rewrite() only
+  uint32_t* indices();     // rewrite() only
+  void finish();
+
+ private:
+  DrawData& out_;
+  DrawKey key_;
+  float rect_[4];
+  uint32_t base_, vertexCount_, indexCount_;
+  bool rewrite_, recolor_ = false, recordItem_;
+};
+
+// Whether `vertexCount` more vertices and `indexCount` more indices keep every index within 32 bits.
+bool fitsIndices(const DrawData& out, size_t vertexCount, size_t indexCount);
+// Where the static streams stop being the previous frame's: cut to this frame's data so far, and
+// appended to from then on (staticVersion changes).
+void diverge(DrawData& out);
+// A staticVersion or colorVersion no DrawData of this process has held.
+uint64_t newDrawVersion();
 
 // How a masked draw's vertices map into its matte (§11), worked out once per draw. A cutter without
 // a matte drawing cuts nothing (mode None); an inverse cutter without one hides the draw.
@@ -53,18 +69,10 @@ struct MatteMap {
 };
 MatteMap matteMap(const Project& project, Index sheet, const MaskSpec& mask);
 
-// Appends `count` indices to the last batch when it has the same texture and mask, else starts one.
-void addIndices(DrawData& out, Index sheet, MaskMode mode, Index matteSheet, const float rect[4], uint32_t first,
-                uint32_t count);
 bool validSprite(const Project& project, Index sheet, Index sprite);
-// Whether `vertexCount` more vertices keep every index within 32 bits.
-bool fitsIndices(const Cursor& cur, size_t vertexCount);
-// The DrawnItem of a draw whose triangles start at `firstIndex` (none when it drew nothing).
-void recordItem(const DrawItem& d, uint32_t firstIndex, Cursor& cur);
+// The colour as the 32-bit word a DrawKey holds.
+uint32_t packedColor(VertexColor color);
 void appendQuad(const Project& project, Index sheet, Index sprite, const Affine& matrix, float opacity,
-                const Color& tint, const MaskSpec& mask, Cursor& cur);
-void appendMesh(const Project& project, Index sheet, Index sprite, MeshGrid grid, std::span<const Vec2> skinnedVertices,
-                std::span<const Vec2> unskinnedVertices, float opacity, const Color& tint, const MaskSpec& mask,
-                Cursor& cur);
+                const Color& tint, const MaskSpec& mask, const DrawOrigin& origin, DrawData& out);
 
 }  // namespace hrt::render

@@ -1,8 +1,6 @@
 // Skinning kernels (skin_kernels.hpp).
 #include "render/skin_kernels.hpp"
 
-#include <cstring>
-
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -18,9 +16,6 @@ namespace hrt::render {
 #define HRT_VECTOR_CLONES
 #endif
 
-static_assert(offsetof(RenderVertex, a) == offsetof(RenderVertex, r) + 3 && sizeof(Rgba8) == 4,
-              "the colour is stored as one 32-bit word");
-
 HRT_VECTOR_CLONES
 void offsetRows(const uint32_t* __restrict row, size_t perRow, uint32_t rows, uint32_t base, uint32_t cols,
                 uint32_t* __restrict out) {
@@ -30,76 +25,64 @@ void offsetRows(const uint32_t* __restrict row, size_t perRow, uint32_t rows, ui
   }
 }
 
-#if defined(__SSE2__)
-// One vertex as three stores: (x, y, u, v), the zero matte UVs, the colour.
-inline void storeVertex(RenderVertex* q, __m128d xy, __m128 uv, uint32_t rgba) {
-  auto* bytes = reinterpret_cast<unsigned char*>(q);
-  _mm_storeu_ps(reinterpret_cast<float*>(bytes + offsetof(RenderVertex, x)), _mm_movelh_ps(_mm_cvtpd_ps(xy), uv));
-  _mm_storel_epi64(reinterpret_cast<__m128i*>(bytes + offsetof(RenderVertex, mu)), _mm_setzero_si128());
-  std::memcpy(bytes + offsetof(RenderVertex, r), &rgba, sizeof rgba);
-}
-#endif
+namespace {
 
-// The positions of a planned grid, run by run: (a·x + c·y + tx, b·x + d·y + ty) with one region
-// matrix (already multiplied by the draw's) or the blend of two; every other field from the plan.
-// x and y are computed together in one SSE2 register: the same IEEE operations as the scalar
-// code, so the same bits.
-void skinRuns(const SkinRun* runs, size_t runCount, const Affine* n, const double* __restrict gx,
-              const double* __restrict gy, const float* __restrict u, const float* __restrict v,
-              const double* __restrict w0, const double* __restrict w1, uint32_t cols, uint32_t rgba,
-              RenderVertex* __restrict vx) {
-  for (size_t ri = 0; ri < runCount; ++ri) {
-    const SkinRun& run = runs[ri];
-    const double y = gy[run.row];
-    const float vr = v[run.row];
-    const uint32_t c0 = run.first - run.row * cols;
-    const double* x = gx + c0;
-    const float* uc = u + c0;
-    RenderVertex* o = vx + run.first;
-    const Affine& m0 = n[run.slot0];
-    const double a0 = m0.a, b0 = m0.b, rx0 = m0.c * y + m0.tx, ry0 = m0.d * y + m0.ty;
-    const uint32_t count = run.count;
-    const double* p0 = w0 + run.first;
-    const double* p1 = w1 + run.first;
-    const Affine& m1 = n[run.slot1];
-    const double a1 = m1.a, b1 = m1.b, rx1 = m1.c * y + m1.tx, ry1 = m1.d * y + m1.ty;
+// One run's two region matrices with the row's y folded in: x' = a·x + rx, y' = b·x + ry.
+struct RunMatrices {
+  double a0, b0, rx0, ry0, a1, b1, rx1, ry1;
+};
+
+RunMatrices runMatrices(const Affine& m0, const Affine& m1, double y) {
+  return {m0.a, m0.b, m0.c * y + m0.tx, m0.d * y + m0.ty, m1.a, m1.b, m1.c * y + m1.tx, m1.d * y + m1.ty};
+}
+
 #if defined(__SSE2__)
-    const __m128d ab0 = _mm_set_pd(b0, a0), r0 = _mm_set_pd(ry0, rx0);
-    const __m128d ab1 = _mm_set_pd(b1, a1), r1 = _mm_set_pd(ry1, rx1);
-    const __m128 vv = _mm_set1_ps(vr);
-    if (!run.blend) {
-      for (uint32_t k = 0; k < count; ++k) {
-        const __m128d xy = _mm_add_pd(_mm_mul_pd(ab0, _mm_set1_pd(x[k])), r0);
-        storeVertex(o + k, xy, _mm_unpacklo_ps(_mm_set_ss(uc[k]), vv), rgba);
-      }
-    } else {
-      for (uint32_t k = 0; k < count; ++k) {
-        const __m128d xk = _mm_set1_pd(x[k]);
-        const __m128d xy0 = _mm_add_pd(_mm_mul_pd(ab0, xk), r0);
-        const __m128d xy1 = _mm_add_pd(_mm_mul_pd(ab1, xk), r1);
-        const __m128d xy = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(p0[k]), xy0), _mm_mul_pd(_mm_set1_pd(p1[k]), xy1));
-        storeVertex(o + k, xy, _mm_unpacklo_ps(_mm_set_ss(uc[k]), vv), rgba);
-      }
-    }
-#else
-    for (uint32_t k = 0; k < count; ++k) {
-      RenderVertex& q = o[k];
-      if (!run.blend) {
-        q.x = static_cast<float>(a0 * x[k] + rx0);
-        q.y = static_cast<float>(b0 * x[k] + ry0);
-      } else {
-        q.x = static_cast<float>(p0[k] * (a0 * x[k] + rx0) + p1[k] * (a1 * x[k] + rx1));
-        q.y = static_cast<float>(p0[k] * (b0 * x[k] + ry0) + p1[k] * (b1 * x[k] + ry1));
-      }
-      q.u = uc[k];
-      q.v = vr;
-      q.mu = 0;
-      q.mv = 0;
-      std::memcpy(reinterpret_cast<unsigned char*>(&q) + offsetof(RenderVertex, r), &rgba, sizeof rgba);
-    }
-#endif
+// x and y computed together in one SSE2 register: the same IEEE operations as the scalar code, so
+// the same bits.
+void skinRun(const RunMatrices& m, bool blend, uint32_t count, const double* __restrict x,
+             const double* __restrict p0, const double* __restrict p1, VertexPosition* __restrict o) {
+  const __m128d ab0 = _mm_set_pd(m.b0, m.a0), r0 = _mm_set_pd(m.ry0, m.rx0);
+  const __m128d ab1 = _mm_set_pd(m.b1, m.a1), r1 = _mm_set_pd(m.ry1, m.rx1);
+  auto store = [](VertexPosition* q, __m128d xy) { _mm_storel_pi(reinterpret_cast<__m64*>(q), _mm_cvtpd_ps(xy)); };
+  if (!blend) {
+    for (uint32_t k = 0; k < count; ++k) store(o + k, _mm_add_pd(_mm_mul_pd(ab0, _mm_set1_pd(x[k])), r0));
+    return;
+  }
+  for (uint32_t k = 0; k < count; ++k) {
+    const __m128d xk = _mm_set1_pd(x[k]);
+    const __m128d xy0 = _mm_add_pd(_mm_mul_pd(ab0, xk), r0);
+    const __m128d xy1 = _mm_add_pd(_mm_mul_pd(ab1, xk), r1);
+    store(o + k, _mm_add_pd(_mm_mul_pd(_mm_set1_pd(p0[k]), xy0), _mm_mul_pd(_mm_set1_pd(p1[k]), xy1)));
   }
 }
+#else
+void skinRun(const RunMatrices& m, bool blend, uint32_t count, const double* __restrict x,
+             const double* __restrict p0, const double* __restrict p1, VertexPosition* __restrict o) {
+  for (uint32_t k = 0; k < count; ++k) {
+    VertexPosition& q = o[k];
+    if (!blend) {
+      q.x = static_cast<float>(m.a0 * x[k] + m.rx0);
+      q.y = static_cast<float>(m.b0 * x[k] + m.ry0);
+    } else {
+      q.x = static_cast<float>(p0[k] * (m.a0 * x[k] + m.rx0) + p1[k] * (m.a1 * x[k] + m.rx1));
+      q.y = static_cast<float>(p0[k] * (m.b0 * x[k] + m.ry0) + p1[k] * (m.b1 * x[k] + m.ry1));
+    }
+  }
+}
+#endif
 
+}  // namespace
+
+// The positions of a planned grid, run by run: (a·x + c·y + tx, b·x + d·y + ty) with one region
+// matrix (already multiplied by the draw's) or the blend of two.
+void skinRuns(const SkinRun* runs, size_t runCount, const Affine* n, const double* __restrict gx,
+              const double* __restrict gy, const double* __restrict w0, const double* __restrict w1, uint32_t cols,
+              VertexPosition* __restrict out) {
+  for (size_t ri = 0; ri < runCount; ++ri) {
+    const SkinRun& run = runs[ri];
+    const RunMatrices m = runMatrices(n[run.slot0], n[run.slot1], gy[run.row]);
+    skinRun(m, run.blend, run.count, gx + (run.first - run.row * cols), w0 + run.first, w1 + run.first, out + run.first);
+  }
+}
 
 }  // namespace hrt::render

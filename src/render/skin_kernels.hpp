@@ -16,11 +16,10 @@ namespace hrt::render {
 void offsetRows(const uint32_t* __restrict row, size_t perRow, uint32_t rows, uint32_t base, uint32_t cols,
                 uint32_t* __restrict out);
 
-// The vertices of a planned grid: (a·x + c·y + tx, b·x + d·y + ty) with one region matrix `n[slot]`
-// (already multiplied by the draw's) or the blend of two per run; UVs from the plan, colour `rgba`.
+// The positions of a planned grid: (a·x + c·y + tx, b·x + d·y + ty) with one region matrix
+// `n[slot]` (already multiplied by the draw's) or the blend of two per run.
 void skinRuns(const SkinRun* runs, size_t runCount, const Affine* n, const double* __restrict gx,
-              const double* __restrict gy, const float* __restrict u, const float* __restrict v,
-              const double* __restrict w0, const double* __restrict w1, uint32_t cols, uint32_t rgba,
-              RenderVertex* __restrict vx);
+              const double* __restrict gy, const double* __restrict w0, const double* __restrict w1, uint32_t cols,
+              VertexPosition* __restrict out);
 
 }  // namespace hrt::render

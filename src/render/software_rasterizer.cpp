@@ -379,19 +379,24 @@ void SoftwareRasterizer::draw(const DrawData& data, const Affine& worldToPixel, 
 
   const double gx0 = -kGuard, gy0 = -kGuard;
   const double gx1 = target.width + kGuard, gy1 = target.height + kGuard;
-  const size_t vertexCount = data.vertices.size();
-  auto toPixel = [&](const RenderVertex& v) {
+  const size_t vertexCount =
+      std::min({data.positions.size(), data.uvs.size(), data.colors.size(), data.matteCoords.size()});
+  auto toPixel = [&](uint32_t i) {
+    const VertexPosition& at = data.positions[i];
+    const VertexUv& uv = data.uvs[i];
+    const VertexColor& color = data.colors[i];
+    const MatteCoord& matte = data.matteCoords[i];
     PixelVertex p;
-    p.x = worldToPixel.a * v.x + worldToPixel.c * v.y + worldToPixel.tx;
-    p.y = worldToPixel.b * v.x + worldToPixel.d * v.y + worldToPixel.ty;
-    p.u = v.u;
-    p.v = v.v;
-    p.mu = v.mu;
-    p.mv = v.mv;
-    p.r = static_cast<float>(v.r) * kInv255;
-    p.g = static_cast<float>(v.g) * kInv255;
-    p.b = static_cast<float>(v.b) * kInv255;
-    p.a = static_cast<float>(v.a) * kInv255;
+    p.x = worldToPixel.a * at.x + worldToPixel.c * at.y + worldToPixel.tx;
+    p.y = worldToPixel.b * at.x + worldToPixel.d * at.y + worldToPixel.ty;
+    p.u = uv.u;
+    p.v = uv.v;
+    p.mu = matte.mu;
+    p.mv = matte.mv;
+    p.r = static_cast<float>(color.r) * kInv255;
+    p.g = static_cast<float>(color.g) * kInv255;
+    p.b = static_cast<float>(color.b) * kInv255;
+    p.a = static_cast<float>(color.a) * kInv255;
     return p;
   };
   auto inBand = [&](const PixelVertex& p) { return p.x >= gx0 && p.x <= gx1 && p.y >= gy0 && p.y <= gy1; };
@@ -409,9 +414,9 @@ void SoftwareRasterizer::draw(const DrawData& data, const Affine& worldToPixel, 
     for (size_t i = first; i + 3 <= end; i += 3) {
       const uint32_t i0 = data.indices[i], i1 = data.indices[i + 1], i2 = data.indices[i + 2];
       if (i0 >= vertexCount || i1 >= vertexCount || i2 >= vertexCount) continue;
-      const PixelVertex p0 = toPixel(data.vertices[i0]);
-      const PixelVertex p1 = toPixel(data.vertices[i1]);
-      const PixelVertex p2 = toPixel(data.vertices[i2]);
+      const PixelVertex p0 = toPixel(i0);
+      const PixelVertex p1 = toPixel(i1);
+      const PixelVertex p2 = toPixel(i2);
       if (!finite(p0) || !finite(p1) || !finite(p2)) continue;
       if (inBand(p0) && inBand(p1) && inBand(p2)) {
         rasterTriangle(ctx, p0, p1, p2);

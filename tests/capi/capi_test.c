@@ -676,7 +676,10 @@ static void test_playback(void) {
 static uint32_t check_draw_data(const hrt_draw_data* d, uint32_t sheets, int* masks) {
   uint32_t b, k, next = 0;
   CHECK(d->vertex_count > 0 && d->index_count > 0 && d->batch_count > 0);
-  CHECK(d->vertices != NULL && d->indices != NULL && d->batches != NULL);
+  CHECK(d->positions != NULL && d->colors != NULL && d->uvs != NULL && d->matte_coords != NULL && d->indices != NULL &&
+        d->batches != NULL);
+  CHECK(d->masked_first <= d->masked_end && d->masked_end <= d->vertex_count);
+  CHECK(d->static_version != 0 && d->color_version != 0);
   CHECK(d->index_count % 3 == 0);
   for (k = 0; k < d->index_count; ++k) {
     if (d->indices[k] >= d->vertex_count) {
@@ -698,10 +701,14 @@ static uint32_t check_draw_data(const hrt_draw_data* d, uint32_t sheets, int* ma
   }
   CHECK(next == d->index_count);
   for (k = 0; k < d->vertex_count; ++k) {
-    const hrt_vertex* v = &d->vertices[k];
-    CHECK(v->r <= v->a && v->g <= v->a && v->b <= v->a);
+    const hrt_vertex_color* c = &d->colors[k];
+    const hrt_vertex_uv* v = &d->uvs[k];
+    const hrt_vertex_position* p = &d->positions[k];
+    const hrt_matte_coord* m = &d->matte_coords[k];
+    CHECK(c->r <= c->a && c->g <= c->a && c->b <= c->a);
     CHECK(v->u >= -1e-4f && v->u <= 1.0001f && v->v >= -1e-4f && v->v <= 1.0001f);
-    CHECK(fabsf(v->x) < 1000 && fabsf(v->y) < 1000);
+    CHECK(fabsf(p->x) < 1000 && fabsf(p->y) < 1000);
+    if (k < d->masked_first || k >= d->masked_end) CHECK(m->mu == 0 && m->mv == 0);
     if (failures > 20) break;
   }
   return d->vertex_count;
@@ -847,7 +854,7 @@ static void test_draw(void) {
   CHECK_OK(hrt_instance_draw_data(instance, &draw));
   check_draw_data(&draw, sheets, NULL);
   for (k = 0; k < draw.vertex_count; ++k) {
-    if (draw.vertices[k].a > max_alpha) max_alpha = draw.vertices[k].a;
+    if (draw.colors[k].a > max_alpha) max_alpha = draw.colors[k].a;
   }
   CHECK(max_alpha >= 126 && max_alpha <= 128);
 
@@ -856,6 +863,33 @@ static void test_draw(void) {
   CHECK_OK(hrt_instance_update(instance, 4.0 / 24, &events, &count));
   CHECK_OK(hrt_instance_bounds(instance, &sd_bounds));
   CHECK(fabs(sd_bounds.y1 - hd_bounds.y1) > 1); /* he is up in the air on his hop */
+
+  /* The static part keeps its version while the draw list stays, and takes a new one with it.
+   * Hop_Walk fades its shadow: the colours take a new version every frame, the rest does not. */
+  {
+    hrt_draw_data again, next;
+    uint64_t version, colors;
+    int kept = 0, recolored = 0;
+    CHECK_OK(hrt_instance_draw_data(instance, &draw));
+    CHECK_OK(hrt_instance_draw_data(instance, &again));
+    CHECK(again.static_version == draw.static_version && again.color_version == draw.color_version);
+    version = draw.static_version;
+    colors = draw.color_version;
+    for (k = 0; k < 48; ++k) {
+      CHECK_OK(hrt_instance_update(instance, 1.0 / 48, &events, &count));
+      CHECK_OK(hrt_instance_draw_data(instance, &next));
+      check_draw_data(&next, sheets, NULL);
+      if (next.static_version == version) ++kept;
+      if (next.static_version != version) CHECK(next.color_version != colors); /* new vertices, new colours */
+      if (next.color_version != colors) ++recolored;
+      version = next.static_version;
+      colors = next.color_version;
+    }
+    CHECK(kept > 40 && recolored > 40);
+    CHECK_OK(hrt_instance_set_resolution(instance, "hd")); /* other sprites, other UVs */
+    CHECK_OK(hrt_instance_draw_data(instance, &next));
+    CHECK(next.static_version != version && next.color_version != colors);
+  }
 
   CHECK_OK(hrt_instance_destroy(instance));
   CHECK_OK(hrt_project_release(project));
@@ -1100,10 +1134,12 @@ static void test_instances(void) {
   for (i = 2; i < N; ++i) {
     CHECK_OK(hrt_instance_draw_data(instances[i], &draw));
     CHECK_OK(hrt_instance_draw_data(instances[i % 2], &first)); /* the first one playing that clip */
-    CHECK(draw.vertices != first.vertices);                     /* each instance has its own buffers */
+    CHECK(draw.positions != first.positions);                   /* each instance has its own buffers */
     CHECK(draw.vertex_count == first.vertex_count && draw.index_count == first.index_count);
     if (draw.vertex_count == first.vertex_count && draw.vertex_count > 0) {
-      CHECK(memcmp(draw.vertices, first.vertices, draw.vertex_count * sizeof *draw.vertices) == 0);
+      CHECK(memcmp(draw.positions, first.positions, draw.vertex_count * sizeof *draw.positions) == 0);
+      CHECK(memcmp(draw.colors, first.colors, draw.vertex_count * sizeof *draw.colors) == 0);
+      CHECK(memcmp(draw.uvs, first.uvs, draw.vertex_count * sizeof *draw.uvs) == 0);
     }
   }
   for (i = 0; i < N; ++i) CHECK_OK(hrt_instance_destroy(instances[i])); /* the last frees the project */
@@ -1135,7 +1171,10 @@ static void test_prepare(void) {
   CHECK_OK(hrt_instance_draw_data(plain, &b));
   CHECK(a.vertex_count == b.vertex_count && a.index_count == b.index_count && a.vertex_count > 0);
   if (a.vertex_count == b.vertex_count && a.vertex_count > 0) {
-    CHECK(memcmp(a.vertices, b.vertices, a.vertex_count * sizeof *a.vertices) == 0);
+    CHECK(memcmp(a.positions, b.positions, a.vertex_count * sizeof *a.positions) == 0);
+    CHECK(memcmp(a.colors, b.colors, a.vertex_count * sizeof *a.colors) == 0);
+    CHECK(memcmp(a.uvs, b.uvs, a.vertex_count * sizeof *a.uvs) == 0);
+    CHECK(memcmp(a.matte_coords, b.matte_coords, a.vertex_count * sizeof *a.matte_coords) == 0);
   }
   /* Its errors: the status of each code. */
   CHECK_FAILS(hrt_instance_prepare(NULL, "Hop_Walk"), HRT_ERROR_INVALID_ARGUMENT);

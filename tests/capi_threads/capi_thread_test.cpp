@@ -50,7 +50,10 @@ uint64_t playOne(hrt_project* project, int which, std::string& error) {
       mix(h, &events[e].type, sizeof events[e].type);
       mix(h, &events[e].frame, sizeof events[e].frame);
     }
-    mix(h, draw.vertices, draw.vertex_count * sizeof(hrt_vertex));
+    mix(h, draw.positions, draw.vertex_count * sizeof(hrt_vertex_position));
+    mix(h, draw.colors, draw.vertex_count * sizeof(hrt_vertex_color));
+    mix(h, draw.uvs, draw.vertex_count * sizeof(hrt_vertex_uv));
+    mix(h, draw.matte_coords, draw.vertex_count * sizeof(hrt_matte_coord));
     mix(h, draw.indices, draw.index_count * sizeof(uint32_t));
   }
   hrt_instance_destroy(instance);

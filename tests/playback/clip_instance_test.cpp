@@ -295,7 +295,7 @@ TEST_F(ClipInstanceTest, MetadataAnchorsAndQueries) {
   }
   hullArea /= 2;
   EXPECT_GT(hullArea, 0);   // counter-clockwise
-  for (const RenderVertex& v : data.vertices) {   // every vertex inside or on the hull
+  for (const VertexPosition& v : data.positions) {   // every vertex inside or on the hull
     for (size_t i = 0; i < hull.size(); ++i) {
       const Vec2& p = hull[i];
       const Vec2& q = hull[(i + 1) % hull.size()];
@@ -319,7 +319,7 @@ TEST_F(ClipInstanceTest, MetadataAnchorsAndQueries) {
   const DrawnItem& front = data.items.back();
   Vec2 c{0, 0};
   for (int k = 0; k < 3; ++k) {
-    const RenderVertex& v = data.vertices[data.indices[front.firstIndex + k]];
+    const VertexPosition& v = data.positions[data.indices[front.firstIndex + k]];
     c.x += v.x / 3;
     c.y += v.y / 3;
   }
@@ -412,10 +412,10 @@ TEST_F(ClipInstanceTest, ThreadsUpdatingInstancesAgreeWithOneThread) {
   for (int i = 0; i < kInstances; ++i) {
     const DrawData& a = one[i].drawData();
     const DrawData& b = two[i].drawData();
-    ASSERT_EQ(a.vertices.size(), b.vertices.size());
-    for (size_t v = 0; v < a.vertices.size(); ++v) {
-      EXPECT_EQ(a.vertices[v].x, b.vertices[v].x);
-      EXPECT_EQ(a.vertices[v].y, b.vertices[v].y);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    for (size_t v = 0; v < a.positions.size(); ++v) {
+      EXPECT_EQ(a.positions[v].x, b.positions[v].x);
+      EXPECT_EQ(a.positions[v].y, b.positions[v].y);
     }
     EXPECT_EQ(one[i].frame(), two[i].frame());
   }

@@ -41,7 +41,7 @@ void expectFinite(ClipInstance& in, const std::string& what) {
   if (in.clip() == kNoIndex) return;
   ASSERT_TRUE(std::isfinite(in.frame())) << in.frame();
   for (const NodePose& n : in.pose().nodes()) ASSERT_TRUE(finite(n.world));
-  for (const RenderVertex& v : in.drawData().vertices) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+  for (const VertexPosition& v : in.drawData().positions) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
   const Bounds b = in.bounds();
   if (b.x0 <= b.x1) {
     ASSERT_TRUE(std::isfinite(b.x0) && std::isfinite(b.y1));
@@ -199,7 +199,7 @@ TEST_F(HostileValues, PosesAndDrawDataAtAnyFrame) {
         pose.evaluate(frame);
         for (const NodePose& n : pose.nodes()) ASSERT_TRUE(finite(n.world)) << "clip " << clip << " frame " << frame;
         builder.build(pose, data);
-        for (const RenderVertex& v : data.vertices) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+        for (const VertexPosition& v : data.positions) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
       }
     }
   }

@@ -84,7 +84,7 @@ TEST(NewInstance, NullProjectIsEmpty) {
   EXPECT_FALSE(instance.setSkin("g", "s"));
   EXPECT_TRUE(instance.setResolution(""));
   EXPECT_TRUE(instance.update(1).empty());
-  EXPECT_TRUE(instance.drawData().vertices.empty());
+  EXPECT_TRUE(instance.drawData().positions.empty());
   EXPECT_EQ(instance.clipName(0), "");
   instance.addMarker(0, 1, 1);
 }
@@ -115,7 +115,7 @@ TEST(NewInstanceThread, FirstUseFromManyThreadsAtOnce) {
     EXPECT_TRUE(instance.play("Hop_Walk"));
     instance.update(0.3);
     const DrawData& d = instance.drawData();
-    return std::vector<float>{d.vertices.empty() ? 0.0f : d.vertices.back().x, static_cast<float>(d.vertices.size()),
+    return std::vector<float>{d.positions.empty() ? 0.0f : d.positions.back().x, static_cast<float>(d.positions.size()),
                               static_cast<float>(d.indices.size())};
   };
   const auto alone = std::make_shared<const Project>(*loaded->project);   // a copy: an empty cache

@@ -30,9 +30,13 @@ void expectSameCrowd(const Crowd& a, const Crowd& b) {
     }
     const DrawData& da = a.drawData(i);
     const DrawData& db = b.drawData(i);
-    ASSERT_EQ(da.vertices.size(), db.vertices.size()) << "instance " << i;
+    ASSERT_EQ(da.vertexCount(), db.vertexCount()) << "instance " << i;
     ASSERT_EQ(da.indices, db.indices);
-    ASSERT_TRUE(sameBytes(da.vertices.data(), db.vertices.data(), da.vertices.size() * sizeof(RenderVertex)))
+    ASSERT_TRUE(sameBytes(da.positions.data(), db.positions.data(), da.positions.size() * sizeof(VertexPosition)))
+        << "instance " << i;
+    ASSERT_TRUE(sameBytes(da.uvs.data(), db.uvs.data(), da.uvs.size() * sizeof(VertexUv))) << "instance " << i;
+    ASSERT_TRUE(sameBytes(da.colors.data(), db.colors.data(), da.colors.size() * sizeof(VertexColor))) << "instance " << i;
+    ASSERT_TRUE(sameBytes(da.matteCoords.data(), db.matteCoords.data(), da.matteCoords.size() * sizeof(MatteCoord)))
         << "instance " << i;
   }
 }

@@ -18,6 +18,7 @@
 #include "hrt/render.hpp"
 #include "report/pose_report.hpp"
 #include "support/mini_export.hpp"
+#include "support/vertex_view.hpp"
 
 namespace hrt {
 namespace {
@@ -76,7 +77,7 @@ Affine inverseAffine(const Affine& m) {
   return r;
 }
 
-double signedArea(const RenderVertex& a, const RenderVertex& b, const RenderVertex& c) {
+double signedArea(const test::Vertex& a, const test::Vertex& b, const test::Vertex& c) {
   return (double(b.x) - a.x) * (double(c.y) - a.y) - (double(b.y) - a.y) * (double(c.x) - a.x);
 }
 
@@ -84,8 +85,8 @@ double signedArea(const RenderVertex& a, const RenderVertex& b, const RenderVert
 void expectCounterClockwise(const DrawData& data, size_t first = 0) {
   ASSERT_EQ(data.indices.size() % 3, 0u);
   for (size_t i = first; i < data.indices.size(); i += 3) {
-    const double area = signedArea(data.vertices[data.indices[i]], data.vertices[data.indices[i + 1]],
-                                   data.vertices[data.indices[i + 2]]);
+    const double area = signedArea(test::vertexAt(data, data.indices[i]), test::vertexAt(data, data.indices[i + 1]),
+                                   test::vertexAt(data, data.indices[i + 2]));
     EXPECT_GE(area, 0) << "triangle " << i / 3;
   }
 }
@@ -119,21 +120,28 @@ void forFrames(const Project& p, Index clip, F&& f) {
 
 TEST(RenderDrawData, ClearEmptiesEveryBufferAndKeepsCapacity) {
   DrawData d;
-  d.vertices.resize(10);
+  d.positions.resize(10);
+  d.uvs.resize(10);
+  d.colors.resize(10);
+  d.matteCoords.resize(10);
   d.indices.resize(30);
   d.batches.resize(3);
   d.skinned.resize(2);
   d.boneMatrices.resize(7);
   d.influences.resize(10);
-  const auto* vp = d.vertices.data();
+  d.items.resize(3);
+  const auto* vp = d.positions.data();
+  const uint64_t version = d.staticVersion;
   d.clear();
-  EXPECT_TRUE(d.vertices.empty() && d.indices.empty() && d.batches.empty() && d.skinned.empty() &&
-              d.boneMatrices.empty() && d.influences.empty());
-  EXPECT_GE(d.vertices.capacity(), 10u);
+  EXPECT_TRUE(d.positions.empty() && d.uvs.empty() && d.colors.empty() && d.matteCoords.empty() && d.indices.empty() &&
+              d.batches.empty() && d.skinned.empty() && d.boneMatrices.empty() && d.influences.empty() &&
+              d.items.empty() && d.keys.empty());
+  EXPECT_NE(d.staticVersion, version);
+  EXPECT_GE(d.positions.capacity(), 10u);
   EXPECT_GE(d.indices.capacity(), 30u);
   EXPECT_GE(d.influences.capacity(), 10u);
-  d.vertices.resize(10);
-  EXPECT_EQ(d.vertices.data(), vp);
+  d.positions.resize(10);
+  EXPECT_EQ(d.positions.data(), vp);
 }
 
 // ---- quads ------------------------------------------------------------------------------------
@@ -150,7 +158,7 @@ TEST(RenderDrawDataQuad, CornersAreTheMatrixAppliedToTheSpriteRectAndUvsMatchIt)
   const Affine m{1.5 * c, 1.5 * sn, -0.75 * sn, 0.75 * c, 12.25, -40.5};
   DrawData out;
   appendSpriteQuad(*p, 0, sprite, m, 1, Color{}, MaskSpec{}, out);
-  ASSERT_EQ(out.vertices.size(), 4u);
+  ASSERT_EQ(out.positions.size(), 4u);
   ASSERT_EQ(out.indices.size(), 6u);
   ASSERT_EQ(out.batches.size(), 1u);
   EXPECT_EQ(out.batches[0].sheet, 0u);
@@ -171,7 +179,7 @@ TEST(RenderDrawDataQuad, CornersAreTheMatrixAppliedToTheSpriteRectAndUvsMatchIt)
   for (const Corner& k : corners) {
     const Vec2 w = applyAffine(m, k.x, k.y);
     int found = 0;
-    for (const RenderVertex& v : out.vertices) {
+    for (const test::Vertex& v : test::verticesOf(out)) {
       if (std::abs(v.x - w.x) < 1e-4 && std::abs(v.y - w.y) < 1e-4) {
         ++found;
         EXPECT_FLOAT_EQ(v.u, float(k.u));
@@ -186,8 +194,8 @@ TEST(RenderDrawDataQuad, CornersAreTheMatrixAppliedToTheSpriteRectAndUvsMatchIt)
   // Both triangles together cover the quad: |det| · w · h.
   double area = 0;
   for (size_t i = 0; i < 6; i += 3) {
-    area += signedArea(out.vertices[out.indices[i]], out.vertices[out.indices[i + 1]],
-                       out.vertices[out.indices[i + 2]]) / 2;
+    area += signedArea(test::vertexAt(out, out.indices[i]), test::vertexAt(out, out.indices[i + 1]),
+                       test::vertexAt(out, out.indices[i + 2])) / 2;
   }
   EXPECT_NEAR(area, (m.a * m.d - m.b * m.c) * s.w * s.h, 1e-2);
 }
@@ -204,8 +212,8 @@ TEST(RenderDrawDataQuad, MirroredMatrixStaysCounterClockwise) {
   ASSERT_EQ(out.indices.size(), 24u);
   expectCounterClockwise(out);
   for (size_t i = 0; i < out.indices.size(); i += 3) {
-    EXPECT_GT(signedArea(out.vertices[out.indices[i]], out.vertices[out.indices[i + 1]],
-                         out.vertices[out.indices[i + 2]]), 0);
+    EXPECT_GT(signedArea(test::vertexAt(out, out.indices[i]), test::vertexAt(out, out.indices[i + 1]),
+                         test::vertexAt(out, out.indices[i + 2])), 0);
   }
   EXPECT_EQ(out.batches.size(), 1u);   // same sheet, no mask: one batch
 }
@@ -225,8 +233,8 @@ TEST(RenderDrawDataQuad, OddSizesUseFloatHalfSizes) {
   ASSERT_EQ(p.sheets[0].width, 64);
   DrawData out;
   appendSpriteQuad(p, 0, spriteOf(p, 0, "odd"), Affine{}, 1, Color{}, MaskSpec{}, out);
-  ASSERT_EQ(out.vertices.size(), 4u);
-  for (const RenderVertex& v : out.vertices) {
+  ASSERT_EQ(out.positions.size(), 4u);
+  for (const test::Vertex& v : test::verticesOf(out)) {
     EXPECT_EQ(std::abs(v.x), 7.5f);   // w·0.5, not w >> 1
     EXPECT_EQ(std::abs(v.y), 3.5f);
     EXPECT_FLOAT_EQ(v.u, v.x < 0 ? 3.f / 64 : 18.f / 64);
@@ -254,8 +262,8 @@ TEST(RenderDrawDataQuad, ColourIsTintTimesOpacityPremultiplied) {
   for (const Case& c : cases) {
     DrawData out;
     appendSpriteQuad(*p, 0, sprite, Affine{}, c.opacity, c.tint, MaskSpec{}, out);
-    ASSERT_EQ(out.vertices.size(), 4u);
-    for (const RenderVertex& v : out.vertices) {
+    ASSERT_EQ(out.positions.size(), 4u);
+    for (const test::Vertex& v : test::verticesOf(out)) {
       EXPECT_EQ(int(v.r), int(c.r));
       EXPECT_EQ(int(v.g), int(c.g));
       EXPECT_EQ(int(v.b), int(c.b));
@@ -396,7 +404,7 @@ TEST(RenderDrawDataMask, MatteUvIsTheMatteCentreAtTheMatteOriginAndMatteRectIsIt
   const double uc = (ms.x + ms.w * 0.5) / W, vc = (ms.y + ms.h * 0.5) / H;
   const Affine inv = inverseAffine(matteMatrix);
   int atOrigin = 0;
-  for (const RenderVertex& v : out.vertices) {
+  for (const test::Vertex& v : test::verticesOf(out)) {
     if (std::abs(v.x - origin.x) < 1e-4 && std::abs(v.y - origin.y) < 1e-4) {
       ++atOrigin;
       EXPECT_NEAR(v.mu, uc, 1e-6);
@@ -413,7 +421,7 @@ TEST(RenderDrawDataMask, MatteUvIsTheMatteCentreAtTheMatteOriginAndMatteRectIsIt
   DrawData out2;
   appendSpriteQuad(*p, 0, body, Affine{1, 0, 0, 1, tl.x + s.w * 0.5, tl.y - s.h * 0.5}, 1, Color{},
                    MaskSpec{MaskMode::InverseCutter, matte, matteMatrix}, out2);
-  for (const RenderVertex& v : out2.vertices) {
+  for (const test::Vertex& v : test::verticesOf(out2)) {
     if (std::abs(v.x - tl.x) < 1e-4 && std::abs(v.y - tl.y) < 1e-4) {
       EXPECT_NEAR(v.mu, b.matteRect[0], 1e-6);
       EXPECT_NEAR(v.mv, b.matteRect[1], 1e-6);
@@ -461,7 +469,7 @@ TEST(RenderDrawDataMask, DemoMouthIsCutAndBellyPatternInverseCut) {
     const Affine inv = inverseAffine(d.matteMatrix);
     const double uc = (ms.x + ms.w * 0.5) / W, vc = (ms.y + ms.h * 0.5) / H;
     for (size_t k = 0; k < spans[i].vertexCount; ++k) {
-      const RenderVertex& v = out.vertices[spans[i].firstVertex + k];
+      const test::Vertex& v = test::vertexAt(out, spans[i].firstVertex + k);
       const Vec2 mp = applyAffine(inv, v.x, v.y);
       EXPECT_NEAR(v.mu, uc + mp.x / W, 1e-5);
       EXPECT_NEAR(v.mv, vc - mp.y / H, 1e-5);
@@ -487,21 +495,21 @@ TEST(RenderDrawDataMask, MeshMatteUvsComeFromUnskinnedPositions) {
   DrawData meshOut, restOut;
   appendSpriteMesh(*p, 0, body, grid, skinned, rest, 1, Color{}, mask, meshOut);
   appendSpriteMesh(*p, 0, body, grid, rest, rest, 1, Color{}, mask, restOut);
-  ASSERT_EQ(meshOut.vertices.size(), rest.size());
+  ASSERT_EQ(meshOut.positions.size(), rest.size());
   ASSERT_EQ(meshOut.indices.size(), size_t(6 * (grid.cols - 1) * (grid.rows - 1)));
   for (size_t i = 0; i < rest.size(); ++i) {
-    EXPECT_FLOAT_EQ(meshOut.vertices[i].x, float(skinned[i].x));
-    EXPECT_FLOAT_EQ(meshOut.vertices[i].y, float(skinned[i].y));
-    EXPECT_EQ(meshOut.vertices[i].mu, restOut.vertices[i].mu);
-    EXPECT_EQ(meshOut.vertices[i].mv, restOut.vertices[i].mv);
-    EXPECT_EQ(meshOut.vertices[i].u, restOut.vertices[i].u);
-    EXPECT_EQ(meshOut.vertices[i].v, restOut.vertices[i].v);
+    EXPECT_FLOAT_EQ(test::vertexAt(meshOut, i).x, float(skinned[i].x));
+    EXPECT_FLOAT_EQ(test::vertexAt(meshOut, i).y, float(skinned[i].y));
+    EXPECT_EQ(test::vertexAt(meshOut, i).mu, test::vertexAt(restOut, i).mu);
+    EXPECT_EQ(test::vertexAt(meshOut, i).mv, test::vertexAt(restOut, i).mv);
+    EXPECT_EQ(test::vertexAt(meshOut, i).u, test::vertexAt(restOut, i).u);
+    EXPECT_EQ(test::vertexAt(meshOut, i).v, test::vertexAt(restOut, i).v);
   }
   // UVs are interpolated over the rect like the grid, row-major from the top-left.
   const double W = p->sheets[0].width, H = p->sheets[0].height;
   for (int r = 0; r < grid.rows; ++r) {
     for (int c = 0; c < grid.cols; ++c) {
-      const RenderVertex& v = restOut.vertices[size_t(r * grid.cols + c)];
+      const test::Vertex& v = test::vertexAt(restOut, size_t(r * grid.cols + c));
       EXPECT_NEAR(v.u, (s.x + s.w * double(c) / (grid.cols - 1)) / W, 1e-6);
       EXPECT_NEAR(v.v, (s.y + s.h * double(r) / (grid.rows - 1)) / H, 1e-6);
     }
@@ -524,12 +532,12 @@ TEST(RenderDrawDataMask, CutterWithoutMatteCutsNothingAndInverseCutterHides) {
   ASSERT_EQ(out.batches.size(), 1u);
   EXPECT_EQ(out.batches[0].mask, MaskMode::None);
   appendSpriteQuad(*p, 0, body, Affine{}, 1, Color{}, MaskSpec{MaskMode::InverseCutter, kNoIndex, Affine{}}, out);
-  EXPECT_EQ(out.vertices.size(), 4u);
+  EXPECT_EQ(out.positions.size(), 4u);
   EXPECT_EQ(out.indices.size(), 6u);
   // Invalid sheet or sprite indices append nothing.
   appendSpriteQuad(*p, kNoIndex, body, Affine{}, 1, Color{}, MaskSpec{}, out);
   appendSpriteQuad(*p, 0, kNoIndex, Affine{}, 1, Color{}, MaskSpec{}, out);
-  EXPECT_EQ(out.vertices.size(), 4u);
+  EXPECT_EQ(out.positions.size(), 4u);
 }
 
 // ---- deformation --------------------------------------------------------------------------------
@@ -554,7 +562,7 @@ void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t
       pose.evaluate(frame);
       builder.build(pose, out);
       const auto spans = drawSpans(pose, step);
-      ASSERT_EQ(spans.empty() ? 0 : spans.back().firstVertex + spans.back().vertexCount, out.vertices.size());
+      ASSERT_EQ(spans.empty() ? 0 : spans.back().firstVertex + spans.back().vertexCount, out.positions.size());
       for (size_t i = 0; i < pose.draws().size(); ++i) {
         const DrawItem& d = pose.draws()[i];
         if (d.bones.count == 0) continue;
@@ -572,7 +580,7 @@ void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t
         expected.resize(n);
         skinVertices(pose, d, grid, w, expected);
         for (size_t k = 0; k < n; ++k) {
-          const RenderVertex& v = out.vertices[spans[i].firstVertex + k];
+          const test::Vertex& v = test::vertexAt(out, spans[i].firstVertex + k);
           const double tol = 1e-4 * std::max(1.0, std::abs(expected[k].x) + std::abs(expected[k].y)) / 8;
           worstFloat = std::max({worstFloat, std::abs(v.x - expected[k].x), std::abs(v.y - expected[k].y)});
           ASSERT_NEAR(v.x, expected[k].x, std::max(tol, 1e-4)) << nodeName(p, d) << " frame " << frame << " vertex " << k;
@@ -580,8 +588,8 @@ void expectDeformedDrawsMatchSkinVertices(const Project& p, int32_t step, size_t
         }
         // UVs span the sprite rect: the grid's corners carry the rect's corners.
         const double W = p.sheets[d.sheet].width, H = p.sheets[d.sheet].height;
-        const RenderVertex& tl = out.vertices[spans[i].firstVertex];
-        const RenderVertex& br = out.vertices[spans[i].firstVertex + n - 1];
+        const test::Vertex& tl = test::vertexAt(out, spans[i].firstVertex);
+        const test::Vertex& br = test::vertexAt(out, spans[i].firstVertex + n - 1);
         EXPECT_FLOAT_EQ(tl.u, float(s.x / W));
         EXPECT_FLOAT_EQ(tl.v, float(s.y / H));
         EXPECT_FLOAT_EQ(br.u, float((s.x + s.w) / W));
@@ -615,7 +623,7 @@ TEST(RenderDrawDataDeform, DemoAntennaVerticesEqualSkinVertices) {
     for (const SkinnedDraw& sd : out.skinned) {
       EXPECT_EQ(nodeName(*p, pose.draws()[sd.draw]), "Hop_Antenna");
       for (uint32_t k = 0; k < sd.vertexCount; ++k) {
-        const RenderVertex& v = out.vertices[sd.firstVertex + k];
+        const test::Vertex& v = test::vertexAt(out, sd.firstVertex + k);
         const VertexInfluence& inf = out.influences[sd.firstInfluence + k];
         maxMove = std::max(maxMove, std::hypot(double(v.x) - inf.restX, double(v.y) - inf.restY));
       }
@@ -698,7 +706,7 @@ TEST(RenderDrawDataDeform, WishlingIdleMeshesEqualPoseReportAndConformance) {
       ASSERT_EQ(xy.size(), 2 * size_t(sd.vertexCount));
       ++meshes;
       for (uint32_t k = 0; k < sd.vertexCount; ++k) {
-        const RenderVertex& v = out.vertices[sd.firstVertex + k];
+        const test::Vertex& v = test::vertexAt(out, sd.firstVertex + k);
         const double ex = xy[2 * k].get<double>(), ey = xy[2 * k + 1].get<double>();
         worstReport = std::max({worstReport, std::abs(v.x - ex), std::abs(v.y - ey)});
         ASSERT_NEAR(v.x, ex, 1e-4) << draws[i]["node"] << " frame " << frame["frame"] << " vertex " << k;
@@ -710,7 +718,7 @@ TEST(RenderDrawDataDeform, WishlingIdleMeshesEqualPoseReportAndConformance) {
         if (cxy.size() != xy.size()) continue;
         ++conformanceMeshes;
         for (uint32_t k = 0; k < sd.vertexCount; ++k) {
-          const RenderVertex& v = out.vertices[sd.firstVertex + k];
+          const test::Vertex& v = test::vertexAt(out, sd.firstVertex + k);
           const double ex = cxy[2 * k].get<double>(), ey = cxy[2 * k + 1].get<double>();
           worstConformance = std::max({worstConformance, std::abs(v.x - ex), std::abs(v.y - ey)});
           EXPECT_NEAR(v.x, ex, 1e-2) << draws[i]["node"] << " frame " << frame["frame"];
@@ -742,7 +750,7 @@ void expectGpuSkinningReproducesCpu(const Project& p, int32_t step, size_t& chec
       builder.build(pose, out);
       cpuOnly.build(pose, cpu);
       EXPECT_TRUE(cpu.skinned.empty() && cpu.boneMatrices.empty() && cpu.influences.empty());
-      ASSERT_EQ(cpu.vertices.size(), out.vertices.size());
+      ASSERT_EQ(cpu.positions.size(), out.positions.size());
       size_t deformed = 0;
       for (const DrawItem& d : pose.draws()) deformed += d.bones.count > 0;
       ASSERT_EQ(out.skinned.size(), deformed);
@@ -767,9 +775,9 @@ void expectGpuSkinningReproducesCpu(const Project& p, int32_t step, size_t& chec
         }
         for (uint32_t k = 0; k < sd.vertexCount; ++k) {
           const VertexInfluence& inf = out.influences[sd.firstInfluence + k];
-          const RenderVertex& v = out.vertices[sd.firstVertex + k];
-          EXPECT_EQ(v.x, cpu.vertices[sd.firstVertex + k].x);
-          EXPECT_EQ(v.y, cpu.vertices[sd.firstVertex + k].y);
+          const test::Vertex& v = test::vertexAt(out, sd.firstVertex + k);
+          EXPECT_EQ(v.x, test::vertexAt(cpu, sd.firstVertex + k).x);
+          EXPECT_EQ(v.y, test::vertexAt(cpu, sd.firstVertex + k).y);
           double x = 0, y = 0;
           for (int j = 0; j < 2; ++j) {
             ASSERT_LT(inf.slot[j], sd.matrixCount);
@@ -821,21 +829,26 @@ void expectStableCapacities(const Project& p, bool gpu) {
       pose.evaluate(f);
       builder.build(pose, out);
     });
-    const size_t cv = out.vertices.capacity(), ci = out.indices.capacity(), cb = out.batches.capacity();
+    const size_t cv = out.positions.capacity(), cl = out.uvs.capacity(), cc = out.colors.capacity(), cmc = out.matteCoords.capacity();
+    const size_t ci = out.indices.capacity(), cb = out.batches.capacity(), ck = out.keys.capacity();
     const size_t cs = out.skinned.capacity(), cm = out.boneMatrices.capacity(), cn = out.influences.capacity();
-    const auto* pv = out.vertices.data();
+    const auto* pv = out.positions.data();
     const auto* pi = out.indices.data();
     forFrames(p, clip, [&](double f) {
       pose.evaluate(f);
       builder.build(pose, out);
-      EXPECT_EQ(out.vertices.capacity(), cv);
+      EXPECT_EQ(out.positions.capacity(), cv);
+      EXPECT_EQ(out.uvs.capacity(), cl);
+      EXPECT_EQ(out.colors.capacity(), cc);
+      EXPECT_EQ(out.matteCoords.capacity(), cmc);
       EXPECT_EQ(out.indices.capacity(), ci);
       EXPECT_EQ(out.batches.capacity(), cb);
+      EXPECT_EQ(out.keys.capacity(), ck);
       EXPECT_EQ(out.skinned.capacity(), cs);
       EXPECT_EQ(out.boneMatrices.capacity(), cm);
       EXPECT_EQ(out.influences.capacity(), cn);
     });
-    EXPECT_EQ(out.vertices.data(), pv) << p.str(p.clips[clip].name);
+    EXPECT_EQ(out.positions.data(), pv) << p.str(p.clips[clip].name);
     EXPECT_EQ(out.indices.data(), pi) << p.str(p.clips[clip].name);
   }
 }
@@ -879,7 +892,7 @@ TEST(RenderDrawDataTiming, WishlingIdleStep20) {
     do {
       for (const ClipPose& f : frames) {
         builder.build(f, out);
-        vertices += out.vertices.size();
+        vertices += out.positions.size();
         ++builds;
       }
       elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

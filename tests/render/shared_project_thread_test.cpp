@@ -11,6 +11,7 @@
 
 #include "hrt/load.hpp"
 #include "hrt/render.hpp"
+#include "support/vertex_view.hpp"
 
 namespace hrt {
 namespace {
@@ -52,7 +53,7 @@ std::vector<uint64_t> evaluateClip(const Project& project, Index clip) {
       d.add(item.sprite);
       d.add(item.matrix);
     }
-    for (const RenderVertex& v : data.vertices) {
+    for (const test::Vertex& v : test::verticesOf(data)) {
       for (float f : {v.x, v.y, v.u, v.v, v.mu, v.mv}) d.add(f);
       for (uint8_t c : {v.r, v.g, v.b, v.a}) d.add(c);
     }

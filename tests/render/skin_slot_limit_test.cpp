@@ -63,11 +63,11 @@ void expectSkinnedDraws(uint32_t bones, size_t expectedSkinned) {
     EXPECT_TRUE(withGpu.boneMatrices.empty() && withGpu.influences.empty());
   }
   // The vertices are skinned on the CPU either way, and do not depend on the GPU data.
-  ASSERT_EQ(withGpu.vertices.size(), cpuOnly.vertices.size());
-  ASSERT_GT(cpuOnly.vertices.size(), 4u);
-  for (size_t i = 0; i < cpuOnly.vertices.size(); ++i) {
-    EXPECT_EQ(withGpu.vertices[i].x, cpuOnly.vertices[i].x) << i;
-    EXPECT_EQ(withGpu.vertices[i].y, cpuOnly.vertices[i].y) << i;
+  ASSERT_EQ(withGpu.positions.size(), cpuOnly.positions.size());
+  ASSERT_GT(cpuOnly.positions.size(), 4u);
+  for (size_t i = 0; i < cpuOnly.positions.size(); ++i) {
+    EXPECT_EQ(withGpu.positions[i].x, cpuOnly.positions[i].x) << i;
+    EXPECT_EQ(withGpu.positions[i].y, cpuOnly.positions[i].y) << i;
   }
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hrt/render.hpp"
+#include "support/vertex_view.hpp"
 
 namespace hrt {
 namespace {
@@ -35,8 +36,8 @@ void setPixel(RasterImage& img, int32_t x, int32_t y, Rgba c) {
   for (size_t k = 0; k < 4; ++k) img.rgba[at + k] = c[k];
 }
 
-RenderVertex vertex(float x, float y, float u, float v, Rgba c = {255, 255, 255, 255}, float mu = 0, float mv = 0) {
-  RenderVertex r{};
+test::Vertex vertex(float x, float y, float u, float v, Rgba c = {255, 255, 255, 255}, float mu = 0, float mv = 0) {
+  test::Vertex r{};
   r.x = x;
   r.y = y;
   r.u = u;
@@ -72,11 +73,11 @@ struct QuadSpec {
 };
 
 void addQuad(DrawData& data, const QuadSpec& q) {
-  const auto base = static_cast<uint32_t>(data.vertices.size());
-  data.vertices.push_back(vertex(q.x0, q.y0, q.u0, q.v0, q.colour, q.mu, q.mv));
-  data.vertices.push_back(vertex(q.x1, q.y0, q.u1, q.v0, q.colour, q.mu, q.mv));
-  data.vertices.push_back(vertex(q.x1, q.y1, q.u1, q.v1, q.colour, q.mu, q.mv));
-  data.vertices.push_back(vertex(q.x0, q.y1, q.u0, q.v1, q.colour, q.mu, q.mv));
+  const auto base = static_cast<uint32_t>(data.positions.size());
+  test::pushVertex(data, vertex(q.x0, q.y0, q.u0, q.v0, q.colour, q.mu, q.mv));
+  test::pushVertex(data, vertex(q.x1, q.y0, q.u1, q.v0, q.colour, q.mu, q.mv));
+  test::pushVertex(data, vertex(q.x1, q.y1, q.u1, q.v1, q.colour, q.mu, q.mv));
+  test::pushVertex(data, vertex(q.x0, q.y1, q.u0, q.v1, q.colour, q.mu, q.mv));
   const auto first = static_cast<uint32_t>(data.indices.size());
   for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) data.indices.push_back(base + i);
   if (data.batches.empty()) data.batches.push_back(batch(first, 0));
@@ -154,8 +155,8 @@ void expectFanDrawnOnce(const Affine& toPixel, bool flipWinding) {
   auto world = [&](double px, double py, Rgba c) {
     return vertex(static_cast<float>(inv.a * px + inv.tx), static_cast<float>(inv.d * py + inv.ty), 0.5f, 0.5f, c);
   };
-  data.vertices.push_back(world(8.5, 8.5, half));
-  for (const auto& p : rim) data.vertices.push_back(world(p[0], p[1], half));
+  test::pushVertex(data, world(8.5, 8.5, half));
+  for (const auto& p : rim) test::pushVertex(data, world(p[0], p[1], half));
   for (uint32_t i = 0; i < rim.size(); ++i) {
     const uint32_t a = 1 + i, b = 1 + (i + 1) % static_cast<uint32_t>(rim.size());
     data.indices.push_back(0);
@@ -213,7 +214,7 @@ TEST(RenderRasterFill, DegenerateAndOutOfRangeTrianglesDrawNothing) {
   SoftwareRasterizer r;
   r.setTexture(0, &white);
   DrawData data;
-  data.vertices = {vertex(0, 0, 0, 0), vertex(4, 4, 0, 0), vertex(8, 8, 0, 0), vertex(NAN, 1, 0, 0)};
+  test::setVertices(data, {vertex(0, 0, 0, 0), vertex(4, 4, 0, 0), vertex(8, 8, 0, 0), vertex(NAN, 1, 0, 0)});
   data.indices = {0, 1, 2, 0, 1, 3, 0, 1, 99, 0};   // collinear, NaN, bad index, incomplete
   data.batches.push_back(batch(0, 10));
   data.batches.push_back(batch(8, 100));   // past the end
@@ -460,8 +461,8 @@ DrawData randomScene(uint32_t seed, int triangles) {
     for (int k = 0; k < 3; ++k) {
       const auto a = static_cast<uint8_t>(byte(rng));
       const auto premul = [&] { return static_cast<uint8_t>(byte(rng) * a / 255); };
-      data.indices.push_back(static_cast<uint32_t>(data.vertices.size()));
-      data.vertices.push_back(vertex(pos(rng), pos(rng), uv(rng), uv(rng), {premul(), premul(), premul(), a}, uv(rng), uv(rng)));
+      data.indices.push_back(static_cast<uint32_t>(data.positions.size()));
+      test::pushVertex(data, vertex(pos(rng), pos(rng), uv(rng), uv(rng), {premul(), premul(), premul(), a}, uv(rng), uv(rng)));
     }
     data.batches.back().indexCount += 3;
   }
@@ -535,8 +536,8 @@ TEST(RenderRasterClip, HugeTrianglesAreClippedWithoutGapsOrOverlaps) {
   {
     // A steep shared edge from (8, −1e6) to (8.25, 1e6) with both triangles of a fan reaching far out.
     DrawData data;
-    data.vertices = {vertex(8, -1e6f, 0, 0, half), vertex(8.25f, 1e6f, 0, 0, half), vertex(-1e6f, 0, 0, 0, half),
-                     vertex(1e6f, 0, 0, 0, half)};
+    test::setVertices(data, {vertex(8, -1e6f, 0, 0, half), vertex(8.25f, 1e6f, 0, 0, half), vertex(-1e6f, 0, 0, 0, half),
+                     vertex(1e6f, 0, 0, 0, half)});
     data.indices = {0, 1, 2, 0, 3, 1};
     data.batches.push_back(batch(0, 6));
     RasterImage target = solidImage(16, 16, bg);

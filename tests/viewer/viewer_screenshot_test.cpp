@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <sstream>
 
 #include "hrt/limits.hpp"
@@ -26,7 +27,38 @@ constexpr double kMeanChannelDifference = 0.1;   // measured: at most 0.05
 struct Case {
   std::string exportPath, clip, frame, size, view, background;
   bool gpuSkinning = false;
+  std::string from = "";   // draw the frames from here first (--from), checking what each uploads
+  bool recolored = false;  // and expect frames whose colours alone change
 };
+
+// The viewer's "upload frame F: B bytes (positions P, masked matte M, colours C, static
+// kept|changed)" lines: a frame whose static streams were kept uploads its positions, masked matte
+// coordinates and, when they changed, its colours, nothing more. Returns how many frames changed
+// their colours alone.
+size_t expectUploads(const std::string& output) {
+  std::istringstream lines(output);
+  size_t kept = 0, changed = 0, recolored = 0;
+  for (std::string line; std::getline(lines, line);) {
+    double frame = 0;
+    size_t bytes = 0, positions = 0, masked = 0, colors = 0;
+    char state[16] = {};
+    if (std::sscanf(line.c_str(), "upload frame %lf: %zu bytes (positions %zu, masked matte %zu, colours %zu, static %15[a-z])",
+                    &frame, &bytes, &positions, &masked, &colors, state) != 6) {
+      continue;
+    }
+    if (std::string(state) == "kept") {
+      EXPECT_EQ(bytes, positions + masked + colors) << line;
+      ++kept;
+      recolored += colors > 0 ? 1 : 0;
+    } else {
+      EXPECT_GT(bytes, positions + masked + colors) << line;
+      ++changed;
+    }
+  }
+  EXPECT_GE(changed, 1u) << output;   // the first frame uploads everything
+  EXPECT_GE(kept, 1u) << output;
+  return recolored;
+}
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -74,8 +106,15 @@ void expectSameImage(const Case& c, const std::string& name) {
   const test::ViewerRun render = test::runCommand(std::string(HRT_CLI_PATH) + " render" + common + " -o " + test::quoted(software));
   ASSERT_EQ(render.status, 0) << render.output;
   const test::ViewerRun shot = test::runCommand(*prefix + HRT_VIEWER_PATH + common + (c.gpuSkinning ? " --gpu-skinning" : "") +
-                                                " --screenshot " + test::quoted(gl) + " --exit");
+                                                (c.from.empty() ? "" : " --from " + c.from) + " --screenshot " +
+                                                test::quoted(gl) + " --exit");
   ASSERT_EQ(shot.status, 0) << shot.output;
+  if (!c.from.empty()) {
+    const size_t recolored = expectUploads(shot.output);
+    if (c.recolored) {
+      EXPECT_GT(recolored, 0u) << shot.output;
+    }
+  }
 
   Result<image::Image> a = image::decodePng(readFile(software), software.string(), LoadLimits{});
   Result<image::Image> b = image::decodePng(readFile(gl), gl.string(), LoadLimits{});
@@ -113,6 +152,23 @@ TEST(ViewerScreenshot, DemoWaveZoomedTransparentMatchesSoftware) {
 // Skinned in the vertex shader from the bone matrices instead of the CPU-skinned vertices.
 TEST(ViewerScreenshot, DemoIdleGpuSkinningMatchesSoftware) {
   expectSameImage({kDemo, "Hop_Idle", "13", "256x256", "-60,100,60,240", "#202020", true}, "idle13gpu");
+}
+
+// Frames 1 to 12 drawn one after another, as a game draws them: frames that keep the static streams
+// upload only positions and masked matte coordinates, and the last still matches the software
+// rasteriser (cutters included).
+TEST(ViewerScreenshot, DemoIdleDrawnFrameAfterFrameUploadsPositionsOnly) {
+  Case c{kDemo, "Hop_Idle", "12", "256x256", "", "#336699"};
+  c.from = "1";
+  expectSameImage(c, "idle1to12");
+}
+
+// Hop_Walk fades its shadow: frames keep their static streams and upload new colours as well.
+TEST(ViewerScreenshot, DemoWalkDrawnFrameAfterFrameUploadsColoursWhenTheyChange) {
+  Case c{kDemo, "Hop_Walk", "8", "256x256", "", "#ffffff"};
+  c.from = "1";
+  c.recolored = true;
+  expectSameImage(c, "walk1to8");
 }
 
 void sampleCase(const std::string& sample, const std::string& clip, const std::string& frame, bool gpu,

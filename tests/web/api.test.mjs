@@ -143,6 +143,88 @@ test('bounds, hit tests, hull, locators, draw data and sheet pixels', async () =
   p.dispose();
 });
 
+test('draw data: dynamic positions and matte coordinates, colours and static streams under their versions', () => {
+  const p = hrt.loadBytes(tbg, 'demo.tbg');
+  // Hop_Idle's draw list stays for runs of frames and changes between them (its vertex count too),
+  // and its colours stay with it. Hop_Walk's draw list stays through frames 1…16, but it animates
+  // Hop_Shadow's opacity, so its colours change on every frame.
+  const expect = { Hop_Idle: { staticKept: 10, staticChanged: 2, colorKept: 10, colorChanged: 0 },
+                   Hop_Walk: { staticKept: 15, staticChanged: 0, colorKept: 0, colorChanged: 15 } };
+  const seen = new Set();   // versions of every instance: never shared by two
+  for (const [clip, minimum] of Object.entries(expect)) {
+    const i = p.createInstance().play(clip, { mode: 'loop' });
+    const mine = new Set();
+    let previous = null, staticKept = 0, staticChanged = 0, colorKept = 0, colorChanged = 0, moved = 0;
+    for (let f = 1; f <= 16; f++) {
+      i.seek(f).update(0);
+      const d = i.drawData(), vc = d.vertexCount;
+      assert.ok(d.positions instanceof Float32Array && d.positions.length === 2 * vc);
+      assert.ok(d.matteCoords instanceof Float32Array && d.matteCoords.length === 2 * vc);
+      assert.ok(d.colors instanceof Uint8Array && d.colors.length === 4 * vc);
+      assert.ok(d.uvs instanceof Float32Array && d.uvs.length === 2 * vc);
+      assert.ok(d.indices instanceof Uint32Array && d.indices.length % 3 === 0);
+      assert.ok(d.indices.every((k) => k < vc));
+      assert.ok(d.uvs.every((t) => t >= 0 && t <= 1), 'UVs within the sheet');
+      for (let k = 0; k < vc; k++) {
+        const [r, g, bl, a] = d.colors.subarray(4 * k, 4 * k + 4);
+        assert.ok(r <= a && g <= a && bl <= a, 'premultiplied colours');
+      }
+      assert.ok(d.colors.some((c, k) => k % 4 === 3 && c === 255), 'opaque vertices');
+      assert.ok(Number.isSafeInteger(d.staticVersion) && d.staticVersion > 0);
+      assert.ok(Number.isSafeInteger(d.colorVersion) && d.colorVersion > 0);
+      assert.ok(d.maskedFirst < d.maskedEnd && d.maskedEnd <= vc, 'the demo has masked draws');
+      for (let k = 0; k < vc; k++) {
+        if (k < d.maskedFirst || k >= d.maskedEnd) assert.ok(d.matteCoords[2 * k] === 0 && d.matteCoords[2 * k + 1] === 0);
+      }
+      const b = d.batches;
+      assert.equal(b[0].firstIndex, 0);
+      assert.equal(b[b.length - 1].firstIndex + b[b.length - 1].indexCount, d.indices.length);
+      for (const v of [d.staticVersion, d.colorVersion]) {
+        if (!mine.has(v)) assert.ok(!seen.has(v), `${clip} frame ${f}: version ${v} is another instance's too`);
+        mine.add(v);
+      }
+      const now = { version: d.staticVersion, colorVersion: d.colorVersion, batches: b, colors: d.colors.slice(),
+        uvs: d.uvs.slice(), indices: d.indices.slice(), positions: d.positions.slice(), masked: [d.maskedFirst, d.maskedEnd] };
+      if (previous) {
+        if (now.version === previous.version) {
+          // An unchanged version promises unchanged static streams.
+          staticKept++;
+          assert.equal(now.batches, previous.batches, 'the same batches array while the version stays');
+          assert.deepEqual(now.uvs, previous.uvs);
+          assert.deepEqual(now.indices, previous.indices);
+          assert.deepEqual(now.masked, previous.masked);
+          if (now.colorVersion === previous.colorVersion) colorKept++;
+          else colorChanged++;
+        } else {
+          staticChanged++;
+          assert.notEqual(now.colorVersion, previous.colorVersion, `${clip} frame ${f}: a static change comes with a colour change`);
+        }
+        // An unchanged colour version promises unchanged colours.
+        if (now.colorVersion === previous.colorVersion) assert.deepEqual(now.colors, previous.colors);
+        if (now.positions.some((x, k) => x !== previous.positions[k])) moved++;
+      }
+      previous = now;
+    }
+    for (const v of mine) seen.add(v);
+    console.log(`[web] ${clip} frames 2…16: static part kept on ${staticKept}, changed on ${staticChanged}; ` +
+      `with the static part kept, colours kept on ${colorKept}, changed on ${colorChanged}; positions moved on ${moved}`);
+    assert.ok(staticKept >= minimum.staticKept, `${clip}: the static part kept on only ${staticKept} of 15 frames`);
+    assert.ok(staticChanged >= minimum.staticChanged, `${clip}: the static part changed on only ${staticChanged} of 15 frames`);
+    assert.ok(colorKept >= minimum.colorKept, `${clip}: the colours kept on only ${colorKept} of 15 frames`);
+    assert.ok(colorChanged >= minimum.colorChanged, `${clip}: the colours alone changed on only ${colorChanged} of 15 frames`);
+    assert.ok(moved >= 10, `${clip}: positions moved on only ${moved} of 15 frames`);
+    i.dispose();
+  }
+  // Two instances at the same frame of the same clip share no version.
+  const [x, y] = [p.createInstance(), p.createInstance()];
+  for (const i of [x, y]) i.play('Hop_Walk').seek(3).update(0);
+  const dx = x.drawData(), colors = dx.colors.slice(), dy = y.drawData();   // (y may grow the memory)
+  assert.deepEqual(dy.colors, colors);
+  assert.notEqual(dx.staticVersion, dy.staticVersion);
+  assert.notEqual(dx.colorVersion, dy.colorVersion);
+  p.dispose();
+});
+
 test('every error is an HrtError with hrt\'s message; disposed handles throw', () => {
   assert.throws(() => hrt.loadBytes(new Uint8Array([1, 2, 3]), 'broken.tbg'),
                 (e) => e.name === 'HrtError' && /^broken\.tbg: not a ZIP archive/.test(e.message) && e.statusName === 'HRT_ERROR_UNSUPPORTED');

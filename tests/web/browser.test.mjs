@@ -112,6 +112,104 @@ for (const [clip, frame, file] of goldens) {
   });
 }
 
+// While the draw list stays, a frame uploads the positions, the masked vertices' matte
+// coordinates and, when colorVersion changed, the colours; the UVs, every matte coordinate and the
+// indices go up only when staticVersion changes (or the buffers grow). Hop_Idle's draw list stays
+// for runs of frames and changes between them (its vertex count too, so the buffers grow), and its
+// colours stay with it. Hop_Walk's draw list stays through frames 1…16, but it animates
+// Hop_Shadow's opacity, so its colours change on every frame. Either way the pixels must be those
+// of a fresh instance, whose buffers get every stream.
+for (const [clip, minimum] of [['Hop_Idle', { staticKept: 10, colorKept: 10, colorChanged: 0 }],
+                               ['Hop_Walk', { staticKept: 15, colorKept: 0, colorChanged: 15 }]]) {
+  test(`${clip}: the renderer uploads the colours only when colorVersion changes, the static streams only when staticVersion does, and draws the same`, async () => {
+    const r = await page.evaluate((clip) => {
+      const h = window.hrtPlayer, renderer = h.renderer, gl = renderer.gl;
+      const width = 256, height = 320, view = [-200, -230, 200, 270], background = '#f4f1ea';
+      const read = () => {
+        const px = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return px;
+      };
+      h.still({ clip, frame: 1, width, height, view, background });   // sizes the canvas, stops the loop
+      // hrt::viewTransform of `view` (webgl-renderer.mjs viewTransform), as still() draws with.
+      const m = { a: width / (view[2] - view[0]), b: 0, c: 0, d: -height / (view[3] - view[1]) };
+      m.tx = -view[0] * m.a;
+      m.ty = -view[3] * m.d;
+      const inst = h.state.project.createInstance().play(clip, { mode: 'loop' });
+      const frames = [];
+      try {
+        for (let f = 1; f <= 16; f++) {
+          inst.seek(f).update(0);
+          const d = inst.drawData();
+          const frame = { frame: f, version: d.staticVersion, colorVersion: d.colorVersion, vertices: d.vertexCount,
+            indices: d.indices.length, masked: d.maskedEnd - d.maskedFirst };
+          renderer.begin([0xf4 / 255, 0xf1 / 255, 0xea / 255, 1]);
+          renderer.draw(inst, m);
+          Object.assign(frame, renderer.stats);
+          const drawn = read();
+          // The same frame from a fresh instance, whose buffers get every stream.
+          const fresh = h.still({ clip, frame: f, width, height, view, background });
+          const stride = width * 4;
+          let differing = 0;
+          for (let y = 0; y < height; y++) {
+            const row = drawn.subarray((height - 1 - y) * stride, (height - y) * stride);
+            const want = fresh.subarray(y * stride, (y + 1) * stride);
+            for (let x = 0; x < stride; x++) if (row[x] !== want[x]) differing++;
+          }
+          frame.differing = differing;
+          frames.push(frame);
+        }
+      } finally {
+        inst.dispose();
+      }
+      return frames;
+    }, clip);
+    let staticKept = 0, colorKept = 0, colorChanged = 0;
+    for (const [k, f] of r.entries()) {
+      const colours = f.vertices * 4;                             // r, g, b, a a vertex
+      const whole = f.vertices * (8 + 8) + f.indices * 4;         // UVs, every matte coordinate, indices
+      assert.equal(f.differing, 0, `frame ${f.frame}: ${f.differing} channels differ from a fresh instance's`);
+      if (k > 0 && f.version === r[k - 1].version) {
+        staticKept++;
+        assert.equal(f.staticUploads, 0, `frame ${f.frame}: static streams uploaded again`);
+        assert.equal(f.staticBytesUploaded, 0, `frame ${f.frame}: static streams uploaded again`);
+        if (f.colorVersion === r[k - 1].colorVersion) {
+          colorKept++;
+          assert.equal(f.colorUploads, 0, `frame ${f.frame}: colours uploaded again`);
+          assert.equal(f.colorBytesUploaded, 0, `frame ${f.frame}: colours uploaded again`);
+          assert.equal(f.bytesUploaded, f.vertices * 8 + f.masked * 8, `frame ${f.frame}`);
+        } else {
+          colorChanged++;
+          assert.equal(f.colorUploads, 1, `frame ${f.frame}`);
+          assert.equal(f.colorBytesUploaded, colours, `frame ${f.frame}`);
+          assert.equal(f.bytesUploaded, f.vertices * 8 + colours + f.masked * 8, `frame ${f.frame}`);
+        }
+      } else {
+        // A static change comes with a colour change: both go up, the whole matte stream with them.
+        if (k > 0) assert.notEqual(f.colorVersion, r[k - 1].colorVersion, `frame ${f.frame}: static change without a colour change`);
+        assert.equal(f.staticUploads, 1, `frame ${f.frame}`);
+        assert.equal(f.staticBytesUploaded, whole, `frame ${f.frame}`);
+        assert.equal(f.colorUploads, 1, `frame ${f.frame}`);
+        assert.equal(f.colorBytesUploaded, colours, `frame ${f.frame}`);
+        assert.equal(f.bytesUploaded, f.vertices * 8 + colours + whole, `frame ${f.frame}`);
+      }
+    }
+    const kept = (same) => r.find((f, k) => k > 0 && f.version === r[k - 1].version &&
+      (f.colorVersion === r[k - 1].colorVersion) === same);
+    const still = kept(true), tinted = kept(false);
+    console.log(`[web] ${clip} upload per frame: ` +
+      (still ? `${still.bytesUploaded} bytes while the draw list and colours stay (${still.vertices} positions × 8 + ` +
+        `${still.masked} masked matte coordinates × 8), ` : '') +
+      (tinted ? `${tinted.bytesUploaded} while the draw list stays and the colours change (${tinted.vertices} ` +
+        `positions × 8 + colours × 4 + ${tinted.masked} masked matte coordinates × 8), ` : '') +
+      `${r[0].bytesUploaded} with the static streams (${r[0].vertices} vertices, ${r[0].indices} indices); ` +
+      `static part kept on ${staticKept} of 15 frames, colours kept on ${colorKept}, colours alone changed on ${colorChanged}`);
+    assert.ok(staticKept >= minimum.staticKept, `the static part kept on only ${staticKept} of 15 frames`);
+    assert.ok(colorKept >= minimum.colorKept, `the colours kept on only ${colorKept} of 15 frames`);
+    assert.ok(colorChanged >= minimum.colorChanged, `the colours alone changed on only ${colorChanged} of 15 frames`);
+  });
+}
+
 async function drop(name) {
   await page.evaluate(async (name) => {
     const bytes = await (await fetch(`/data/${name}`)).arrayBuffer();

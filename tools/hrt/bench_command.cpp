@@ -309,7 +309,7 @@ int runBench(const BenchArgs& args) {
     pose.evaluate(f);
     builder.build(pose, data);
     draws += static_cast<double>(pose.draws().size());
-    vertices += static_cast<double>(data.vertices.size());
+    vertices += static_cast<double>(data.vertexCount());
   }
   const long allocationsBefore = allocationCount();
   for (double f : frames) {

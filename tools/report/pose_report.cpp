@@ -206,7 +206,7 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
         builder.append(pose, di, 1, drawn);
       }
       // A deformed draw the builder could not draw (no triangles) has no mesh, as in a game.
-      if (d.bones.count == 0 || drawn.vertices.size() != static_cast<size_t>(grid.cols) * static_cast<size_t>(grid.rows)) {
+      if (d.bones.count == 0 || drawn.positions.size() != static_cast<size_t>(grid.cols) * static_cast<size_t>(grid.rows)) {
         w.raw("null");
       } else {
         w.raw("{");
@@ -221,11 +221,11 @@ Result<std::string> poseReport(const Project& pr, Index clipIndex, const PoseRep
         w.raw(",");
         w.key("xy");
         w.raw("[");
-        for (size_t k = 0; k < drawn.vertices.size(); ++k) {
+        for (size_t k = 0; k < drawn.positions.size(); ++k) {
           if (k) w.raw(",");
-          w.number(drawn.vertices[k].x);
+          w.number(drawn.positions[k].x);
           w.raw(",");
-          w.number(drawn.vertices[k].y);
+          w.number(drawn.positions[k].y);
         }
         w.raw("]}");
       }

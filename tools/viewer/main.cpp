@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   app.add_flag("--gpu-skinning", o.gpuSkinning, "skin deformed drawings in the vertex shader");
   app.add_option("--screenshot", o.screenshot, "write a PNG: with --exit the frame alone, else the window");
   app.add_flag("--exit", o.exit, "with --screenshot: render one frame without the UI, then exit");
+  app.add_option("--from", o.from,
+                 "with --exit: first draw frames FROM, FROM+1, ... before --frame, printing each draw's upload");
   app.add_option("--script", o.script, "test mode: ';'-separated commands, one per frame (docs/viewer.md)");
   app.add_option("--frames", o.frames, "quit after this many frames");
   CLI11_PARSE(app, argc, argv);

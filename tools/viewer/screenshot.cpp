@@ -3,6 +3,7 @@
 #include "screenshot.hpp"
 
 #include <cstdio>
+#include <vector>
 
 #include "gl_window.hpp"
 #include "hrt/gl_renderer.hpp"
@@ -61,12 +62,31 @@ int runScreenshot(const ViewerOptions& o) {
   Status made = target.resize(framing.width, framing.height);
   if (!made) return fail(made.error().toString());
 
-  pose.evaluate(o.frame);
-  builder.build(pose, data);
-  target.clear(background);
   const Bounds& v = framing.view;
-  (*renderer)->draw(data, viewTransform(v.x0, v.y0, v.x1, v.y1, framing.width, framing.height), framing.width,
-                    framing.height, o.gpuSkinning);
+  const Affine toPixels = viewTransform(v.x0, v.y0, v.x1, v.y1, framing.width, framing.height);
+  // With --from, the frames before are drawn first, each built over the last, as a game does: the
+  // renderer then uploads the static streams only when their version changes.
+  std::vector<double> frames;
+  if (o.from >= 0) {
+    for (double f = o.from; f < o.frame && frames.size() < 10000; f += 1) frames.push_back(f);
+  }
+  frames.push_back(o.frame);
+  uint64_t uploadedVersion = 0, uploadedColors = 0;
+  for (double f : frames) {
+    pose.evaluate(f);
+    builder.build(pose, data);
+    target.clear(background);
+    (*renderer)->draw(data, toPixels, framing.width, framing.height, o.gpuSkinning);
+    if (o.from < 0) continue;
+    const size_t positions = data.positions.size() * sizeof(VertexPosition);
+    const size_t masked = size_t{data.maskedVertices.end - data.maskedVertices.first} * sizeof(MatteCoord);
+    const size_t colors = data.colorVersion == uploadedColors ? 0 : data.colors.size() * sizeof(VertexColor);
+    std::printf("upload frame %g: %zu bytes (positions %zu, masked matte %zu, colours %zu, static %s)\n", f,
+                (*renderer)->uploadedBytes(), positions, masked, colors,
+                data.staticVersion == uploadedVersion ? "kept" : "changed");
+    uploadedVersion = data.staticVersion;
+    uploadedColors = data.colorVersion;
+  }
   RasterImage image;
   target.read(image);
   Status written = tools::writePng(image, o.screenshot);

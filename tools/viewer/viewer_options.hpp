@@ -19,6 +19,7 @@ struct ViewerOptions {
   bool gpuSkinning = false;
   std::string screenshot;     // PNG to write
   bool exit = false;          // with --screenshot: render one frame without the UI and exit
+  double from = -1;           // with --exit and ≥ 0: first draw every frame from here up to `frame`
   std::string script;         // interactive test mode: commands run one per frame (ui_script.hpp)
   int frames = 0;             // interactive: quit after this many frames (0: run until closed)
 };

@@ -116,12 +116,34 @@ export interface Batch {
   matteRect: [number, number, number, number];
 }
 
+/** One frame's draw data in three parts (capi/hrt.h hrt_draw_data): upload the dynamic part every
+ *  frame, the colours when colorVersion differs from the one last uploaded, and the static part
+ *  when staticVersion does. Versions are never shared by two instances. */
 export interface DrawData {
+  /** Vertices in positions, matteCoords, colors and uvs each. */
   vertexCount: number;
-  /** 28 bytes a vertex: x, y, u, v, mu, mv (float32), r, g, b, a (premultiplied bytes). */
-  vertices: Uint8Array;
+  /** Dynamic: x, y (float32) a vertex, world space (y up), skinned. */
+  positions: Float32Array;
+  /** Dynamic: mu, mv (float32) a vertex, the matte's texture coordinates. Only those in
+   *  [maskedFirst, maskedEnd) change from frame to frame; the others stay 0. */
+  matteCoords: Float32Array;
+  /** The vertices of masked draws; maskedFirst >= maskedEnd when there are none. */
+  maskedFirst: number;
+  maskedEnd: number;
+  /** Colours: r, g, b, a (premultiplied bytes, tint × opacity) a vertex. */
+  colors: Uint8Array;
+  /** Changes whenever colors does (an opacity or the tint changed, or the static part did). */
+  colorVersion: number;
+  /** Static: u, v (float32) a vertex, in the batch's sheet. */
+  uvs: Float32Array;
+  /** Static: triangles, counter-clockwise in world space. */
   indices: Uint32Array;
-  batches: Batch[];
+  /** Static, in draw order (back to front); the same frozen array until staticVersion changes. */
+  batches: readonly Readonly<Batch>[];
+  /** Changes whenever what is drawn changes (draws, sprites, masks, winding), and with it uvs,
+   *  indices, batches, the masked range or the matte coordinates outside it; colorVersion
+   *  changes with it. */
+  staticVersion: number;
 }
 
 export interface Locator { x: number; y: number; z: number; rotation: number; scaleX: number; scaleY: number; }
@@ -151,7 +173,8 @@ export interface Instance {
   on(type: EventType | '*', listener: (event: HrtEvent, instance: Instance) => void): () => void;
   /** Advances time and returns this step's events (also given to the listeners). */
   update(seconds: number): HrtEvent[];
-  /** Views into the module's memory, valid until the instance next changes. */
+  /** Views into the module's memory, valid until the instance next changes (or the module's
+   *  memory grows). */
   drawData(): DrawData;
   bounds(): Bounds;
   nodeAt(x: number, y: number): { node: string; nodeIndex: number; prop: number | null } | null;
@@ -181,10 +204,17 @@ export class WebGLRenderer {
   });
   readonly gl: WebGL2RenderingContext;
   readonly lost: boolean;
+  /** Since the last begin(): bytes uploaded to buffers in all; the part of them that was colours,
+   *  and the draws that uploaded those; the part that was static streams (UVs, every matte
+   *  coordinate, indices), and the draws that uploaded those. */
+  readonly stats: { bytesUploaded: number; colorBytesUploaded: number; colorUploads: number;
+    staticBytesUploaded: number; staticUploads: number };
   /** Clears to a straight RGBA colour; false while the context is lost. */
   begin(clear?: [number, number, number, number]): boolean;
   /** Draws an instance's current frame, world → pixels (y down) by worldToPixel. */
   draw(instance: Instance, worldToPixel: Affine): void;
-  /** Frees a project's textures (before disposing it). */
+  /** Frees a project's textures and its instances' buffers (before disposing it). */
   forget(project: Project): void;
+  /** Frees one instance's buffers; begin() frees those of disposed instances itself. */
+  release(instance: Instance): void;
 }

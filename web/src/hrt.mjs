@@ -350,6 +350,7 @@ class Instance {
     this.disposed = false;
     this.options = this.hrt.m._malloc(L.PLAY_OPTIONS.size);
     this.drawStruct = this.hrt.m._malloc(L.DRAW_DATA.size);
+    this.batchCache = null;   // drawData()'s batches, kept while staticVersion stays
   }
 
   get live() {
@@ -460,23 +461,44 @@ class Instance {
   readInt(fn) { this.hrt.check(fn(this.live, this.hrt.scratch)); return this.hrt.i32(this.hrt.scratch); }
 
   // The current frame's draw data as views into the module's memory, valid until the instance
-  // next changes: {vertices: Uint8Array (28 bytes each, capi/hrt.h hrt_vertex), indices:
-  // Uint32Array, batches: [{sheet, firstIndex, indexCount, mask, matteSheet, matteRect}]}.
+  // next changes (and until the module's memory grows: take the views again then). Three parts, as
+  // capi/hrt.h hrt_draw_data:
+  //   dynamic, rewritten every frame: positions (Float32Array, x, y per vertex, world, skinned) and
+  //     matteCoords (Float32Array, mu, mv per vertex; only [maskedFirst, maskedEnd) change from
+  //     frame to frame, the others stay 0);
+  //   colours, rewritten when an opacity or the tint changes (or the static part does), and then
+  //     colorVersion changes too: colors (Uint8Array, r, g, b, a premultiplied bytes per vertex);
+  //   static, rewritten only when what is drawn changes, and then staticVersion changes too (and
+  //     colorVersion with it): uvs (Float32Array, u, v per vertex), indices (Uint32Array), the
+  //     matte coordinates outside the masked range, and batches ([{sheet, firstIndex, indexCount,
+  //     mask, matteSheet, matteRect}], the same array until staticVersion changes).
+  // vertexCount counts the vertices of positions, matteCoords, colors and uvs each. The versions
+  // are the uint64_t's as numbers, never shared by two instances.
   drawData() {
-    const h = this.hrt, d = this.drawStruct, D = L.DRAW_DATA, B = L.BATCH;
+    const h = this.hrt, d = this.drawStruct, D = L.DRAW_DATA;
     h.check(h.m._hrt_instance_draw_data(this.live, d));
-    const vp = h.u32(d + D.vertices), vc = h.u32(d + D.vertexCount);
-    const ip = h.u32(d + D.indices), ic = h.u32(d + D.indexCount);
+    const buffer = h.m.HEAPU8.buffer;
+    const u64 = (p) => h.u32(p) + h.u32(p + 4) * 0x100000000;
+    const vc = h.u32(d + D.vertexCount), ic = h.u32(d + D.indexCount);
+    const version = u64(d + D.staticVersion);
     const bp = h.u32(d + D.batches), bc = h.u32(d + D.batchCount);
-    const batches = [];
-    for (let i = 0; i < bc; i++) {
-      const b = bp + i * B.size;
-      batches.push({ sheet: h.u32(b + B.sheet), firstIndex: h.u32(b + B.firstIndex), indexCount: h.u32(b + B.indexCount),
-        mask: h.u8()[b + B.mask], matteSheet: h.u32(b + B.matteSheet),
-        matteRect: [h.f32(b + B.matteRect), h.f32(b + B.matteRect + 4), h.f32(b + B.matteRect + 8), h.f32(b + B.matteRect + 12)] });
+    // The batches are static too: parsed again only when they change.
+    const cache = this.batchCache;
+    if (!cache || cache.version !== version || cache.pointer !== bp || cache.count !== bc) {
+      this.batchCache = { version, pointer: bp, count: bc, batches: Object.freeze(readBatches(h, bp, bc)) };
     }
-    return { vertexCount: vc, vertices: h.u8().subarray(vp, vp + vc * L.VERTEX.size),
-      indices: new Uint32Array(h.m.HEAPU8.buffer, ip, ic), batches };
+    return {
+      vertexCount: vc,
+      positions: new Float32Array(buffer, h.u32(d + D.positions), vc * 2),
+      matteCoords: new Float32Array(buffer, h.u32(d + D.matteCoords), vc * 2),
+      maskedFirst: h.u32(d + D.maskedFirst), maskedEnd: h.u32(d + D.maskedEnd),
+      colors: new Uint8Array(buffer, h.u32(d + D.colors), vc * L.VERTEX_COLOR.size),
+      colorVersion: u64(d + D.colorVersion),
+      uvs: new Float32Array(buffer, h.u32(d + D.uvs), vc * 2),
+      indices: new Uint32Array(buffer, h.u32(d + D.indices), ic),
+      batches: this.batchCache.batches,
+      staticVersion: version,
+    };
   }
 
   bounds() {
@@ -562,6 +584,18 @@ class Instance {
     this.disposed = true;
     this.project.instances.delete(this);
   }
+}
+
+function readBatches(h, bp, bc) {
+  const B = L.BATCH, batches = [];
+  for (let i = 0; i < bc; i++) {
+    const b = bp + i * B.size;
+    batches.push(Object.freeze({ sheet: h.u32(b + B.sheet), firstIndex: h.u32(b + B.firstIndex),
+      indexCount: h.u32(b + B.indexCount), mask: h.u8()[b + B.mask], matteSheet: h.u32(b + B.matteSheet),
+      matteRect: Object.freeze([h.f32(b + B.matteRect), h.f32(b + B.matteRect + 4), h.f32(b + B.matteRect + 8),
+        h.f32(b + B.matteRect + 12)]) }));
+  }
+  return batches;
 }
 
 function safeName(name) {

@@ -10,9 +10,13 @@ export const PLAY_OPTIONS = { size: 56, mode: 0, passes: 4, reverse: 8, firstFra
   frameRate: 40, wholeFrames: 48 };
 export const EVENT = { size: 56, type: 0, clip: 4, clipName: 8, frame: 16, secondsAgo: 24, prop: 32, marker: 36,
   soundName: 40, soundPath: 44, soundOffset: 48 };
-export const DRAW_DATA = { size: 24, vertices: 0, vertexCount: 4, indices: 8, indexCount: 12, batches: 16, batchCount: 20 };
+export const DRAW_DATA = { size: 64, positions: 0, matteCoords: 4, vertexCount: 8, maskedFirst: 12, maskedEnd: 16,
+  colors: 20, colorVersion: 24, uvs: 32, indices: 36, indexCount: 40, batches: 44, batchCount: 48, staticVersion: 56 };
 export const BATCH = { size: 36, sheet: 0, firstIndex: 4, indexCount: 8, mask: 12, matteSheet: 16, matteRect: 20 };
-export const VERTEX = { size: 28, position: 0, uv: 8, matteUv: 16, colour: 24 };
+export const VERTEX_POSITION = { size: 8, x: 0, y: 4 };
+export const VERTEX_COLOR = { size: 4, r: 0, g: 1, b: 2, a: 3 };
+export const VERTEX_UV = { size: 8, u: 0, v: 4 };
+export const MATTE_COORD = { size: 8, mu: 0, mv: 4 };
 export const LOCATOR = { size: 48, x: 0, y: 8, z: 16, rotation: 24, scaleX: 32, scaleY: 40 };
 export const NODE_HIT = { size: 16, nodeName: 0, node: 4, poseIndex: 8, prop: 12 };
 export const ANCHOR_INFO = { size: 8, node: 0, play: 4 };

@@ -51,12 +51,20 @@ HRT_AT(hrt_event, sound_name, 40);
 HRT_AT(hrt_event, sound_path, 44);
 HRT_AT(hrt_event, sound_offset, 48);
 
-static_assert(sizeof(hrt_draw_data) == 24);
-HRT_AT(hrt_draw_data, vertex_count, 4);
-HRT_AT(hrt_draw_data, indices, 8);
-HRT_AT(hrt_draw_data, index_count, 12);
-HRT_AT(hrt_draw_data, batches, 16);
-HRT_AT(hrt_draw_data, batch_count, 20);
+static_assert(sizeof(hrt_draw_data) == 64);
+HRT_AT(hrt_draw_data, positions, 0);
+HRT_AT(hrt_draw_data, matte_coords, 4);
+HRT_AT(hrt_draw_data, vertex_count, 8);
+HRT_AT(hrt_draw_data, masked_first, 12);
+HRT_AT(hrt_draw_data, masked_end, 16);
+HRT_AT(hrt_draw_data, colors, 20);
+HRT_AT(hrt_draw_data, color_version, 24);   // uint64_t: 8-aligned
+HRT_AT(hrt_draw_data, uvs, 32);
+HRT_AT(hrt_draw_data, indices, 36);
+HRT_AT(hrt_draw_data, index_count, 40);
+HRT_AT(hrt_draw_data, batches, 44);
+HRT_AT(hrt_draw_data, batch_count, 48);
+HRT_AT(hrt_draw_data, static_version, 56);  // uint64_t: 4 bytes of padding before it
 
 static_assert(sizeof(hrt_batch) == 36);
 HRT_AT(hrt_batch, first_index, 4);
@@ -65,10 +73,17 @@ HRT_AT(hrt_batch, mask, 12);
 HRT_AT(hrt_batch, matte_sheet, 16);
 HRT_AT(hrt_batch, matte_rect, 20);
 
-static_assert(sizeof(hrt_vertex) == 28);
-HRT_AT(hrt_vertex, u, 8);
-HRT_AT(hrt_vertex, mu, 16);
-HRT_AT(hrt_vertex, r, 24);
+static_assert(sizeof(hrt_vertex_position) == 8);
+HRT_AT(hrt_vertex_position, y, 4);
+static_assert(sizeof(hrt_vertex_color) == 4);
+HRT_AT(hrt_vertex_color, r, 0);
+HRT_AT(hrt_vertex_color, g, 1);
+HRT_AT(hrt_vertex_color, b, 2);
+HRT_AT(hrt_vertex_color, a, 3);
+static_assert(sizeof(hrt_vertex_uv) == 8);
+HRT_AT(hrt_vertex_uv, v, 4);
+static_assert(sizeof(hrt_matte_coord) == 8);
+HRT_AT(hrt_matte_coord, mv, 4);
 
 static_assert(sizeof(hrt_locator) == 48);
 HRT_AT(hrt_locator, rotation_degrees, 24);

@@ -3,6 +3,12 @@
 // ONE_MINUS_SRC_ALPHA), bilinear clamp-to-edge textures, cutter and inverse-cutter mattes in the
 // fragment shader with the software rasteriser's matte clamp. Any number of characters share the
 // one context; textures are cached per project and rebuilt after a context loss.
+//
+// Each instance has its own buffers, one per stream of its draw data (Instance.drawData()): the
+// positions go up every frame, the matte coordinates of its masked vertices too, the colours only
+// when the draw data's colorVersion differs from the one their buffer holds, and the UVs, all the
+// matte coordinates and the indices only when its staticVersion does (and everything when the
+// buffers grow). renderer.stats counts the bytes since begin().
 
 const VERTEX_SHADER = `#version 300 es
 layout(location = 0) in vec2 aPosition;   // world, skinned on the CPU
@@ -70,12 +76,18 @@ export class WebGLRenderer {
     this.canvas = canvas;
     this.options = options;
     this.textures = new Map();   // project -> Map(sheet -> {texture, width, height})
+    this.buffers = new Map();    // instance -> its buffer set (bufferSet)
+    // Since the last begin(): bytes given to bufferSubData in all; the part of them that was
+    // colours, and the draws that uploaded those; the part that was static streams (UVs, every
+    // matte coordinate, indices), and the draws that uploaded those.
+    this.stats = { bytesUploaded: 0, colorBytesUploaded: 0, colorUploads: 0, staticBytesUploaded: 0, staticUploads: 0 };
     this.lost = false;
     this.frameWorldToPixel = null;
     canvas.addEventListener?.('webglcontextlost', (e) => {
       e.preventDefault();        // lets the browser restore the context later
       this.lost = true;
       this.textures.clear();
+      this.buffers.clear();      // gone with the context
       options.onContextLost?.();
     });
     canvas.addEventListener?.('webglcontextrestored', () => {
@@ -93,28 +105,12 @@ export class WebGLRenderer {
     if (!gl) throw new Error('WebGL2 is not available');
     this.gl = gl;
     this.lost = gl.isContextLost();
+    this.buffers.clear();
     if (this.lost) return;
     this.program = link(gl, VERTEX_SHADER, FRAGMENT_SHADER);
     const u = (n) => gl.getUniformLocation(this.program, n);
     this.u = { toNdcX: u('uToNdcX'), toNdcY: u('uToNdcY'), texture: u('uTexture'), matte: u('uMatte'), add: u('uAdd'),
       mult: u('uMult'), hasMatte: u('uHasMatte'), matteClamp: u('uMatteClamp') };
-    this.vao = gl.createVertexArray();
-    this.vertexBuffer = gl.createBuffer();
-    this.indexBuffer = gl.createBuffer();
-    this.vertexCapacity = 0;
-    this.indexCapacity = 0;
-    gl.bindVertexArray(this.vao);
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.vertexBuffer);
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, this.indexBuffer);
-    gl.enableVertexAttribArray(0);
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 28, 0);
-    gl.enableVertexAttribArray(1);
-    gl.vertexAttribPointer(1, 2, gl.FLOAT, false, 28, 8);
-    gl.enableVertexAttribArray(2);
-    gl.vertexAttribPointer(2, 2, gl.FLOAT, false, 28, 16);
-    gl.enableVertexAttribArray(3);
-    gl.vertexAttribPointer(3, 4, gl.UNSIGNED_BYTE, true, 28, 24);
-    gl.bindVertexArray(null);
     gl.useProgram(this.program);
     gl.uniform1i(this.u.texture, 0);
     gl.uniform1i(this.u.matte, 1);
@@ -153,11 +149,109 @@ export class WebGLRenderer {
     if (!sheets) return;
     if (!this.lost) for (const t of sheets.values()) if (t) this.gl.deleteTexture(t.texture);
     this.textures.delete(project);
+    for (const instance of this.buffers.keys()) if (instance.project === project) this.release(instance);
+  }
+
+  // The buffers of one instance: a vertex array over a position buffer (8 bytes a vertex: x, y
+  // float32), a colour buffer (4: the premultiplied colour's bytes), a UV buffer (8: u, v float32),
+  // a matte coordinate buffer (8: mu, mv float32) and an index buffer. `colorVersion` and
+  // `staticVersion` are the versions of the draw data their streams hold.
+  bufferSet(instance) {
+    let set = this.buffers.get(instance);
+    if (set) return set;
+    const gl = this.gl;
+    set = { vao: gl.createVertexArray(), positions: gl.createBuffer(), colors: gl.createBuffer(), uvs: gl.createBuffer(),
+      matteCoords: gl.createBuffer(), indices: gl.createBuffer(), vertexCapacity: 0, indexCapacity: 0,
+      colorVersion: null, staticVersion: null, vertexCount: 0, indexCount: 0 };
+    gl.bindVertexArray(set.vao);
+    const attribute = (buffer, location, size, type, normalised, stride) => {
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+      gl.enableVertexAttribArray(location);
+      gl.vertexAttribPointer(location, size, type, normalised, stride, 0);
+    };
+    attribute(set.positions, 0, 2, gl.FLOAT, false, 8);
+    attribute(set.uvs, 1, 2, gl.FLOAT, false, 8);
+    attribute(set.matteCoords, 2, 2, gl.FLOAT, false, 8);
+    attribute(set.colors, 3, 4, gl.UNSIGNED_BYTE, true, 4);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, set.indices);
+    gl.bindVertexArray(null);
+    this.buffers.set(instance, set);
+    return set;
+  }
+
+  // Frees an instance's buffers (begin() also frees those of disposed instances).
+  release(instance) {
+    const set = this.buffers.get(instance);
+    if (!set) return;
+    this.buffers.delete(instance);
+    if (this.lost) return;
+    const gl = this.gl;
+    gl.deleteVertexArray(set.vao);
+    for (const b of [set.positions, set.colors, set.uvs, set.matteCoords, set.indices]) gl.deleteBuffer(b);
+  }
+
+  // Brings an instance's buffers up to its draw data `data`; the vertex array is bound. Version 0
+  // (never given by hrt after a build) is uploaded every time, as the OpenGL backend does.
+  upload(set, data) {
+    const gl = this.gl, stats = this.stats;
+    const vc = data.vertexCount, ic = data.indices.length;
+    let whole = data.staticVersion === 0 || set.staticVersion !== data.staticVersion || set.vertexCount !== vc ||
+      set.indexCount !== ic;
+    if (vc > set.vertexCapacity) {
+      // New storage has lost the old contents: every stream goes up again.
+      set.vertexCapacity = Math.max(vc, set.vertexCapacity * 2);
+      for (const [buffer, bytes, usage] of [[set.positions, 8, gl.DYNAMIC_DRAW], [set.colors, 4, gl.DYNAMIC_DRAW],
+        [set.uvs, 8, gl.STATIC_DRAW], [set.matteCoords, 8, gl.DYNAMIC_DRAW]]) {
+        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+        gl.bufferData(gl.ARRAY_BUFFER, set.vertexCapacity * bytes, usage);
+      }
+      whole = true;
+    }
+    if (ic > set.indexCapacity) {
+      set.indexCapacity = Math.max(ic, set.indexCapacity * 2);
+      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, set.indexCapacity * 4, gl.STATIC_DRAW);
+      whole = true;
+    }
+    gl.bindBuffer(gl.ARRAY_BUFFER, set.positions);
+    gl.bufferSubData(gl.ARRAY_BUFFER, 0, data.positions);
+    stats.bytesUploaded += data.positions.byteLength;
+    // A static change comes with a colour change; uploading the colours with it keeps that true
+    // for the buffers too.
+    if (whole || data.colorVersion === 0 || set.colorVersion !== data.colorVersion) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, set.colors);
+      gl.bufferSubData(gl.ARRAY_BUFFER, 0, data.colors);
+      stats.bytesUploaded += data.colors.byteLength;
+      stats.colorBytesUploaded += data.colors.byteLength;
+      stats.colorUploads++;
+      set.colorVersion = data.colorVersion;
+    }
+    gl.bindBuffer(gl.ARRAY_BUFFER, set.matteCoords);
+    if (whole) {
+      gl.bufferSubData(gl.ARRAY_BUFFER, 0, data.matteCoords);
+      gl.bindBuffer(gl.ARRAY_BUFFER, set.uvs);
+      gl.bufferSubData(gl.ARRAY_BUFFER, 0, data.uvs);
+      gl.bufferSubData(gl.ELEMENT_ARRAY_BUFFER, 0, data.indices);
+      const bytes = data.matteCoords.byteLength + data.uvs.byteLength + data.indices.byteLength;
+      stats.bytesUploaded += bytes;
+      stats.staticBytesUploaded += bytes;
+      stats.staticUploads++;
+      set.staticVersion = data.staticVersion;
+      set.vertexCount = vc;
+      set.indexCount = ic;
+    } else if (data.maskedEnd > data.maskedFirst) {
+      const first = data.maskedFirst, count = Math.min(data.maskedEnd, vc) - first;
+      if (count > 0) {
+        gl.bufferSubData(gl.ARRAY_BUFFER, first * 8, data.matteCoords, first * 2, count * 2);
+        stats.bytesUploaded += count * 8;
+      }
+    }
   }
 
   // Starts a frame: viewport to the canvas and clear to a straight RGBA colour (0…1).
   begin(clear = [0, 0, 0, 0]) {
+    for (const key of Object.keys(this.stats)) this.stats[key] = 0;
     if (this.lost) return false;
+    for (const instance of this.buffers.keys()) if (instance.disposed) this.release(instance);
     const gl = this.gl;
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     const [r, g, b, a] = clear;
@@ -177,18 +271,9 @@ export class WebGLRenderer {
       if (b.mask !== 0) this.texture(project, b.matteSheet);
     }
     const fresh = instance.drawData();
-    gl.bindVertexArray(this.vao);
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.vertexBuffer);
-    if (fresh.vertices.byteLength > this.vertexCapacity) {
-      this.vertexCapacity = Math.max(fresh.vertices.byteLength, this.vertexCapacity * 2);
-      gl.bufferData(gl.ARRAY_BUFFER, this.vertexCapacity, gl.DYNAMIC_DRAW);
-    }
-    gl.bufferSubData(gl.ARRAY_BUFFER, 0, fresh.vertices);
-    if (fresh.indices.byteLength > this.indexCapacity) {
-      this.indexCapacity = Math.max(fresh.indices.byteLength, this.indexCapacity * 2);
-      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, this.indexCapacity, gl.DYNAMIC_DRAW);
-    }
-    gl.bufferSubData(gl.ELEMENT_ARRAY_BUFFER, 0, fresh.indices);
+    const set = this.bufferSet(instance);
+    gl.bindVertexArray(set.vao);
+    this.upload(set, fresh);
 
     const w = this.canvas.width, h = this.canvas.height, m = worldToPixel;
     const sx = 2 / w, sy = -2 / h;

@@ -1,6 +1,8 @@
-// GL 3.3 core backend for DrawData (docs/rendering.md, "OpenGL backend"): one VAO over three
-// streaming buffers (vertices, indices, per-vertex skin slots), one texture per sheet, and the bone
-// matrices in a buffer texture. Buffers only grow, so a frame allocates nothing once warm.
+// GL 3.3 core backend for DrawData (docs/rendering.md, "OpenGL backend"): one VAO over the draw
+// data's streams (positions, colours, UVs, matte coordinates, indices) and per-vertex skin slots,
+// one texture per sheet, and the bone matrices in a buffer texture. Positions are uploaded every
+// frame, the masked vertices' matte coordinates too, colours and the static streams only when
+// their versions change. Buffers only grow, so a frame allocates nothing once warm.
 #include <epoxy/gl.h>
 
 #include <algorithm>
@@ -36,14 +38,18 @@ Result<GLuint> compileShader(GLenum kind, const char* source) {
   return makeError(ErrorCode::Internal, "gl", 0, std::string(kind == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log);
 }
 
-// Grows a GL buffer to at least `bytes` (doubling), then writes `data` at its start.
-void upload(GLenum target, GLuint buffer, size_t& capacity, const void* data, size_t bytes) {
+// Grows a GL buffer to at least `bytes` (doubling; the old contents are then gone, and the
+// return value says so), then writes `data` at its start. `uploaded` counts the bytes written.
+bool upload(GLenum target, GLuint buffer, size_t& capacity, const void* data, size_t bytes, size_t& uploaded) {
   glBindBuffer(target, buffer);
-  if (bytes > capacity) {
+  const bool grown = bytes > capacity;
+  if (grown) {
     capacity = std::max(bytes, capacity * 2);
     glBufferData(target, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
   }
   if (bytes > 0) glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
+  uploaded += bytes;
+  return grown;
 }
 
 // The software rasteriser's matte clamp: the rect's sides moved in to its border texel centres.
@@ -59,15 +65,23 @@ void centreClamp(float lo, float hi, float size, float& outLo, float& outHi) {
 bool indicesValid(const DrawData& data, const RenderBatch& b) {
   if (size_t{b.firstIndex} + b.indexCount > data.indices.size()) return false;
   const auto first = data.indices.begin() + b.firstIndex;
-  return std::all_of(first, first + b.indexCount, [&](uint32_t i) { return i < data.vertices.size(); });
+  const size_t vertices =
+      std::min({data.positions.size(), data.uvs.size(), data.colors.size(), data.matteCoords.size()});
+  return std::all_of(first, first + b.indexCount, [&](uint32_t i) { return i < vertices; });
 }
 
 }  // namespace
 
 struct GlRenderer::Impl {
-  GLuint program = 0, vao = 0, vertexBuffer = 0, indexBuffer = 0, skinBuffer = 0;
+  GLuint program = 0, vao = 0, positionBuffer = 0, colorBuffer = 0, uvBuffer = 0, matteBuffer = 0, indexBuffer = 0,
+         skinBuffer = 0;
   GLuint boneBuffer = 0, boneTexture = 0;
-  size_t vertexCapacity = 0, indexCapacity = 0, skinCapacity = 0, boneCapacity = 0;
+  size_t positionCapacity = 0, colorCapacity = 0, uvCapacity = 0, matteCapacity = 0, indexCapacity = 0,
+         skinCapacity = 0, boneCapacity = 0;
+  // The versions in the buffers (versions are unique across DrawData objects; 0, draw data filled
+  // by hand, is uploaded every time).
+  uint64_t staticVersion = 0, colorVersion = 0;
+  size_t uploadedBytes = 0;   // by the last draw
   GLint uToNdcX = -1, uToNdcY = -1, uSkin = -1, uAdd = -1, uMult = -1, uHasMatte = -1, uMatteClamp = -1;
   struct Texture {
     GLuint name = 0;
@@ -80,8 +94,8 @@ struct GlRenderer::Impl {
   ~Impl() {
     for (Texture& t : textures) glDeleteTextures(1, &t.name);
     glDeleteTextures(1, &boneTexture);
-    GLuint buffers[] = {vertexBuffer, indexBuffer, skinBuffer, boneBuffer};
-    glDeleteBuffers(4, buffers);
+    GLuint buffers[] = {positionBuffer, colorBuffer, uvBuffer, matteBuffer, indexBuffer, skinBuffer, boneBuffer};
+    glDeleteBuffers(7, buffers);
     glDeleteVertexArrays(1, &vao);
     glDeleteProgram(program);
   }
@@ -131,25 +145,30 @@ Result<std::unique_ptr<GlRenderer>> GlRenderer::create() {
   glUniform1i(glGetUniformLocation(r.program, "uBones"), 2);
 
   glGenVertexArrays(1, &r.vao);
-  GLuint buffers[4];
-  glGenBuffers(4, buffers);
-  r.vertexBuffer = buffers[0];
-  r.indexBuffer = buffers[1];
-  r.skinBuffer = buffers[2];
-  r.boneBuffer = buffers[3];
+  GLuint buffers[7];
+  glGenBuffers(7, buffers);
+  r.positionBuffer = buffers[0];
+  r.colorBuffer = buffers[1];
+  r.uvBuffer = buffers[2];
+  r.matteBuffer = buffers[3];
+  r.indexBuffer = buffers[4];
+  r.skinBuffer = buffers[5];
+  r.boneBuffer = buffers[6];
   glGenTextures(1, &r.boneTexture);
 
   glBindVertexArray(r.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, r.vertexBuffer);
-  constexpr auto stride = static_cast<GLsizei>(sizeof(RenderVertex));
+  glBindBuffer(GL_ARRAY_BUFFER, r.positionBuffer);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(RenderVertex, x)));
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(VertexPosition), nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, r.uvBuffer);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(RenderVertex, u)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(RenderVertex, mu)));
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(VertexUv), nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, r.colorBuffer);
   glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(RenderVertex, r)));
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(VertexColor), nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, r.matteBuffer);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(MatteCoord), nullptr);
   glBindBuffer(GL_ARRAY_BUFFER, r.skinBuffer);
   constexpr auto skinStride = static_cast<GLsizei>(sizeof(SkinVertex));
   glEnableVertexAttribArray(4);
@@ -163,7 +182,7 @@ Result<std::unique_ptr<GlRenderer>> GlRenderer::create() {
 
   // A buffer texture needs storage before it is sampled: one identity matrix.
   const float identity[8] = {1, 0, 0, 1, 0, 0, 0, 0};
-  upload(GL_TEXTURE_BUFFER, r.boneBuffer, r.boneCapacity, identity, sizeof identity);
+  upload(GL_TEXTURE_BUFFER, r.boneBuffer, r.boneCapacity, identity, sizeof identity, r.uploadedBytes);
   glBindTexture(GL_TEXTURE_BUFFER, r.boneTexture);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, r.boneBuffer);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
@@ -208,19 +227,42 @@ void GlRenderer::clearTextures() {
 
 bool GlRenderer::hasTexture(Index sheet) const { return impl_->texture(sheet) != nullptr; }
 
+size_t GlRenderer::uploadedBytes() const { return impl_->uploadedBytes; }
+
 void GlRenderer::draw(const DrawData& data, const Affine& worldToPixel, int32_t width, int32_t height,
                       bool gpuSkinning) {
   Impl& r = *impl_;
   if (data.batches.empty() || width <= 0 || height <= 0) return;
   const bool skin = gpuSkinning && !data.skinned.empty() && !data.boneMatrices.empty();
 
-  upload(GL_ARRAY_BUFFER, r.vertexBuffer, r.vertexCapacity, data.vertices.data(),
-         data.vertices.size() * sizeof(RenderVertex));
-  upload(GL_ELEMENT_ARRAY_BUFFER, r.indexBuffer, r.indexCapacity, data.indices.data(),
-         data.indices.size() * sizeof(uint32_t));
+  const size_t vertices = data.positions.size();
+  r.uploadedBytes = 0;
+  // A grown buffer lost its contents, so the static part is uploaded again with it.
+  const bool grown = upload(GL_ARRAY_BUFFER, r.positionBuffer, r.positionCapacity, data.positions.data(),
+                            vertices * sizeof(VertexPosition), r.uploadedBytes);
+  if (grown || data.colorVersion == 0 || r.colorVersion != data.colorVersion) {
+    upload(GL_ARRAY_BUFFER, r.colorBuffer, r.colorCapacity, data.colors.data(), data.colors.size() * sizeof(VertexColor),
+           r.uploadedBytes);
+    r.colorVersion = data.colorVersion;
+  }
+  if (grown || data.staticVersion == 0 || r.staticVersion != data.staticVersion) {
+    upload(GL_ARRAY_BUFFER, r.uvBuffer, r.uvCapacity, data.uvs.data(), data.uvs.size() * sizeof(VertexUv),
+           r.uploadedBytes);
+    upload(GL_ARRAY_BUFFER, r.matteBuffer, r.matteCapacity, data.matteCoords.data(),
+           data.matteCoords.size() * sizeof(MatteCoord), r.uploadedBytes);
+    upload(GL_ELEMENT_ARRAY_BUFFER, r.indexBuffer, r.indexCapacity, data.indices.data(),
+           data.indices.size() * sizeof(uint32_t), r.uploadedBytes);
+    r.staticVersion = data.staticVersion;
+  } else if (const VertexRange m = data.maskedVertices; !m.empty() && m.end <= data.matteCoords.size()) {
+    glBindBuffer(GL_ARRAY_BUFFER, r.matteBuffer);
+    const size_t bytes = (size_t{m.end} - m.first) * sizeof(MatteCoord);
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(size_t{m.first} * sizeof(MatteCoord)),
+                    static_cast<GLsizeiptr>(bytes), data.matteCoords.data() + m.first);
+    r.uploadedBytes += bytes;
+  }
   if (skin) {
     // Slots relative to each draw's matrix range become absolute; other vertices stay rigid.
-    r.skinScratch.assign(data.vertices.size(), SkinVertex{{-1, -1}, {0, 0}, {0, 0}});
+    r.skinScratch.assign(vertices, SkinVertex{{-1, -1}, {0, 0}, {0, 0}});
     for (const SkinnedDraw& s : data.skinned) {
       for (uint32_t k = 0; k < s.vertexCount; ++k) {
         const size_t vi = size_t{s.firstVertex} + k, ii = size_t{s.firstInfluence} + k;
@@ -236,7 +278,8 @@ void GlRenderer::draw(const DrawData& data, const Affine& worldToPixel, int32_t 
         sv.rest[1] = in.restY;
       }
     }
-    upload(GL_ARRAY_BUFFER, r.skinBuffer, r.skinCapacity, r.skinScratch.data(), r.skinScratch.size() * sizeof(SkinVertex));
+    upload(GL_ARRAY_BUFFER, r.skinBuffer, r.skinCapacity, r.skinScratch.data(), r.skinScratch.size() * sizeof(SkinVertex),
+           r.uploadedBytes);
     r.boneScratch.resize(data.boneMatrices.size() * 8);
     for (size_t m = 0; m < data.boneMatrices.size(); ++m) {
       const Affine& a = data.boneMatrices[m];
@@ -246,7 +289,8 @@ void GlRenderer::draw(const DrawData& data, const Affine& worldToPixel, int32_t 
       o[6] = o[7] = 0;
     }
     const size_t before = r.boneCapacity;
-    upload(GL_TEXTURE_BUFFER, r.boneBuffer, r.boneCapacity, r.boneScratch.data(), r.boneScratch.size() * sizeof(float));
+    upload(GL_TEXTURE_BUFFER, r.boneBuffer, r.boneCapacity, r.boneScratch.data(), r.boneScratch.size() * sizeof(float),
+           r.uploadedBytes);
     if (r.boneCapacity != before) {   // new storage: attach it to the buffer texture again
       glBindTexture(GL_TEXTURE_BUFFER, r.boneTexture);
       glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, r.boneBuffer);
@@ -254,7 +298,7 @@ void GlRenderer::draw(const DrawData& data, const Affine& worldToPixel, int32_t 
   } else if (r.skinCapacity == 0) {
     // The skin attributes are read even when unused: give them storage once.
     const SkinVertex rigid{{-1, -1}, {0, 0}, {0, 0}};
-    upload(GL_ARRAY_BUFFER, r.skinBuffer, r.skinCapacity, &rigid, sizeof rigid);
+    upload(GL_ARRAY_BUFFER, r.skinBuffer, r.skinCapacity, &rigid, sizeof rigid, r.uploadedBytes);
   }
 
   // world → pixel (y down) → NDC: x_ndc = 2·px/W − 1, y_ndc = 1 − 2·py/H.

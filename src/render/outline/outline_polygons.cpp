@@ -15,7 +15,7 @@ namespace {
 constexpr double kFixedPoint = 1024.0;
 
 Vec2 vertexAt(const DrawData& data, uint32_t index) {
-  const RenderVertex& v = data.vertices[data.indices[index]];
+  const VertexPosition& v = data.positions[data.indices[index]];
   return {v.x, v.y};
 }
 

@@ -37,30 +37,91 @@ func run(main, args):
 	add_child(vp)
 	for file in ["demo.tbg", "demo.hrt", "demo_loose.tbg"]:
 		for g in FRAMES:
-			var c = HarmonyCharacter.new()
-			c.export_path = "res://exports/" + file
-			c.playing = false
-			c.set_process(false)
-			# World (-200, 270) at pixel (0, 0), 0.64 pixels per unit: the golden frames' view.
-			c.scale = Vector2(W / 400.0, H / 500.0)
-			c.position = Vector2(200 * W / 400.0, 270 * H / 500.0)
-			vp.add_child(c)
+			var c = _character(vp, file)
 			t.check(c.play(g[0]) and c.seek(g[1]), "%s: %s frame %s" % [file, g[0], g[1]], c.last_error)
 			# Two frames: the one that draws the canvas, the one after it whose texture is read.
 			yield(VisualServer, "frame_post_draw")
 			yield(VisualServer, "frame_post_draw")
-			var img = vp.get_texture().get_data()
-			img.flip_y()
-			img.convert(Image.FORMAT_RGBA8)
-			if out_dir != "":
-				img.save_png(out_dir.plus_file("%s_%s" % [file.replace(".", "_"), g[2]]))
-			var want = Image.new()
-			if not t.check(want.load(golden_dir.plus_file(g[2])) == OK, "load golden " + g[2]):
-				c.free()
-				continue
-			want.convert(Image.FORMAT_RGBA8)
-			_compare(img, want, "%s: %s frame %s against %s" % [file, g[0], g[1], g[2]])
+			_compare_golden(vp, golden_dir, out_dir, "%s_%s" % [file.replace(".", "_"), g[2]], g[2],
+					"%s: %s frame %s against %s" % [file, g[0], g[1], g[2]])
 			c.free()
+		yield(_one_character(vp, file, golden_dir, out_dir), "completed")
+
+
+# One character draws the golden frames in turn, so that the native player's kept arrays are
+# reused. A step's last field says what it tests:
+# - "points": from frame 4.5 to frame 5.5 of Hop_Wave the static draw data (UVs, indices) and the
+#   colours stay, and only positions and matte maps are rewritten;
+# - "colors": from frame 1 to 3 to 5 of Hop_Walk the static draw data stays and the colours change
+#   (the shadow fades), so the colours are rewritten without the UVs and indices.
+# The clip changes rebuild everything.
+func _one_character(vp, file, golden_dir, out_dir):
+	yield(get_tree(), "idle_frame")
+	var c = _character(vp, file)
+	var steps = [
+		["Hop_Wave", 4.5, "", ""],
+		["", 5.5, "demo_wave_5.5.png", "points"],
+		["Hop_Idle", 1.0, "demo_idle_1.png", ""],
+		["Hop_Walk", 5.0, "demo_walk_5.png", ""],
+		["Hop_Wave", 5.5, "demo_wave_5.5.png", ""],
+		["Hop_Walk", 1.0, "", ""],
+		["", 3.0, "", "colors"],
+		["", 5.0, "demo_walk_5.png", "colors"],
+	]
+	var version = -1
+	var colors = -1
+	var bounds = Rect2()
+	for g in steps:
+		var what = "%s, one character: %s frame %s" % [file, c.current_clip() if g[0] == "" else g[0], g[1]]
+		if g[0] != "":
+			t.check(c.play(g[0]), what + ": plays", c.last_error)
+		t.check(c.seek(g[1]), what + ": seeks", c.last_error)
+		yield(VisualServer, "frame_post_draw")
+		yield(VisualServer, "frame_post_draw")
+		var now = c.get_player().draw_version()
+		var now_colors = c.get_player().color_version()
+		if g[3] == "points":
+			t.check(now == version and c.get_bounds() != bounds,
+					what + ": the static draw data was kept, the positions changed (this step tests the reuse)",
+					"draw_version %d, was %d; bounds %s, were %s" % [now, version, c.get_bounds(), bounds])
+		elif g[3] == "colors":
+			t.check(now == version and now_colors != colors,
+					what + ": the static draw data was kept, the colours changed (this step tests their rewrite)",
+					"draw_version %d, was %d; color_version %d, was %d" % [now, version, now_colors, colors])
+		version = now
+		colors = now_colors
+		bounds = c.get_bounds()
+		if g[2] != "":
+			_compare_golden(vp, golden_dir, out_dir, "%s_one_%s" % [file.replace(".", "_"), g[2]], g[2],
+					what + " against " + g[2])
+	c.free()
+
+
+# A paused character of `file` in the viewport, framed as the golden frames are: world (-200, 270)
+# at pixel (0, 0), 0.64 pixels per unit.
+func _character(vp, file):
+	var c = HarmonyCharacter.new()
+	c.export_path = "res://exports/" + file
+	c.playing = false
+	c.set_process(false)
+	c.scale = Vector2(W / 400.0, H / 500.0)
+	c.position = Vector2(200 * W / 400.0, 270 * H / 500.0)
+	vp.add_child(c)
+	return c
+
+
+# The viewport's picture (saved as `saved` when out_dir is set) against golden image `golden`.
+func _compare_golden(vp, golden_dir, out_dir, saved, golden, what):
+	var img = vp.get_texture().get_data()
+	img.flip_y()
+	img.convert(Image.FORMAT_RGBA8)
+	if out_dir != "":
+		img.save_png(out_dir.plus_file(saved))
+	var want = Image.new()
+	if not t.check(want.load(golden_dir.plus_file(golden)) == OK, "load golden " + golden):
+		return
+	want.convert(Image.FORMAT_RGBA8)
+	_compare(img, want, what)
 
 
 func _compare(img, want, what):
