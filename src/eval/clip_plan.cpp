@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "eval/catmull.hpp"
 #include "eval/channel_table.hpp"
 #include "eval/curve_segments.hpp"
 #include "model/affine.hpp"
@@ -234,6 +235,10 @@ class PlanBuilder {
       const Source velocity = floatSource(s, Channel::Velocity, channelRule(Channel::Velocity).fallback);
       vs.velocityConstant = velocity.constant;
       vs.velocityCurve = velocity.animated ? velocity.curve : kNoIndex;
+    }
+    if (pr_.curves[vs.curve].kind == CurveKind::Catmull) {
+      vs.distances = static_cast<Index>(plan_.catmullDistances.size());
+      appendCatmullDistances(pr_, vs.curve, plan_.catmullDistances);
     }
     plan_.sources.push_back(vs);
   }

@@ -56,6 +56,7 @@ struct ValueSource {
   Index curve = kNoIndex;    // Float: PlanCurve; Path, Pivot: Project::curves
   Index velocityCurve = kNoIndex;   // PlanCurve of the velocity, or kNoIndex (then the constant)
   double velocityConstant = 0;
+  Index distances = kNoIndex;       // Path on a catmull: its appendCatmullDistances in ClipPlan::catmullDistances
 };
 
 // cos and sin of the angles nodeLocal rotates by that do not change from frame to frame, worked out
@@ -98,6 +99,7 @@ struct ClipPlan {
   std::vector<Index> boneList;         // bone indices per node (PlanNodeInfo::bones)
   std::vector<Index> boneOfPose;       // per pose node: bone index or kNoIndex
   std::vector<BonePose> bones;         // play, node, parentBone of every bone
+  std::vector<double> catmullDistances;   // the catmull paths' sample sums (ValueSource::distances)
   size_t candidates = 0;
   uint32_t restSlots = 0, matteSlots = 0, pivotSlots = 0;
   uint32_t animatedRestSlots = 0, animatedPivotSlots = 0;   // the first slots: animated values

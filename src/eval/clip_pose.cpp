@@ -230,10 +230,14 @@ void ClipPose::State::evaluateNodes(double frame, const State* from, double from
               break;
             case ValueSource::Kind::Path: {
               Vec3 p;
+              const double* distances =
+                  src.distances == kNoIndex ? nullptr : plan.catmullDistances.data() + src.distances;
               if (src.hasVelocity) {
                 const double fraction =
                     src.velocityCurve == kNoIndex ? src.velocityConstant : curveValues_[src.velocityCurve];
-                p = evaluateCatmull(pr, src.curve, frame, &fraction);
+                p = evaluateCatmull(pr, src.curve, frame, &fraction, distances);
+              } else if (distances) {
+                p = evaluateCatmull(pr, src.curve, frame, nullptr, distances);
               } else {
                 p = evaluateCurve3(pr, src.curve, frame);
               }

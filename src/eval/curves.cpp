@@ -144,7 +144,26 @@ Vec3 scaled(const Curve& c, double x, double y, double z) {
 
 }  // namespace
 
-Vec3 eval::evaluateCatmull(const Project& project, Index curve, double frame, const double* velocityFraction) {
+void eval::appendCatmullDistances(const Project& project, Index curve, std::vector<double>& out) {
+  const Curve& c = project.curves[curve];
+  const CatmullPoint* pts = project.catmullPoints.data() + c.points.first;
+  for (uint32_t j = 1; j < c.points.count; ++j) {
+    const CatmullPoint& a = pts[j - 1];
+    const CatmullPoint& b = pts[j];
+    double prev[3] = {a.x, a.y, a.z};
+    double cum = a.distance;
+    for (int k = 1; k <= model::kCatmullSamplesPerSegment; ++k) {
+      double cur[3];
+      model::catmullSegmentPoint(a, b, static_cast<double>(k) / model::kCatmullSamplesPerSegment, cur);
+      cum += model::catmullStepLength(prev, cur);
+      out.push_back(cum);
+      for (int i = 0; i < 3; ++i) prev[i] = cur[i];
+    }
+  }
+}
+
+Vec3 eval::evaluateCatmull(const Project& project, Index curve, double frame, const double* velocityFraction,
+                           const double* distances) {
   const Curve& c = project.curves[curve];
   const CatmullPoint* pts = project.catmullPoints.data() + c.points.first;
   const uint32_t n = c.points.count;
@@ -171,12 +190,26 @@ Vec3 eval::evaluateCatmull(const Project& project, Index curve, double frame, co
   double cum = a.distance;
   double cur[3] = {prev[0], prev[1], prev[2]};
   double step = 0;
-  for (int k = 1; k <= model::kCatmullSamplesPerSegment; ++k) {
-    model::catmullSegmentPoint(a, b, static_cast<double>(k) / model::kCatmullSamplesPerSegment, cur);
+  constexpr int kSamples = model::kCatmullSamplesPerSegment;
+  if (distances) {
+    // The sample the walk below stops at, found in the sums it would make, and its two points.
+    const double* after = distances + size_t{j - 1} * kSamples;
+    int k = 1;
+    while (k < kSamples && !(after[k - 1] >= d)) ++k;
+    if (k > 1) {
+      model::catmullSegmentPoint(a, b, static_cast<double>(k - 1) / kSamples, prev);
+      cum = after[k - 2];
+    }
+    model::catmullSegmentPoint(a, b, static_cast<double>(k) / kSamples, cur);
     step = model::catmullStepLength(prev, cur);
-    if (cum + step >= d || k == model::kCatmullSamplesPerSegment) break;
-    cum += step;
-    for (int i = 0; i < 3; ++i) prev[i] = cur[i];
+  } else {
+    for (int k = 1; k <= kSamples; ++k) {
+      model::catmullSegmentPoint(a, b, static_cast<double>(k) / kSamples, cur);
+      step = model::catmullStepLength(prev, cur);
+      if (cum + step >= d || k == kSamples) break;
+      cum += step;
+      for (int i = 0; i < 3; ++i) prev[i] = cur[i];
+    }
   }
   const double t = (d - cum) / step;
   return scaled(c, prev[0] + t * (cur[0] - prev[0]), prev[1] + t * (cur[1] - prev[1]),
