@@ -9,8 +9,10 @@
 
 #include "binary/project_file.hpp"
 #include "binary/project_image.hpp"
+#include "eval/catmull.hpp"
 #include "hrt/deform.hpp"
 #include "hrt/evaluate.hpp"
+#include "hrt/render.hpp"
 #include "model/relative_path.hpp"
 
 namespace hrt::fuzz {
@@ -128,6 +130,7 @@ namespace {
 constexpr size_t kMaxPoseNodes = 50000;       // pose nodes over all clips evaluated per input
 constexpr size_t kMaxMeshWork = 2000000;      // vertices × bones over all skinned meshes
 constexpr size_t kMaxCurves = 4000;
+constexpr size_t kMaxDrawWork = 20000;        // vertices of the draw-data oracle's frames, per input
 constexpr int32_t kDeformStep = 2;
 
 double sumAffine(const Affine& m) { return m.a + m.b + m.c + m.d + m.tx + m.ty; }
@@ -189,12 +192,88 @@ double skinDeformed(const ClipPose& configured, size_t& meshBudget) {
   return sum;
 }
 
+template <class T>
+bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// Draw data is compared field by field: padding inside RenderBatch and DrawnItem is not data.
+bool sameDrawData(const DrawData& a, const DrawData& b) {
+  if (!sameBytes(a.positions, b.positions) || !sameBytes(a.matteCoords, b.matteCoords) ||
+      !sameBytes(a.colors, b.colors) || !sameBytes(a.uvs, b.uvs) || !sameBytes(a.indices, b.indices) ||
+      a.batches.size() != b.batches.size() || a.items.size() != b.items.size() ||
+      a.maskedVertices.first != b.maskedVertices.first || a.maskedVertices.end != b.maskedVertices.end) {
+    return false;
+  }
+  for (size_t i = 0; i < a.batches.size(); ++i) {
+    const RenderBatch &x = a.batches[i], &y = b.batches[i];
+    if (x.sheet != y.sheet || x.firstIndex != y.firstIndex || x.indexCount != y.indexCount || x.mask != y.mask ||
+        x.matteSheet != y.matteSheet || std::memcmp(x.matteRect, y.matteRect, sizeof x.matteRect) != 0) {
+      return false;
+    }
+  }
+  for (size_t i = 0; i < a.items.size(); ++i) {
+    const DrawnItem &x = a.items[i], &y = b.items[i];
+    if (x.poseIndex != y.poseIndex || x.node != y.node || x.firstIndex != y.firstIndex ||
+        x.indexCount != y.indexCount || x.prop != y.prop) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Draw data built frame after frame over the last must be what a fresh build gives, and a kept
+// version must mean unchanged streams (the engine then skips the upload): a failure traps.
+double drawOverFresh(const ClipPose& configured) {
+  const Project& pr = configured.project();
+  constexpr int32_t kStep = 50;
+  size_t deformedExposures = 0, largestGrid = 4;
+  for (Index i = 0; i < configured.nodes().size(); ++i) {
+    if (configured.isDeformed(i)) deformedExposures += configured.nodeDrawing(i).count;
+  }
+  for (const Sprite& s : pr.sprites) {
+    const MeshGrid g = meshGrid(s.w, s.h, kStep);
+    largestGrid = std::max(largestGrid, static_cast<size_t>(g.cols) * static_cast<size_t>(g.rows));
+  }
+  // Kept small: the oracle runs under the fuzzers' instrumentation on every input.
+  if (deformedExposures * std::max(largestGrid, configured.nodes().size()) > kMaxDrawWork) return 0;
+  size_t vertexBudget = kMaxDrawWork;
+  ClipPose pose = configured;
+  DrawDataBuilder builder(pose, DrawSettings{kStep, Color{}, false});
+  DrawData over, previous;
+  double sum = 0;
+  for (const double frame : {1.0, 2.5, 1.0}) {
+    pose.evaluate(frame);
+    size_t vertices = 0;
+    for (const DrawItem& d : pose.draws()) {
+      const Sprite& s = pr.sprites[d.sprite];
+      const MeshGrid g = d.bones.count > 0 ? meshGrid(s.w, s.h, kStep) : MeshGrid{2, 2};
+      vertices += static_cast<size_t>(g.cols) * static_cast<size_t>(g.rows);
+    }
+    if (vertices > vertexBudget) break;
+    vertexBudget -= vertices;
+    builder.build(pose, over);
+    DrawData fresh;
+    builder.build(pose, fresh);
+    if (!sameDrawData(over, fresh)) __builtin_trap();
+    if (over.staticVersion == previous.staticVersion &&
+        (!sameBytes(over.uvs, previous.uvs) || !sameBytes(over.indices, previous.indices))) {
+      __builtin_trap();
+    }
+    if (over.colorVersion == previous.colorVersion && !sameBytes(over.colors, previous.colors)) __builtin_trap();
+    previous = over;
+    for (const VertexPosition& v : over.positions) sum += v.x + v.y;
+  }
+  return sum;
+}
+
 }  // namespace
 
 double exerciseProject(const Project& p) {
   double sum = 0;
   size_t poseBudget = kMaxPoseNodes;
   size_t meshBudget = kMaxMeshWork;
+  bool drawn = false;
   for (Index c = 0; c < p.clips.size(); ++c) {
     const Clip& clip = p.clips[c];
     size_t poseNodes = 0;
@@ -228,6 +307,10 @@ double exerciseProject(const Project& p) {
     pose.setResolution("");
     for (Index g = 0; g < clip.groups.count; ++g) pose.setSkin(g, kAllSkins);
     sum += skinDeformed(pose, meshBudget);
+    if (!drawn) {   // one clip per input: building draw data costs more than evaluating
+      sum += drawOverFresh(pose);
+      drawn = true;
+    }
 
     pose.evaluate(1.0);
     for (Index a = clip.anchors.first; a < clip.anchors.end(); ++a) {
@@ -242,11 +325,27 @@ double exerciseProject(const Project& p) {
     }
     for (Index play = 0; play < clip.plays.count; ++play) sum += pose.playNodeOffset(play) + pose.sheetOfPlay(play);
   }
+  std::vector<double> distances;
   for (Index curve = 0; curve < p.curves.size() && curve < kMaxCurves; ++curve) {
+    // A catmull path looked up in its sample sums (as a clip's plan evaluates it) must give the
+    // walk's bits.
+    const bool catmull = p.curves[curve].kind == CurveKind::Catmull && p.curves[curve].points.count > 0 &&
+                         p.curves[curve].points.count <= 1000;
+    if (catmull) {
+      distances.clear();
+      eval::appendCatmullDistances(p, curve, distances);
+    }
     for (const double frame : {0.0, 1.0, 2.5, 1.0e4}) {
       sum += evaluateCurve(p, curve, frame);
       const Vec3 v = evaluateCurve3(p, curve, frame);
       sum += v.x + v.y + v.z;
+      if (catmull) {
+        for (const double fraction : {frame / 3, 0.5, 1.0}) {
+          const Vec3 walked = eval::evaluateCatmull(p, curve, frame, &fraction);
+          const Vec3 looked = eval::evaluateCatmull(p, curve, frame, &fraction, distances.data());
+          if (std::memcmp(&walked, &looked, sizeof walked) != 0) __builtin_trap();
+        }
+      }
     }
   }
   return sum;

@@ -85,7 +85,8 @@ bool quotesALessThan(std::string_view text);
 // Evaluates every clip of `project`: each at frames 0, 1, 2.5 and its length, at every
 // resolution its sheets have and with each skin group set to its first skin; builds the draw
 // list, the bone weights and the skinned meshes of deformed drawings, locators and channel
-// values; evaluates every curve. Total work is capped (clips beyond the budget are skipped) so a
+// values; builds draw data frame after frame and traps where it differs from a fresh build;
+// evaluates every curve. Total work is capped (clips beyond the budget are skipped) so a
 // small input cannot time out by repeating a huge skeleton in many plays. Returns a checksum of
 // what it read, so nothing is optimised away.
 double exerciseProject(const Project& project);
