@@ -67,9 +67,18 @@ run_suite() {   # run_suite NAME COMMAND...
 # a broken .tbg must fail its import with hrt's message, and nothing else may fail.
 printf 'not a zip archive' > "$project/exports/broken.tbg"
 editor_log=$(mktemp)
-status=0
-timeout 300 xvfb-run -a -s "-screen 0 1024x768x24" godot3 --editor --quit --path "$project" >"$editor_log" 2>&1 ||
-  status=$?
+# `--quit` ends the editor after its first iteration; on a loaded machine that can come before the
+# import scan is done ("Scan thread aborted"), with nothing imported yet. The editor is then
+# started again, at most twice: imports already made are kept, the rest are made then. The logs
+# of every attempt are checked together.
+for attempt in 1 2 3; do
+  status=0
+  timeout 300 xvfb-run -a -s "-screen 0 1024x768x24" godot3 --editor --quit --path "$project" >>"$editor_log" 2>&1 ||
+    status=$?
+  [[ $status -eq 0 ]] && grep -q 'Scan thread aborted' "$editor_log" || break
+  echo "godot: editor: the editor quit before its import scan ended (attempt $attempt); starting it again"
+  sed -i 's/Scan thread aborted/scan thread aborted (retried)/' "$editor_log"
+done
 imported=0
 for e in demo.tbg demo.hrt demo_loose.tbg; do
   ls "$project"/.import/"$e"-*.res >/dev/null 2>&1 && imported=$((imported + 1))
