@@ -200,7 +200,8 @@ TEST(Cli, BenchPrintsEveryFigureAsJson) {
   ASSERT_TRUE(j.is_object()) << run.out;
   for (const char* key : {"first_load_ms", "first_load_cpu_ms", "first_load_page_faults", "load_ms", "load_cpu_ms",
                           "load_page_faults", "nodes", "drawn_nodes", "eval_ns_per_frame", "eval_cpu_ns_per_frame",
-                          "eval_ns_per_node", "frame_ns", "frame_cpu_ns", "vertices", "allocations_per_frame",
+                          "eval_ns_per_node", "frame_ns", "frame_cpu_ns", "vertices", "upload_bytes_per_frame",
+                          "allocations_per_frame",
                           "instance_bytes", "crowd_instances_per_16ms", "crowd_threads",
                           "crowd_instances_per_16ms_one_thread", "first_load_one_clip_ms",
                           "first_load_one_clip_cpu_ms", "first_load_one_clip_page_faults"}) {
@@ -225,6 +226,11 @@ TEST(Cli, BenchPrintsEveryFigureAsJson) {
   EXPECT_NEAR(j.value("eval_ns_per_node", 0.0), evalNs / nodes, 1e-6 * evalNs);
   EXPECT_GT(j.value("frame_ns", 0.0), 0);
   EXPECT_GT(j.value("vertices", 0.0), 4);   // Hop's body is deformed: a mesh, not a quad per draw
+  // Hop_Walk keeps its draws and fades its shadow: positions (8 bytes a vertex), masked matte
+  // coordinates and colours (4) a frame, far below the whole 28 bytes a vertex plus indices.
+  const double vertices = j.value("vertices", 0.0), uploaded = j.value("upload_bytes_per_frame", 0.0);
+  EXPECT_GE(uploaded, 8 * vertices);
+  EXPECT_LT(uploaded, 16 * vertices);
   if (!j["allocations_per_frame"].is_null()) {   // null: not counted (AddressSanitizer build)
     EXPECT_EQ(j["allocations_per_frame"].get<double>(), 0);
   }

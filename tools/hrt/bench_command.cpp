@@ -233,6 +233,22 @@ std::vector<double> cycleFrames(double length) {
   return frames;
 }
 
+// What an engine following the versions uploads for `d`: positions and masked matte coordinates,
+// the colours when colorVersion is not `colors`, the static streams when staticVersion is not
+// `statics` (both then updated).
+double uploadBytes(const DrawData& d, uint64_t& colors, uint64_t& statics) {
+  size_t bytes = d.positions.size() * sizeof(VertexPosition) +
+                 size_t{d.maskedVertices.end - d.maskedVertices.first} * sizeof(MatteCoord);
+  if (d.colorVersion != colors) bytes += d.colors.size() * sizeof(VertexColor);
+  if (d.staticVersion != statics) {
+    bytes += d.uvs.size() * sizeof(VertexUv) + d.matteCoords.size() * sizeof(MatteCoord) +
+             d.indices.size() * sizeof(uint32_t);
+  }
+  colors = d.colorVersion;
+  statics = d.staticVersion;
+  return static_cast<double>(bytes);
+}
+
 // Instances per 16.6 ms: `count` copies at phases spread over the clip, advanced by one frame per
 // update, evaluated and built on `threads` threads.
 double crowdPer16ms(const BenchArgs& args, const ClipPose& prototype, const DrawSettings& settings, double length,
@@ -311,12 +327,21 @@ int runBench(const BenchArgs& args) {
     draws += static_cast<double>(pose.draws().size());
     vertices += static_cast<double>(data.vertexCount());
   }
+  // The clip played again in order, as a game plays it: the second pass counts allocations, then
+  // the bytes a third uploads (no counting inside the allocation pass).
   const long allocationsBefore = allocationCount();
   for (double f : frames) {
     pose.evaluate(f);
     builder.build(pose, data);
   }
   const long allocations = allocationCount() - allocationsBefore;
+  double uploaded = 0;
+  uint64_t colorsSeen = data.colorVersion, staticSeen = data.staticVersion;
+  for (double f : frames) {
+    pose.evaluate(f);
+    builder.build(pose, data);
+    uploaded += uploadBytes(data, colorsSeen, staticSeen);
+  }
 
   const size_t frameTotal = frames.size();
   const Timing eval = timeEach(args, [&](long k) { pose.evaluate(frames[static_cast<size_t>(k) % frameTotal]); });
@@ -354,6 +379,7 @@ int runBench(const BenchArgs& args) {
   j["frame_ns"] = frameNs;
   j["frame_cpu_ns"] = frame.cpuNs;
   j["vertices"] = vertices / frameCount;
+  j["upload_bytes_per_frame"] = uploaded / frameCount;
   if (countingAllocations()) {
     j["allocations_per_frame"] = static_cast<double>(allocations) / frameCount;
   } else {
@@ -386,6 +412,7 @@ int runBench(const BenchArgs& args) {
   std::printf("  %-34s %12.1f ns\n", "evaluation per node", nodes > 0 ? evalNs / nodes : 0);
   std::printf("  %-34s %9.1f ns %9.1f ns\n", "frame (evaluation + draw data)", frameNs, frame.cpuNs);
   std::printf("  %-34s %12.1f\n", "vertices per frame", vertices / frameCount);
+  std::printf("  %-34s %12.0f bytes\n", "uploaded per frame, by version", uploaded / frameCount);
   if (countingAllocations()) {
     std::printf("  %-34s %12.2f\n", "allocations per frame", static_cast<double>(allocations) / frameCount);
   } else {
