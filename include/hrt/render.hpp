@@ -84,6 +84,7 @@ struct DrawKey {
   uint32_t rgba;
   uint32_t cols, rows;
   uint8_t flip, mask;
+  uint8_t mesh;              // a deformed drawing's planned mesh, not a quad (their triangles differ)
   uint32_t indexEnd, batchEnd, itemEnd;
 };
 
@@ -117,7 +118,7 @@ struct HRT_API DrawData {
   uint64_t staticVersion = 0;
 
   size_t vertexCount() const { return positions.size(); }
-  // Empties every stream (capacity kept) and changes staticVersion; appending then starts afresh.
+  // Empties every stream (capacity kept) and changes both versions; appending then starts afresh.
   void clear();
   // A frame built in several appends (ClipInstance splices its props' draws in this way):
   // beginFrame, DrawDataBuilder::append any number of times, endFrame. Between the two, draws

@@ -144,7 +144,7 @@ void DrawDataBuilder::Impl::appendPlanned(const Project& project, const SkinPlan
   const size_t perRow = row.size();
   const DrawKey key{origin.node, origin.poseIndex, origin.prop, plan.texture, d.sprite, matte.sheet,
                     matte.mode == MaskMode::None ? kNoIndex : d.matteSprite, render::packedColor(color), cols, rows,
-                    flip, static_cast<uint8_t>(matte.mode), 0, 0, 0};
+                    flip, static_cast<uint8_t>(matte.mode), 1, 0, 0, 0};
   DrawWriter w(out, project, key, matte.rect, static_cast<uint32_t>(perRow * (rows - 1)), origin);
 
   const size_t nSlots = plan.slots.size();

@@ -35,7 +35,7 @@ void appendGrid(const Project& project, Index sheet, Index sprite, MeshGrid grid
   const VertexColor color = vertexColor(tint, opacity);
   const DrawKey key{origin.node, origin.poseIndex, origin.prop, texture, sprite, matte.sheet,
                     matte.mode == MaskMode::None ? kNoIndex : mask.matteSprite, packedColor(color),
-                    cols, rows, flip, static_cast<uint8_t>(matte.mode), 0, 0, 0};
+                    cols, rows, flip, static_cast<uint8_t>(matte.mode), 0, 0, 0, 0};
   DrawWriter w(out, project, key, matte.rect, 6 * (cols - 1) * (rows - 1), origin);
   const size_t count = size_t{cols} * rows;
   VertexPosition* p = w.positions();
@@ -93,7 +93,7 @@ void addIndices(DrawData& out, Index sheet, MaskMode mode, Index matteSheet, con
 bool sameLayout(const DrawKey& a, const DrawKey& b) {
   return a.node == b.node && a.poseIndex == b.poseIndex && a.prop == b.prop && a.texture == b.texture &&
          a.sprite == b.sprite && a.matteTexture == b.matteTexture && a.matteSprite == b.matteSprite &&
-         a.cols == b.cols && a.rows == b.rows && a.flip == b.flip && a.mask == b.mask;
+         a.cols == b.cols && a.rows == b.rows && a.flip == b.flip && a.mask == b.mask && a.mesh == b.mesh;
 }
 
 }  // namespace
