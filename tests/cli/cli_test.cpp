@@ -79,6 +79,11 @@ TEST(Cli, PlayPrintsEventsAtTheirTimes) {
   CliRun bad = hrt("play " + quoted(kDemo) + " --clip Hop_Props", true);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("props clip"), std::string::npos) << bad.out;
+  // It reads only the clips it plays: an unknown one is refused at load, naming the export's clips.
+  CliRun unknown = hrt("play " + quoted(kDemo) + " --clip Hop_Wave --then Hop_Jump", true);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.out.find("Hop_Jump"), std::string::npos) << unknown.out;
+  EXPECT_NE(unknown.out.find("Hop_Walk"), std::string::npos) << unknown.out;
 }
 
 TEST(Cli, ErrorsGoToStderrWithExitCodes) {

@@ -65,7 +65,10 @@ Result<PlayOptions> playOptions(const PlayArgs& args) {
 }
 
 int runPlay(const PlayArgs& args) {
-  auto loaded = loadOrReport(args.input);
+  LoadOptions load;   // only the clips it plays are read from an export (an unknown name lists them)
+  load.clips.push_back(args.clip);
+  load.clips.insert(load.clips.end(), args.then.begin(), args.then.end());
+  auto loaded = loadOrReport(args.input, load);
   if (!loaded) return kExitFailure;
   const Project& project = *loaded->project;
   auto options = playOptions(args);
